@@ -1,6 +1,10 @@
 // Page shell loader: fetches the wasm with a progress bar, starts the app,
 // and replaces a blank or frozen canvas by a readable message on failure.
-import init, { WebHandle } from "../pkg/qp_web.js";
+// The offline single-file page carries the bindings and the wasm inline (see `cargo xtask dist`).
+const inlineBindings = document.getElementById("qp-inline-bindings");
+const inlineWasm = document.getElementById("qp-inline-wasm");
+let init;
+let WebHandle;
 
 const fr = (navigator.language || "en").toLowerCase().startsWith("fr");
 const text = fr
@@ -103,7 +107,13 @@ async function main() {
   let bytes;
   try {
     performance.mark("qp-fetch-start");
-    bytes = await fetchWithProgress(new URL("../pkg/qp_web_bg.wasm", import.meta.url));
+    const bindings = inlineBindings
+      ? await import(URL.createObjectURL(new Blob([inlineBindings.textContent], { type: "text/javascript" })))
+      : await import("../pkg/qp_web.js");
+    ({ default: init, WebHandle } = bindings);
+    bytes = inlineWasm
+      ? Uint8Array.from(atob(inlineWasm.textContent.trim()), (c) => c.charCodeAt(0))
+      : await fetchWithProgress(new URL("../pkg/qp_web_bg.wasm", import.meta.url));
     performance.mark("qp-fetched");
     $("qp-progress-text").textContent = text.starting;
     await init({ module_or_path: bytes });
@@ -122,6 +132,9 @@ async function main() {
   performance.mark("qp-started");
   $("qp-loading").hidden = true;
   document.body.dataset.state = "running";
+  listenToAddress();
+  listenToHost();
+  if (window.parent !== window) window.parent.postMessage({ type: "qp:ready", link: handle.link() }, "*");
   // A panic inside an animation frame may not reach window.onerror in every browser: poll too.
   const watchdog = setInterval(() => {
     if (handle.hasPanicked()) {
@@ -129,6 +142,70 @@ async function main() {
       crashed("panic");
     }
   }, 1000);
+}
+
+// Back, forward and an edited address restore the state in the fragment.
+function listenToAddress() {
+  const apply = () => {
+    const notes = handle.applyLink(location.hash);
+    if (notes) console.warn(`Quaternion Playground: ${notes}`);
+  };
+  window.addEventListener("popstate", apply);
+  window.addEventListener("hashchange", apply);
+}
+
+// The postMessage API for a host page (a slide deck). See the README for the messages.
+const COMMANDS = {
+  "qp:set": (m) => {
+    if (typeof m.link !== "string") return "qp:set needs a string `link` (a share link or its fragment)";
+    const hash = m.link.includes("#") ? m.link.slice(m.link.indexOf("#")) : m.link;
+    const notes = handle.applyLink(hash);
+    return { notes: notes ? notes.split("\n") : [] };
+  },
+  "qp:play": () => handle.play(),
+  "qp:pause": () => handle.pause(),
+  "qp:seek": (m) => {
+    if (typeof m.t !== "number" || !Number.isFinite(m.t)) return "qp:seek needs a finite number `t`";
+    handle.seek(m.t);
+  },
+  "qp:step": (m) => {
+    const n = m.n === undefined ? 1 : m.n;
+    if (!Number.isInteger(n) || Math.abs(n) > 1000) return "qp:step takes an integer `n` (default 1)";
+    handle.step(n);
+  },
+  "qp:reset": () => handle.reset(),
+  "qp:get": () => ({ link: handle.link() }),
+};
+
+function listenToHost() {
+  window.addEventListener("message", (event) => {
+    const m = event.data;
+    if (!m || typeof m !== "object" || typeof m.type !== "string" || !m.type.startsWith("qp:")) {
+      // Not for us (other scripts use postMessage too): stay quiet unless it looks like an attempt.
+      if (m && typeof m === "object" && "type" in m) console.warn("Quaternion Playground: ignored message", m);
+      return;
+    }
+    const run = COMMANDS[m.type];
+    if (!run) {
+      console.warn(`Quaternion Playground: unknown message type ${JSON.stringify(m.type)}`);
+      return;
+    }
+    let result;
+    try {
+      result = run(m);
+    } catch (e) {
+      console.warn(`Quaternion Playground: ${m.type} failed: ${e}`);
+      return;
+    }
+    if (typeof result === "string") {
+      console.warn(`Quaternion Playground: ${result}; message ignored`);
+      return;
+    }
+    // Every valid message is answered, so a host can wait for it.
+    const reply = { type: "qp:done", request: m.type, id: m.id, link: handle.link(), ...(result || {}) };
+    if (m.type === "qp:get") reply.type = "qp:state";
+    if (event.source) event.source.postMessage(reply, event.origin === "null" ? "*" : event.origin);
+  });
 }
 
 main();

@@ -1,6 +1,7 @@
 // Browser end-to-end suite: the built page (dist/) in Debian's headless Chromium, both backends.
 // Prints one line per check and ends with `N passed, M failed`.
 import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels } from "./lib.mjs";
+import { shareSuite } from "./share.mjs";
 
 const URL_BASE = process.env.QP_URL || "http://127.0.0.1:8080/";
 const ORIGIN = new URL(URL_BASE).origin;
@@ -133,8 +134,11 @@ async function noBackend() {
   }
 }
 
-await suite("webgl2", "WebGL2");
-await suite("webgpu", "WebGPU");
-await noBackend();
+if (!process.env.QP_ONLY) {
+  await suite("webgl2", "WebGL2");
+  await suite("webgpu", "WebGPU");
+  await noBackend();
+}
+if (!process.env.QP_ONLY || process.env.QP_ONLY === "share") await shareSuite(URL_BASE, check);
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);

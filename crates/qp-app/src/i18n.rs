@@ -36,6 +36,21 @@ impl Lang {
         }
     }
 
+    /// The code a share link uses: `en` or `fr`.
+    #[must_use]
+    pub fn code(self) -> &'static str {
+        match self {
+            Self::En => "en",
+            Self::Fr => "fr",
+        }
+    }
+
+    /// The language of a link's code; `None` for anything else.
+    #[must_use]
+    pub fn from_code(code: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|l| l.code() == code)
+    }
+
     /// The language's own name, as the switcher shows it.
     #[must_use]
     pub fn native_name(self) -> &'static str {
@@ -222,6 +237,26 @@ pub struct Strings {
     pub remove: &'static str,
     pub add_key: &'static str,
     pub keyframes_legend: &'static str,
+    pub share: &'static str,
+    pub copy_link: &'static str,
+    pub copy_embed: &'static str,
+    pub copied: &'static str,
+    pub embed_code: &'static str,
+    pub share_hint: &'static str,
+    pub open_full: &'static str,
+    pub link_notes_title: &'static str,
+    pub link_notes_rest: &'static str,
+    pub dismiss: &'static str,
+    pub note_too_long: &'static str,
+    pub note_future_version: &'static str,
+    pub note_bad_version: &'static str,
+    pub note_unknown_lesson: &'static str,
+    pub note_unknown_key: &'static str,
+    pub note_unreadable: &'static str,
+    pub note_out_of_range: &'static str,
+    pub note_normalised: &'static str,
+    pub note_repeated: &'static str,
+    pub bytes: &'static str,
 }
 
 /// English.
@@ -399,6 +434,26 @@ pub const EN: Strings = Strings {
     remove: "Remove",
     add_key: "Add a key",
     keyframes_legend: "Blue: squad path of the nose; grey: piecewise slerp; faint planes: the keys.",
+    share: "Share",
+    copy_link: "Copy link",
+    copy_embed: "Copy embed code",
+    copied: "Copied to the clipboard.",
+    embed_code: "Code for a slide (an iframe showing this state):",
+    share_hint: "The link holds the whole state: lesson, rotations, t, camera, language.",
+    open_full: "Open in the full playground",
+    link_notes_title: "Parts of this link could not be read",
+    link_notes_rest: "Everything else keeps its default value.",
+    dismiss: "Close",
+    note_too_long: "The link is too long and was ignored",
+    note_future_version: "Made by a newer version of the page, read as far as possible",
+    note_bad_version: "Unreadable version",
+    note_unknown_lesson: "Unknown lesson",
+    note_unknown_key: "Unknown field",
+    note_unreadable: "Unreadable value for",
+    note_out_of_range: "Value out of range for",
+    note_normalised: "Quaternion not unit, normalised, for",
+    note_repeated: "Field given twice, the last one is used",
+    bytes: "bytes",
 };
 
 /// French.
@@ -576,4 +631,24 @@ pub const FR: Strings = Strings {
     remove: "Retirer",
     add_key: "Ajouter une clé",
     keyframes_legend: "Bleu : trajet du nez en squad ; gris : slerp par morceaux ; avions pâles : les clés.",
+    share: "Partager",
+    copy_link: "Copier le lien",
+    copy_embed: "Copier le code d'intégration",
+    copied: "Copié dans le presse-papiers.",
+    embed_code: "Code pour une diapositive (un iframe qui montre cet état) :",
+    share_hint: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue.",
+    open_full: "Ouvrir dans le playground complet",
+    link_notes_title: "Une partie de ce lien n'a pas pu être lue",
+    link_notes_rest: "Tout le reste garde sa valeur par défaut.",
+    dismiss: "Fermer",
+    note_too_long: "Le lien est trop long et a été ignoré",
+    note_future_version: "Créé par une version plus récente de la page, lu autant que possible",
+    note_bad_version: "Version illisible",
+    note_unknown_lesson: "Leçon inconnue",
+    note_unknown_key: "Champ inconnu",
+    note_unreadable: "Valeur illisible pour",
+    note_out_of_range: "Valeur hors limites pour",
+    note_normalised: "Quaternion non unitaire, normalisé, pour",
+    note_repeated: "Champ donné deux fois, le dernier est utilisé",
+    bytes: "octets",
 };

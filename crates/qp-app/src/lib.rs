@@ -7,12 +7,13 @@
 pub mod gizmo;
 pub mod i18n;
 pub mod lessons;
+pub mod link;
 pub mod plot;
 pub mod timeline;
 pub mod viewport;
 
-use i18n::Lang;
-use lessons::{Lesson, LessonContext, Shortcuts};
+use i18n::{Lang, Strings};
+use lessons::{Command, Lesson, LessonContext, Shortcuts};
 
 /// What the app knows about the GPU it draws with.
 #[derive(Clone, Debug, Default)]
@@ -52,28 +53,181 @@ impl GpuInfo {
 }
 
 /// The whole app state.
+#[allow(
+    clippy::struct_excessive_bools,
+    reason = "independent switches of the chrome"
+)]
 pub struct PlaygroundApp {
     lang: Lang,
     lessons: Vec<Box<dyn Lesson>>,
     current: usize,
     gpu: GpuInfo,
     help_open: bool,
+    /// Each lesson's default link fields, to write only what changed.
+    defaults: Vec<link::Collector>,
+    /// Embed mode (`?embed`): the viewport alone, for slides.
+    embed: bool,
+    /// The page's address without query or fragment, for "copy link" and the iframe code.
+    page_url: String,
+    /// What the last link could not read, until the user closes the notice.
+    link_notes: Vec<link::Note>,
+    /// Whether the embed code is shown in the share section.
+    show_embed_code: bool,
+    /// When something was last copied (seconds of egui time), for the "copied" note.
+    copied_at: Option<f64>,
+    /// Whether the last frame's lesson was animating.
+    moving: bool,
 }
 
 impl PlaygroundApp {
     /// A new app in `lang`, drawing with the GPU described by `gpu`.
     #[must_use]
     pub fn new(lang: Lang, gpu: GpuInfo) -> Self {
-        let lessons = lessons::registry();
+        let mut lessons = lessons::registry();
         // The list follows the lecture, but the page opens on its heart: rotation by Q.
         let current = lessons.iter().position(|l| l.id() == "rotate").unwrap_or(0);
+        let defaults = lessons
+            .iter_mut()
+            .map(|l| {
+                let mut c = link::Collector::default();
+                l.visit_link(&mut c);
+                c
+            })
+            .collect();
         Self {
             lang,
             lessons,
             current,
             gpu,
             help_open: false,
+            defaults,
+            embed: false,
+            page_url: "http://127.0.0.1:8080/".to_owned(),
+            link_notes: Vec::new(),
+            show_embed_code: false,
+            copied_at: None,
+            moving: false,
         }
+    }
+
+    /// Embed mode: the lesson's view alone, with a link to the full page.
+    pub fn set_embed(&mut self, embed: bool) {
+        self.embed = embed;
+    }
+
+    /// Whether the app is in embed mode.
+    #[must_use]
+    pub fn embed(&self) -> bool {
+        self.embed
+    }
+
+    /// The page's address (without query or fragment) that links are built on.
+    pub fn set_page_url(&mut self, url: &str) {
+        url.clone_into(&mut self.page_url);
+    }
+
+    /// The id of the lesson shown.
+    #[must_use]
+    pub fn current_lesson(&self) -> &'static str {
+        self.lessons[self.current].id()
+    }
+
+    /// The share-link fragment of the current state (without `#`); see [`link`].
+    #[must_use]
+    pub fn link(&mut self) -> String {
+        let lesson = &mut self.lessons[self.current];
+        let mut state = link::Collector::default();
+        lesson.visit_link(&mut state);
+        format!(
+            "v={}&l={}&lang={}{}",
+            link::VERSION,
+            lesson.id(),
+            self.lang.code(),
+            link::encode_changes(&self.defaults[self.current], &state)
+        )
+    }
+
+    /// The full share link of the current state.
+    #[must_use]
+    pub fn share_url(&mut self) -> String {
+        let fragment = self.link();
+        format!("{}#{fragment}", self.page_url)
+    }
+
+    /// The `<iframe>` code that shows the current state in a slide.
+    #[must_use]
+    pub fn embed_code(&mut self) -> String {
+        let fragment = self.link();
+        format!(
+            "<iframe src=\"{}?embed#{fragment}\" width=\"960\" height=\"540\" style=\"border:0\" allow=\"fullscreen\" title=\"Quaternion Playground\"></iframe>",
+            self.page_url
+        )
+    }
+
+    /// Restores the state a link fragment describes; returns what could not be read.
+    ///
+    /// The lesson named by the link starts from its defaults, then takes every valid value
+    /// from the link; other lessons keep their state. An empty fragment changes nothing.
+    pub fn apply_link(&mut self, fragment: &str) -> &[link::Note] {
+        let mut reader = link::Reader::parse(fragment);
+        if !reader.is_empty() {
+            if let Some(v) = reader.take("v") {
+                match v.parse::<u32>() {
+                    Ok(v) if v > link::VERSION => {
+                        reader.notes.push(link::Note::FutureVersion(v.to_string()));
+                    }
+                    Ok(_) => {}
+                    Err(_) => reader
+                        .notes
+                        .push(link::Note::BadVersion(link::printable(&v))),
+                }
+            }
+            if let Some(code) = reader.take("lang") {
+                match Lang::from_code(&code) {
+                    Some(lang) => self.lang = lang,
+                    None => reader.notes.push(link::Note::Unreadable("lang".to_owned())),
+                }
+            }
+            let target = match reader.take("l") {
+                None => Some(self.current),
+                Some(id) => {
+                    let found = self.lessons.iter().position(|l| l.id() == id);
+                    if found.is_none() {
+                        reader
+                            .notes
+                            .push(link::Note::UnknownLesson(link::printable(&id)));
+                    }
+                    found
+                }
+            };
+            if let Some(i) = target {
+                self.current = i;
+                let id = self.lessons[i].id();
+                if let Some(fresh) = lessons::registry().into_iter().find(|l| l.id() == id) {
+                    self.lessons[i] = fresh;
+                }
+                self.lessons[i].visit_link(&mut reader);
+                reader.finish();
+            }
+        }
+        self.link_notes = reader.notes;
+        &self.link_notes
+    }
+
+    /// Visits the current lesson's link state (tests use it to randomise and compare states).
+    pub fn visit_current(&mut self, v: &mut dyn link::Visitor) {
+        self.lessons[self.current].visit_link(v);
+    }
+
+    /// What the last link could not read (empty once the user closed the notice).
+    #[must_use]
+    pub fn link_notes(&self) -> &[link::Note] {
+        &self.link_notes
+    }
+
+    /// Obeys a command from the keyboard or the host page (play, pause, seek, step, reset).
+    pub fn command(&mut self, command: Command) {
+        self.lessons[self.current].command(command);
     }
 
     /// The GPU the app draws with.
@@ -109,6 +263,12 @@ impl PlaygroundApp {
         }
     }
 
+    /// Whether the current lesson was animating at the last frame.
+    #[must_use]
+    pub fn is_playing(&self) -> bool {
+        self.moving
+    }
+
     /// Starts or stops the current lesson's animation.
     pub fn set_playing(&mut self, playing: bool) {
         self.lessons[self.current].set_playing(playing);
@@ -124,6 +284,16 @@ impl PlaygroundApp {
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         let s = self.lang.strings();
         let keys = shortcuts(ui.ctx());
+        for (pressed, command) in [
+            (keys.toggle_play, Command::TogglePlay),
+            (keys.step_forward, Command::Step(1)),
+            (keys.step_back, Command::Step(-1)),
+            (keys.reset, Command::Reset),
+        ] {
+            if pressed {
+                self.command(command);
+            }
+        }
         // Clamp dt: after a background tab or a breakpoint, jump at most one frame's worth.
         let dt = ui.input(|i| i.stable_dt).min(0.1);
         let cx = LessonContext {
@@ -134,6 +304,14 @@ impl PlaygroundApp {
             _marker: std::marker::PhantomData,
         };
         let moving = self.lessons[self.current].tick(&cx);
+        self.moving = moving;
+        if self.embed {
+            self.embed_ui(ui, &cx);
+            if moving {
+                ui.ctx().request_repaint();
+            }
+            return;
+        }
 
         egui::Panel::left("side_panel")
             .default_size(320.0)
@@ -164,6 +342,8 @@ impl PlaygroundApp {
                     ui.separator();
                     self.lessons[self.current].side_panel(ui, &cx);
                     ui.separator();
+                    self.share_ui(ui, s);
+                    ui.separator();
                     match &self.gpu.backend {
                         Some(backend) => {
                             ui.label(format!("{}: {backend}", s.backend));
@@ -184,6 +364,7 @@ impl PlaygroundApp {
             .show(ui, |ui| {
                 self.lessons[self.current].central(ui, &cx);
             });
+        self.notes_ui(ui.ctx(), s);
         if self.help_open {
             let mut open = true;
             egui::Window::new(s.help_title)
@@ -207,6 +388,94 @@ impl PlaygroundApp {
         // Reactive mode: repaint continuously only while something moves.
         if moving {
             ui.ctx().request_repaint();
+        }
+    }
+}
+
+impl PlaygroundApp {
+    /// Embed mode: the lesson's view fills the frame; a small link opens the full page.
+    fn embed_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
+        egui::CentralPanel::default()
+            .frame(egui::Frame::NONE)
+            .show(ui, |ui| {
+                self.lessons[self.current].central(ui, cx);
+            });
+        let full = self.share_url();
+        egui::Area::new(egui::Id::unique("embed_open_full"))
+            .anchor(egui::Align2::RIGHT_BOTTOM, [-8.0, -6.0])
+            .show(ui.ctx(), |ui| {
+                ui.add(
+                    egui::Hyperlink::from_label_and_url(cx.s.open_full, full).open_in_new_tab(true),
+                );
+            });
+        self.notes_ui(ui.ctx(), cx.s);
+    }
+
+    /// Copy link, copy embed code.
+    fn share_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
+        ui.strong(s.share);
+        ui.small(s.share_hint);
+        let now = ui.input(|i| i.time);
+        ui.horizontal(|ui| {
+            if ui.button(s.copy_link).clicked() {
+                let url = self.share_url();
+                ui.ctx().copy_text(url);
+                self.copied_at = Some(now);
+            }
+            if ui.button(s.copy_embed).clicked() {
+                let code = self.embed_code();
+                ui.ctx().copy_text(code);
+                self.copied_at = Some(now);
+                self.show_embed_code = true;
+            }
+        });
+        if let Some(at) = self.copied_at {
+            if now - at < 2.0 {
+                ui.small(s.copied);
+                ui.ctx()
+                    .request_repaint_after(std::time::Duration::from_millis(500));
+            } else {
+                self.copied_at = None;
+            }
+        }
+        if self.show_embed_code {
+            ui.small(s.embed_code);
+            let mut code = self.embed_code();
+            ui.add(
+                egui::TextEdit::multiline(&mut code)
+                    .font(egui::TextStyle::Monospace)
+                    .desired_rows(3)
+                    .desired_width(f32::INFINITY),
+            );
+        }
+    }
+
+    /// The notice listing what a link could not read.
+    fn notes_ui(&mut self, ctx: &egui::Context, s: &'static Strings) {
+        if self.link_notes.is_empty() {
+            return;
+        }
+        let mut close = false;
+        egui::Window::new(s.link_notes_title)
+            .id(egui::Id::unique("link_notes"))
+            .anchor(egui::Align2::CENTER_TOP, [0.0, 12.0])
+            .collapsible(false)
+            .resizable(false)
+            .show(ctx, |ui| {
+                // At most a handful: a garbled link must not fill the screen.
+                for note in self.link_notes.iter().take(6) {
+                    ui.label(note.text(s));
+                }
+                if self.link_notes.len() > 6 {
+                    ui.label(format!("(+{})", self.link_notes.len() - 6));
+                }
+                ui.label(s.link_notes_rest);
+                if ui.button(s.dismiss).clicked() {
+                    close = true;
+                }
+            });
+        if close {
+            self.link_notes.clear();
         }
     }
 }

@@ -1,7 +1,8 @@
 //! Animation controls shared by every lesson: play/pause, speed, scrub, loop, step.
 
 use crate::i18n::Strings;
-use crate::lessons::Shortcuts;
+use crate::lessons::Command;
+use crate::link::Visitor;
 
 /// A time parameter running over `[0, end]`.
 #[derive(Clone, Debug, PartialEq)]
@@ -34,17 +35,37 @@ impl Timeline {
         }
     }
 
-    /// Applies this frame's shortcuts and advances by `dt` seconds; returns true while playing.
-    pub fn tick(&mut self, dt: f32, keys: Shortcuts) -> bool {
-        if keys.toggle_play {
-            self.toggle();
+    /// Obeys a command from the keyboard or the host page (reset is the lesson's job).
+    pub fn command(&mut self, command: Command) {
+        match command {
+            Command::TogglePlay => self.toggle(),
+            Command::Play => {
+                if !self.playing {
+                    self.toggle();
+                }
+            }
+            Command::Pause => self.playing = false,
+            Command::Seek(t) => {
+                self.playing = false;
+                if t.is_finite() {
+                    self.t = t.clamp(0.0, self.end);
+                }
+            }
+            Command::Step(n) => self.step_by(self.step * n as f32),
+            Command::Reset => {}
         }
-        if keys.step_forward {
-            self.step_by(self.step);
-        }
-        if keys.step_back {
-            self.step_by(-self.step);
-        }
+    }
+
+    /// The timeline's part of a share link: t, play state, speed, loop.
+    pub fn visit_link(&mut self, v: &mut dyn Visitor) {
+        v.float("t", &mut self.t, 0.0..=self.end);
+        v.flag("p", &mut self.playing);
+        v.float("sp", &mut self.speed, 0.05..=2.0);
+        v.flag("lp", &mut self.looping);
+    }
+
+    /// Advances by `dt` seconds; returns true while playing.
+    pub fn tick(&mut self, dt: f32) -> bool {
         if self.playing {
             let next = self.t + self.speed * dt;
             if next > self.end {
@@ -123,10 +144,10 @@ mod tests {
     fn loops_and_stops() {
         let mut tl = Timeline::new(1.0, 1.0, 0.1);
         tl.playing = true;
-        tl.tick(1.25, Shortcuts::default());
+        tl.tick(1.25);
         assert!((tl.t - 0.25).abs() < 1e-6);
         tl.looping = false;
-        tl.tick(2.0, Shortcuts::default());
+        tl.tick(2.0);
         assert!((tl.t - 1.0).abs() < 1e-6 && !tl.playing);
         tl.toggle();
         assert!(tl.playing && tl.t == 0.0);
@@ -136,11 +157,11 @@ mod tests {
     fn steps_pause_and_clamp() {
         let mut tl = Timeline::new(1.0, 1.0, 0.3);
         tl.playing = true;
-        let keys = Shortcuts {
-            step_back: true,
-            ..Shortcuts::default()
-        };
-        tl.tick(0.0, keys);
+        tl.command(Command::Step(-1));
         assert!(!tl.playing && tl.t == 0.0);
+        tl.command(Command::Seek(f32::NAN));
+        assert!(tl.t.abs() < f32::EPSILON);
+        tl.command(Command::Seek(7.0));
+        assert!((tl.t - 1.0).abs() < f32::EPSILON);
     }
 }

@@ -68,7 +68,10 @@ pub fn show(
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, label));
     if response.dragged() {
         let delta = response.drag_delta();
-        camera.yaw -= delta.x * 0.01;
+        // Kept in [-π, π) so share links stay short.
+        camera.yaw = (camera.yaw - delta.x * 0.01 + std::f32::consts::PI)
+            .rem_euclid(std::f32::consts::TAU)
+            - std::f32::consts::PI;
         camera.pitch = (camera.pitch + delta.y * 0.01).clamp(-1.5, 1.5);
     }
     if response.hovered() {

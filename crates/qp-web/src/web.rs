@@ -1,10 +1,70 @@
 //! Browser glue: start eframe on the page's canvas and report frames, backend and panics to the page.
 
 use qp_app::PlaygroundApp;
+use qp_app::lessons::Command;
 
 use crate::bench::Bench;
 use qp_app::i18n::Lang;
 use wasm_bindgen::prelude::*;
+
+/// Pushes of history entries closer than this are merged (typing a number is one change).
+const MERGE_MS: f64 = 1000.0;
+/// While an animation plays, the address is refreshed at most this often.
+const PLAYING_REFRESH_MS: f64 = 500.0;
+
+/// Keeps the address bar's fragment equal to the app's state.
+///
+/// A drag replaces the current entry after its first change, a discrete change
+/// (a click, a typed value) pushes a new one, and an animation only refreshes the
+/// current entry now and then: back and forward then step through the user's edits.
+#[derive(Default)]
+struct History {
+    last: String,
+    last_write_ms: f64,
+    in_gesture: bool,
+}
+
+impl History {
+    fn write(&mut self, fragment: &str, push: bool, now: f64) {
+        let Some(history) = web_sys::window().and_then(|w| w.history().ok()) else {
+            return;
+        };
+        let url = format!("#{fragment}");
+        // Keep the page's query (e.g. `?embed`): only the fragment is state.
+        let result = if push {
+            history.push_state_with_url(&JsValue::NULL, "", Some(&url))
+        } else {
+            history.replace_state_with_url(&JsValue::NULL, "", Some(&url))
+        };
+        if let Err(e) = result {
+            log::warn!("cannot update the address: {e:?}");
+        }
+        fragment.clone_into(&mut self.last);
+        self.last_write_ms = now;
+    }
+
+    fn after_frame(&mut self, fragment: &str, pointer_down: bool, playing: bool, now: f64) {
+        if !pointer_down {
+            self.in_gesture = false;
+        }
+        if fragment == self.last {
+            return;
+        }
+        if playing && !pointer_down {
+            if now - self.last_write_ms >= PLAYING_REFRESH_MS {
+                self.write(fragment, false, now);
+            }
+            return;
+        }
+        let push = if pointer_down {
+            // The first change of a drag starts a new entry; the rest of the drag replaces it.
+            !std::mem::replace(&mut self.in_gesture, true)
+        } else {
+            now - self.last_write_ms >= MERGE_MS
+        };
+        self.write(fragment, push, now);
+    }
+}
 
 /// Wraps the app to tell the page shell how many frames were drawn and with which backend.
 ///
@@ -16,6 +76,8 @@ struct WebApp {
     canvas: web_sys::HtmlCanvasElement,
     frames: u64,
     bench: Option<Bench>,
+    history: History,
+    ctx: egui::Context,
 }
 
 fn now_ms() -> f64 {
@@ -39,14 +101,48 @@ impl eframe::App for WebApp {
         {
             let _ = self.canvas.set_attribute("data-bench", &report);
         }
+        // The benchmark drives lessons itself; its states are not worth a link.
+        if self.bench.is_none() {
+            let fragment = self.inner.link();
+            let pointer_down = ui.input(|i| i.pointer.any_down());
+            let playing = self.inner.is_playing();
+            self.history
+                .after_frame(&fragment, pointer_down, playing, end);
+        }
+    }
+
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(self)
     }
 }
 
-/// Whether the page was opened with `?bench` (the benchmark mode).
-fn bench_requested() -> bool {
+/// The page's address without query or fragment.
+fn page_url() -> String {
+    web_sys::window().map_or_else(String::new, |w| {
+        let l = w.location();
+        format!(
+            "{}{}",
+            l.origin().unwrap_or_default(),
+            l.pathname().unwrap_or_default()
+        )
+    })
+}
+
+fn current_fragment() -> String {
+    web_sys::window()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default()
+}
+
+/// Whether the page's query holds the flag `name` (e.g. `?embed`, `?bench`).
+fn query_flag(name: &str) -> bool {
     web_sys::window()
         .and_then(|w| w.location().search().ok())
-        .is_some_and(|q| q.trim_start_matches('?').split('&').any(|kv| kv == "bench"))
+        .is_some_and(|q| {
+            q.trim_start_matches('?')
+                .split('&')
+                .any(|kv| kv == name || kv.strip_prefix(name).is_some_and(|r| r.starts_with('=')))
+        })
 }
 
 /// The handle the page's JavaScript holds on the running app.
@@ -92,12 +188,26 @@ impl WebHandle {
                     if let Some(backend) = qp_app_backend(&app) {
                         let _ = canvas_for_app.set_attribute("data-backend", &backend);
                     }
-                    let bench = bench_requested().then(|| Bench::new(&mut app));
+                    app.set_embed(query_flag("embed"));
+                    app.set_page_url(&page_url());
+                    let fragment = current_fragment();
+                    for note in app.apply_link(&fragment) {
+                        log::warn!("share link: {note:?}");
+                    }
+                    let bench = query_flag("bench").then(|| Bench::new(&mut app));
+                    let mut history = History::default();
+                    if bench.is_none() {
+                        // The first entry gets the canonical link, so back returns to it.
+                        let link = app.link();
+                        history.write(&link, false, now_ms());
+                    }
                     Ok(Box::new(WebApp {
                         inner: app,
                         canvas: canvas_for_app,
                         frames: 0,
                         bench,
+                        history,
+                        ctx: cc.egui_ctx.clone(),
                     }))
                 }),
             )
@@ -116,6 +226,74 @@ impl WebHandle {
     #[must_use]
     pub fn panic_message(&self) -> Option<String> {
         self.runner.panic_summary().map(|s| s.message())
+    }
+
+    /// Restores the state of a link fragment (back/forward, an edited address, a host page).
+    ///
+    /// Returns what could not be read, one note per line (empty: all of it was read).
+    #[wasm_bindgen(js_name = applyLink)]
+    #[must_use]
+    pub fn apply_link(&self, fragment: &str) -> String {
+        self.with_app(|app| {
+            let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+            if fragment == app.history.last {
+                return String::new();
+            }
+            let s = app.inner.lang().strings();
+            let notes: Vec<String> = app
+                .inner
+                .apply_link(fragment)
+                .iter()
+                .map(|n| n.text(s))
+                .collect();
+            let link = app.inner.link();
+            app.history.write(&link, false, now_ms());
+            notes.join("\n")
+        })
+        .unwrap_or_default()
+    }
+
+    /// The current state's link fragment (without `#`).
+    #[must_use]
+    pub fn link(&self) -> String {
+        self.with_app(|app| app.inner.link()).unwrap_or_default()
+    }
+
+    /// Starts the animation.
+    pub fn play(&self) {
+        self.command(Command::Play);
+    }
+
+    /// Pauses the animation.
+    pub fn pause(&self) {
+        self.command(Command::Pause);
+    }
+
+    /// Goes to time `t` of the lesson's timeline (for the rotation lesson: the angle in degrees).
+    pub fn seek(&self, t: f64) {
+        self.command(Command::Seek(t as f32));
+    }
+
+    /// Moves `n` steps (negative: back).
+    pub fn step(&self, n: i32) {
+        self.command(Command::Step(n));
+    }
+
+    /// Back to the lesson's starting state.
+    pub fn reset(&self) {
+        self.command(Command::Reset);
+    }
+
+    fn command(&self, command: Command) {
+        let _ = self.with_app(|app| app.inner.command(command));
+    }
+
+    /// Runs `f` on the app (if it runs and is not busy drawing), then asks for a frame.
+    fn with_app<R>(&self, f: impl FnOnce(&mut WebApp) -> R) -> Option<R> {
+        let mut app = self.runner.app_mut::<WebApp>()?;
+        let result = f(&mut app);
+        app.ctx.request_repaint();
+        Some(result)
     }
 
     /// Stops the app and releases the canvas.

@@ -31,6 +31,7 @@ fn main() -> ExitCode {
         Some("test") => test::run(),
         Some("bench-web") => web::bench(),
         Some("update-snapshots") => test::update_snapshots(),
+        Some("fuzz-links") => fuzz_links(args.get(1).map_or("1000000", String::as_str)),
         Some("-h" | "--help" | "help") => {
             print!("{}", usage());
             Ok(())
@@ -44,6 +45,25 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// The long run of the link decoder's garbage test (the test suite runs 20 000 cases).
+fn fuzz_links(cases: &str) -> Result<(), String> {
+    if cases.parse::<u64>().is_err() {
+        return Err(format!("fuzz-links: {cases:?} is not a number of cases"));
+    }
+    run(cargo()
+        .current_dir(root())
+        .env("QP_LINK_CASES", cases)
+        .args([
+            "test",
+            "--release",
+            "-p",
+            "qp-app",
+            "--test",
+            "link",
+            "garbled",
+        ]))
 }
 
 /// The workspace root (the parent of `crates/`).

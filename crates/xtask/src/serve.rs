@@ -69,6 +69,12 @@ fn content_type(path: &Path) -> &'static str {
     }
 }
 
+/// The Content-Security-Policy every page of the site works under.
+pub const CSP: &str = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
+
+/// The self-contained page for classrooms without network (see `web::build_dist`).
+pub const OFFLINE_FILE: &str = "quaternion-playground-offline.html";
+
 fn resolve(dir: &Path, target: &str) -> Option<PathBuf> {
     let path = target.split(['?', '#']).next().unwrap_or("/");
     let mut out = dir.to_path_buf();
@@ -118,11 +124,19 @@ fn handle(stream: &TcpStream, dir: &Path) -> std::io::Result<()> {
         };
         if let Some(path) = found {
             let body = std::fs::read(&path)?;
+            // The page is served under the strict policy a course site may impose on it; the
+            // offline file inlines its scripts and is meant for file://, where no header applies.
+            let offline = path.file_name() == Some(std::ffi::OsStr::new(OFFLINE_FILE));
             write!(
                 out,
-                "HTTP/1.1 200 OK\r\nContent-Type: {}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\n\r\n",
+                "HTTP/1.1 200 OK\r\nContent-Type: {}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\n{}\r\n",
                 content_type(&path),
-                body.len()
+                body.len(),
+                if offline {
+                    String::new()
+                } else {
+                    format!("Content-Security-Policy: {CSP}\r\n")
+                }
             )?;
             if method == "GET" {
                 out.write_all(&body)?;

@@ -59,8 +59,88 @@ pub fn build_dist() -> Result<PathBuf, String> {
         .arg(&pkg))?;
     copy_file(&root.join("index.html"), &dist.join("index.html"))?;
     copy_dir(&root.join("web"), &dist.join("web"))?;
+    write_offline_page(&root, &dist)?;
     eprintln!("dist/ written: {}", dist.display());
     Ok(dist)
+}
+
+fn read_text(path: &Path) -> Result<String, String> {
+    std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
+}
+
+/// Standard base64 (RFC 4648, with padding): the wasm inlined in the offline page.
+fn base64(bytes: &[u8]) -> String {
+    const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for chunk in bytes.chunks(3) {
+        let b = [
+            chunk[0],
+            *chunk.get(1).unwrap_or(&0),
+            *chunk.get(2).unwrap_or(&0),
+        ];
+        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
+        for i in 0..4 {
+            if i <= chunk.len() {
+                out.push(char::from(ALPHABET[(n >> (18 - 6 * i)) as usize & 63]));
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+/// Replaces `from` in `page` by `to`; an error if `from` is not there (the shell changed).
+fn splice(page: &str, from: &str, to: &str) -> Result<String, String> {
+    if page.contains(from) {
+        Ok(page.replacen(from, to, 1))
+    } else {
+        Err(format!(
+            "index.html no longer contains {from:?}: update write_offline_page"
+        ))
+    }
+}
+
+/// Writes one HTML file holding the page, its style, its scripts and its wasm: it works
+/// opened from `file://`, for classrooms without network and decks shipped as files.
+fn write_offline_page(root: &Path, dist: &Path) -> Result<(), String> {
+    let index = read_text(&root.join("index.html"))?;
+    let style = read_text(&root.join("web/style.css"))?;
+    let loader = read_text(&root.join("web/loader.js"))?;
+    let bindings = read_text(&dist.join("pkg/qp_web.js"))?;
+    let icon = read_text(&root.join("web/favicon.svg"))?;
+    let wasm = std::fs::read(dist.join("pkg/qp_web_bg.wasm"))
+        .map_err(|e| format!("cannot read the wasm: {e}"))?;
+    for (name, text) in [("loader.js", &loader), ("qp_web.js", &bindings)] {
+        if text.contains("</script") {
+            return Err(format!("{name} contains </script and cannot be inlined"));
+        }
+    }
+    let mut page = splice(
+        &index,
+        "<link rel=\"stylesheet\" href=\"web/style.css\">",
+        &format!("<style>\n{style}</style>"),
+    )?;
+    page = splice(
+        &page,
+        "href=\"web/favicon.svg\"",
+        &format!(
+            "href=\"data:image/svg+xml;base64,{}\"",
+            base64(icon.as_bytes())
+        ),
+    )?;
+    page = splice(
+        &page,
+        "<script type=\"module\" src=\"web/loader.js\"></script>",
+        &format!(
+            "<script id=\"qp-inline-bindings\" type=\"text/plain\">\n{bindings}</script>\n  \
+             <script id=\"qp-inline-wasm\" type=\"application/octet-stream\">{}</script>\n  \
+             <script type=\"module\">\n{loader}</script>",
+            base64(&wasm)
+        ),
+    )?;
+    let out = dist.join(crate::serve::OFFLINE_FILE);
+    std::fs::write(&out, page).map_err(|e| format!("cannot write {}: {e}", out.display()))
 }
 
 fn copy_file(from: &Path, to: &Path) -> Result<(), String> {
@@ -117,4 +197,24 @@ pub fn bench() -> Result<(), String> {
         .current_dir(root().join("tests/browser")));
     let _ = server;
     result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::base64;
+
+    #[test]
+    fn base64_matches_rfc_4648() {
+        for (input, output) in [
+            ("", ""),
+            ("f", "Zg=="),
+            ("fo", "Zm8="),
+            ("foo", "Zm9v"),
+            ("foob", "Zm9vYg=="),
+            ("fooba", "Zm9vYmE="),
+            ("foobar", "Zm9vYmFy"),
+        ] {
+            assert_eq!(base64(input.as_bytes()), output);
+        }
+    }
 }

@@ -3,8 +3,9 @@
 
 use qp_core::{Quat, UNIT_TABLE, Unit, Vec3};
 
-use super::{Lesson, LessonContext};
+use super::{Command, Lesson, LessonContext};
 use crate::i18n::Strings;
+use crate::link::Visitor;
 
 /// State of the algebra lesson.
 pub struct AlgebraLesson {
@@ -183,11 +184,22 @@ impl Lesson for AlgebraLesson {
         });
     }
 
-    fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
-        if cx.keys.reset {
+    fn tick(&mut self, _cx: &LessonContext<'_>) -> bool {
+        false
+    }
+
+    fn command(&mut self, command: Command) {
+        if command == Command::Reset {
             *self = Self::default();
         }
-        false
+    }
+
+    fn visit_link(&mut self, v: &mut dyn Visitor) {
+        v.floats("q", &mut self.q, -10.0..=10.0);
+        v.floats("q2", &mut self.q2, -10.0..=10.0);
+        let mut cell = (self.cell.0 * 4 + self.cell.1) as u64;
+        v.uint("cell", &mut cell, 0..=15);
+        self.cell = ((cell / 4) as usize, (cell % 4) as usize);
     }
 
     fn animates(&self) -> bool {

@@ -195,3 +195,30 @@ pub fn add_sphere_shell(scene: &mut Scene) {
 pub fn nose(world_from_body: &Mat4) -> [f32; 3] {
     world_from_body.transform_point(NOSE)
 }
+
+/// A list of axis–angle entries as a link stores it; entries are rebuilt (and revalidated) from the link's values.
+pub fn visit_turns(
+    v: &mut dyn crate::link::Visitor,
+    key: &'static str,
+    inputs: &mut Vec<AxisAngleInput>,
+    len: std::ops::RangeInclusive<usize>,
+) {
+    let mut turns: Vec<crate::link::Turn> = inputs.iter().map(|r| (r.axis, r.degrees)).collect();
+    let before = turns.clone();
+    v.turns(key, &mut turns, len, -360.0..=360.0);
+    if turns != before {
+        *inputs = turns
+            .into_iter()
+            .map(|(axis, degrees)| AxisAngleInput::new(axis, degrees))
+            .collect();
+    }
+}
+
+/// One axis–angle entry as a link stores it.
+pub fn visit_turn(v: &mut dyn crate::link::Visitor, key: &'static str, input: &mut AxisAngleInput) {
+    let mut list = vec![input.clone()];
+    visit_turns(v, key, &mut list, 1..=1);
+    if let Some(one) = list.pop() {
+        *input = one;
+    }
+}

@@ -3,8 +3,9 @@
 
 use qp_core::{Complex, Vec2};
 
-use super::{Lesson, LessonContext};
+use super::{Command, Lesson, LessonContext};
 use crate::i18n::Strings;
+use crate::link::Visitor;
 use crate::timeline::Timeline;
 
 /// An "F": asymmetric, so a turn is never mistaken for a mirror image. Polygon in unit coordinates.
@@ -246,10 +247,22 @@ impl Lesson for ComplexLesson {
     }
 
     fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
-        if cx.keys.reset {
+        self.timeline.tick(cx.dt)
+    }
+
+    fn command(&mut self, command: Command) {
+        if command == Command::Reset {
             *self = Self::default();
         }
-        self.timeline.tick(cx.dt, cx.keys)
+        self.timeline.command(command);
+    }
+
+    fn visit_link(&mut self, v: &mut dyn Visitor) {
+        let mut thetas = [self.theta1, self.theta2];
+        v.floats("th", &mut thetas, -20.0..=20.0);
+        [self.theta1, self.theta2] = thetas;
+        v.flag("sw", &mut self.swapped);
+        self.timeline.visit_link(v);
     }
 
     fn set_playing(&mut self, playing: bool) {

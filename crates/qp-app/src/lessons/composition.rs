@@ -4,8 +4,9 @@ use qp_core::Quat;
 use qp_render::{OrbitCamera, Scene};
 
 use super::common::{self, AxisAngleInput, format_quat};
-use super::{Lesson, LessonContext};
+use super::{Command, Lesson, LessonContext};
 use crate::i18n::Strings;
+use crate::link::Visitor;
 use crate::timeline::Timeline;
 use crate::viewport;
 
@@ -308,10 +309,25 @@ impl Lesson for CompositionLesson {
     }
 
     fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
-        if cx.keys.reset {
+        self.timeline.tick(cx.dt)
+    }
+
+    fn command(&mut self, command: Command) {
+        if command == Command::Reset {
             *self = Self::default();
         }
-        self.timeline.tick(cx.dt, cx.keys)
+        self.timeline.command(command);
+    }
+
+    fn visit_link(&mut self, v: &mut dyn Visitor) {
+        common::visit_turns(v, "r", &mut self.chain, 2..=MAX_CHAIN);
+        // The timeline holds one phase per rotation plus the single rotation at the end.
+        self.timeline.end = self.chain.len() as f32 + 1.0;
+        self.timeline.t = self.timeline.t.min(self.timeline.end);
+        self.timeline.visit_link(v);
+        let [c1, c2] = &mut self.cameras;
+        super::visit_camera(v, "c", c1);
+        super::visit_camera(v, "c2", c2);
     }
 }
 

@@ -6,8 +6,9 @@ use std::hint::black_box;
 use qp_core::cost::{self, CostGroup, CostRow};
 use qp_core::{Mat3, Quat, Vec3};
 
-use super::{Lesson, LessonContext};
+use super::{Command, Lesson, LessonContext};
 use crate::i18n::Strings;
+use crate::link::Visitor;
 
 /// Operations per timed batch: large enough to dwarf the timer's resolution, small enough for one frame.
 const BATCH: usize = 200_000;
@@ -248,6 +249,14 @@ impl Lesson for CostLesson {
 
     fn set_playing(&mut self, _playing: bool) {
         // Nothing animates: the benchmark runs on request.
+    }
+
+    fn command(&mut self, _command: Command) {
+        // Tables and measurements: nothing to play, step or reset.
+    }
+
+    fn visit_link(&mut self, _v: &mut dyn Visitor) {
+        // The tables are computed and the timings measured: a link has nothing to carry.
     }
 }
 

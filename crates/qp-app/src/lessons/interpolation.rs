@@ -6,8 +6,9 @@ use qp_core::{EulerSequence, Mat3, Quat, Squad};
 use qp_render::{OrbitCamera, Scene};
 
 use super::common::{self, AxisAngleInput};
-use super::{Lesson, LessonContext};
+use super::{Command, Lesson, LessonContext};
 use crate::i18n::Strings;
+use crate::link::Visitor;
 use crate::plot::{self, Series};
 use crate::timeline::Timeline;
 use crate::viewport;
@@ -394,10 +395,26 @@ impl Lesson for InterpolationLesson {
     }
 
     fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
-        if cx.keys.reset {
+        self.timeline.tick(cx.dt)
+    }
+
+    fn command(&mut self, command: Command) {
+        if command == Command::Reset {
             *self = Self::default();
         }
-        self.timeline.tick(cx.dt, cx.keys)
+        self.timeline.command(command);
+    }
+
+    fn visit_link(&mut self, v: &mut dyn Visitor) {
+        common::visit_turn(v, "a", &mut self.start);
+        common::visit_turn(v, "b", &mut self.end);
+        v.flags("m", &mut self.shown);
+        v.flag("long", &mut self.long_path);
+        v.flag("ov", &mut self.overlay);
+        v.flag("kf", &mut self.keyframe_mode);
+        common::visit_turns(v, "k", &mut self.keys, 3..=crate::link::MAX_TURNS);
+        self.timeline.visit_link(v);
+        super::visit_camera(v, "c", &mut self.camera);
     }
 }
 
@@ -484,7 +501,10 @@ impl InterpolationLesson {
         if let Some(i) = remove {
             self.keys.remove(i);
         }
-        if ui.button(s.add_key).clicked() {
+        if ui
+            .add_enabled(n < crate::link::MAX_TURNS, egui::Button::new(s.add_key))
+            .clicked()
+        {
             self.keys.push(AxisAngleInput::new([0.0, 1.0, 0.0], 45.0));
         }
         ui.small(s.keyframes_legend);

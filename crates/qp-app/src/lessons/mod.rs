@@ -10,6 +10,7 @@ mod rotation;
 mod stability;
 
 use crate::i18n::Strings;
+use crate::link::Visitor;
 
 /// What a lesson gets from the app for drawing.
 pub struct LessonContext<'a> {
@@ -39,6 +40,23 @@ pub struct Shortcuts {
     pub reset: bool,
 }
 
+/// An order from the keyboard or from the host page (the postMessage API).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Command {
+    /// Play if paused, pause if playing.
+    TogglePlay,
+    /// Start the animation.
+    Play,
+    /// Stop the animation where it is.
+    Pause,
+    /// Go to this time of the lesson's timeline (and pause).
+    Seek(f32),
+    /// Move by this many steps (negative: back) and pause.
+    Step(i32),
+    /// Back to the lesson's starting state.
+    Reset,
+}
+
 /// One lesson of the playground.
 pub trait Lesson {
     /// A stable identifier (used in links).
@@ -59,10 +77,29 @@ pub trait Lesson {
     /// Starts or stops the lesson's animation (used by the page's benchmark mode and by hosts).
     fn set_playing(&mut self, playing: bool);
 
+    /// Obeys a keyboard or host command.
+    fn command(&mut self, command: Command);
+
+    /// Visits every piece of state a share link carries (see [`crate::link`]).
+    ///
+    /// Called to write, to read and to randomise: after it returns, derived state must
+    /// agree with the visited fields.
+    fn visit_link(&mut self, v: &mut dyn Visitor);
+
     /// Whether the lesson has an animation at all (calculators and tables do not).
     fn animates(&self) -> bool {
         true
     }
+}
+
+/// The camera of a viewport as a link stores it (`key` = yaw, pitch, distance).
+pub fn visit_camera(v: &mut dyn Visitor, key: &'static str, camera: &mut qp_render::OrbitCamera) {
+    let mut c = [camera.yaw, camera.pitch, camera.distance];
+    v.floats(key, &mut c, -7.0..=30.0);
+    // Ranges per component: the viewport keeps pitch in ±1.5 and distance in [1.5, 30].
+    camera.yaw = c[0].clamp(-7.0, 7.0);
+    camera.pitch = c[1].clamp(-1.5, 1.5);
+    camera.distance = c[2].clamp(1.5, 30.0);
 }
 
 /// Every lesson, in the order the side panel lists them. Adding a lesson is one line here.

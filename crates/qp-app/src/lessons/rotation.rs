@@ -3,8 +3,9 @@
 use qp_core::{Quat, Vec3};
 use qp_render::{DrawItem, Mat4, OrbitCamera, Scene, Shape};
 
-use super::{Lesson, LessonContext};
+use super::{Command, Lesson, LessonContext};
 use crate::i18n::Strings;
+use crate::link::Visitor;
 use crate::viewport;
 
 /// State of the rotation lesson.
@@ -13,10 +14,10 @@ pub struct RotationLesson {
     axis_input: [f32; 3],
     /// The last valid unit axis N.
     axis: Vec3<f32>,
-    /// The rotation angle 2Φ, radians.
-    angle: f32,
+    /// The rotation angle 2Φ, degrees (as typed and as linked; radians are derived).
+    degrees: f32,
     playing: bool,
-    /// Spin speed, radians per second.
+    /// Spin speed, degrees per second.
     speed: f32,
     camera: OrbitCamera,
     error: Option<&'static str>,
@@ -34,9 +35,9 @@ impl Default for RotationLesson {
             axis: Vec3::new(1.0, 1.0, 1.0)
                 .normalize()
                 .unwrap_or(Vec3::new(0.0, 0.0, 1.0)),
-            angle: 40_f32.to_radians(),
+            degrees: 40.0,
             playing: false,
-            speed: 45_f32.to_radians(),
+            speed: 45.0,
             camera: OrbitCamera::default(),
             error: None,
             negate: false,
@@ -46,9 +47,14 @@ impl Default for RotationLesson {
 }
 
 impl RotationLesson {
+    /// The rotation angle 2Φ, radians.
+    fn angle(&self) -> f32 {
+        self.degrees.to_radians()
+    }
+
     /// The lesson's quaternion cos Φ + sin Φ N with 2Φ = the angle.
     fn quat(&self) -> Quat<f32> {
-        let q = Quat::from_axis_angle(self.axis, self.angle).unwrap_or_else(|_| Quat::identity());
+        let q = Quat::from_axis_angle(self.axis, self.angle()).unwrap_or_else(|_| Quat::identity());
         if self.negate { -q } else { q }
     }
 
@@ -97,7 +103,7 @@ impl RotationLesson {
             let arc: Vec<[f32; 3]> = (0..=steps)
                 .map(|i| {
                     let f = i as f32 / steps as f32;
-                    let q = Quat::from_axis_angle(self.axis, f * self.angle)
+                    let q = Quat::from_axis_angle(self.axis, f * self.angle())
                         .unwrap_or_else(|_| Quat::identity());
                     let p = q.mul_vec3(u);
                     [p.x, p.y, p.z]
@@ -173,24 +179,14 @@ impl Lesson for RotationLesson {
         if let Some(err) = self.error {
             ui.colored_label(ui.visuals().error_fg_color, err);
         }
-        let mut degrees = self.angle.to_degrees();
-        if ui
-            .add(
-                egui::Slider::new(&mut degrees, 0.0..=720.0)
-                    .suffix("°")
-                    .text(s.angle),
-            )
-            .changed()
-        {
-            self.angle = degrees.to_radians();
-        }
-        ui.label(format!(
-            "{} = {:.1}°",
-            s.half_angle,
-            0.5 * self.angle.to_degrees()
-        ));
+        ui.add(
+            egui::Slider::new(&mut self.degrees, 0.0..=720.0)
+                .suffix("°")
+                .text(s.angle),
+        );
+        ui.label(format!("{} = {:.1}°", s.half_angle, 0.5 * self.degrees));
         ui.checkbox(&mut self.negate, s.show_minus_q);
-        let turns = self.angle.to_degrees();
+        let turns = self.degrees;
         if (turns - 360.0).abs() < 0.5 {
             ui.label(s.home_at_360);
         } else if turns < 0.5 || (turns - 720.0).abs() < 0.5 {
@@ -202,17 +198,11 @@ impl Lesson for RotationLesson {
             if ui.button(label).clicked() {
                 self.playing = !self.playing;
             }
-            let mut speed = self.speed.to_degrees();
-            if ui
-                .add(
-                    egui::Slider::new(&mut speed, 5.0..=360.0)
-                        .suffix(s.speed_unit)
-                        .text(s.speed),
-                )
-                .changed()
-            {
-                self.speed = speed.to_radians();
-            }
+            ui.add(
+                egui::Slider::new(&mut self.speed, 5.0..=360.0)
+                    .suffix(s.speed_unit)
+                    .text(s.speed),
+            );
         });
         if ui.button(s.reset).clicked() {
             *self = Self::default();
@@ -256,20 +246,51 @@ impl Lesson for RotationLesson {
     }
 
     fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
-        if cx.keys.toggle_play {
-            self.playing = !self.playing;
-        }
-        if cx.keys.reset {
-            *self = Self::default();
-        }
         if self.playing {
-            // The angle runs over [0, 4π): the object is home at 2π, the quaternion only at 4π.
-            self.angle += self.speed * cx.dt;
-            if self.angle >= 2.0 * std::f32::consts::TAU {
-                self.angle -= 2.0 * std::f32::consts::TAU;
+            // The angle runs over [0, 720°): the object is home at 360°, the quaternion only at 720°.
+            self.degrees += self.speed * cx.dt;
+            if self.degrees >= 720.0 {
+                self.degrees -= 720.0;
             }
         }
         self.playing
+    }
+
+    fn command(&mut self, command: Command) {
+        match command {
+            Command::TogglePlay => self.playing = !self.playing,
+            Command::Play => self.playing = true,
+            Command::Pause => self.playing = false,
+            // The lesson's "time" is the angle 2Φ in degrees.
+            Command::Seek(deg) => {
+                self.playing = false;
+                if deg.is_finite() {
+                    self.degrees = deg.clamp(0.0, 720.0);
+                }
+            }
+            Command::Step(n) => {
+                self.playing = false;
+                self.degrees = (self.degrees + 15.0 * n as f32).clamp(0.0, 720.0);
+            }
+            Command::Reset => *self = Self::default(),
+        }
+    }
+
+    fn visit_link(&mut self, v: &mut dyn Visitor) {
+        v.floats("n", &mut self.axis_input, -1.0..=1.0);
+        v.float("a", &mut self.degrees, 0.0..=720.0);
+        v.flag("neg", &mut self.negate);
+        v.floats("u", &mut self.u, -1.5..=1.5);
+        v.flag("p", &mut self.playing);
+        v.float("sp", &mut self.speed, 5.0..=360.0);
+        super::visit_camera(v, "c", &mut self.camera);
+        // The axis follows the entry when it is valid (a zero entry keeps the last axis).
+        if let Ok(n) =
+            Vec3::new(self.axis_input[0], self.axis_input[1], self.axis_input[2]).normalize()
+        {
+            self.axis = n;
+            self.error = None;
+        }
     }
 }
 
@@ -311,7 +332,7 @@ mod tests {
     fn the_quaternion_is_cos_phi_plus_sin_phi_n() {
         let lesson = RotationLesson {
             axis: Vec3::new(0.0, 0.0, 1.0),
-            angle: 1.0,
+            degrees: 1_f32.to_degrees(),
             ..RotationLesson::default()
         };
         let q = lesson.quat();

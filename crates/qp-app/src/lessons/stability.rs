@@ -4,8 +4,9 @@
 
 use qp_core::stability::{StabilityConfig, StabilityStep, compose_random_rotations};
 
-use super::{Lesson, LessonContext};
+use super::{Command, Lesson, LessonContext};
 use crate::i18n::Strings;
+use crate::link::Visitor;
 use crate::plot::{self, Series};
 
 /// Points drawn per curve, whatever the number of steps.
@@ -176,11 +177,31 @@ impl Lesson for StabilityLesson {
         });
     }
 
-    fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
-        if cx.keys.reset {
+    fn tick(&mut self, _cx: &LessonContext<'_>) -> bool {
+        false
+    }
+
+    fn command(&mut self, command: Command) {
+        if command == Command::Reset {
             *self = Self::default();
         }
-        false
+    }
+
+    fn visit_link(&mut self, v: &mut dyn Visitor) {
+        let before = (self.steps, self.max_angle_deg, self.seed);
+        let mut steps = self.steps as u64;
+        v.uint("n", &mut steps, 100..=200_000);
+        self.steps = steps as usize;
+        // Stored as f32 in the link: the slider's step is far coarser than f32's precision.
+        let mut step = self.max_angle_deg as f32;
+        v.float("step", &mut step, 0.1..=30.0);
+        if step.to_bits() != (self.max_angle_deg as f32).to_bits() {
+            self.max_angle_deg = f64::from(step);
+        }
+        v.uint("seed", &mut self.seed, 0..=u64::MAX);
+        if (self.steps, self.max_angle_deg, self.seed) != before {
+            self.run = None;
+        }
     }
 
     fn animates(&self) -> bool {

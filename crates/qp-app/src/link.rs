@@ -1,0 +1,579 @@
+//! The share-link format: the whole state of the page in the URL fragment.
+//!
+//! This module is the only place that knows the syntax. A link looks like
+//!
+//! ```text
+//! #v=1&l=compose&r=1,0,0,90;0,0,1,90&t=1.5
+//! ```
+//!
+//! - `v` — the format version ([`VERSION`]); `l` — the lesson id; `lang` — `en` or `fr`.
+//! - Every other key belongs to the lesson named by `l`; lessons declare their keys by
+//!   visiting their state with a [`Visitor`] (see `Lesson::visit_link`), so one method per
+//!   lesson serves writing, reading and the property tests alike.
+//! - Only values that differ from the lesson's defaults are written: a link says what the
+//!   teacher changed, which keeps typical links short.
+//! - Numbers are written with the fewest digits that read back to the same `f32`
+//!   (Rust's shortest round-trip formatting), so a link restores the exact state.
+//! - Value kinds: a number (`40`, `-0.25`); a list of numbers (`1,0,0`); a flag (`0`/`1`);
+//!   a set of flags (`10110`); a whole number (`300`); a list of rotations, each
+//!   `x,y,z,degrees` (axis and angle) or `qw,x,y,z` (a quaternion, normalised on reading),
+//!   separated by `;`.
+//!
+//! Reading never fails as a whole: what cannot be read is listed as [`Note`]s and keeps its
+//! default, and nothing read is non-finite or out of its declared range.
+
+use std::ops::RangeInclusive;
+
+/// The version this build writes; links with a higher version are read as far as possible.
+pub const VERSION: u32 = 1;
+
+/// Longer fragments are ignored as a whole (a link is a few hundred bytes; this is a typo or an attack).
+pub const MAX_LINK_BYTES: usize = 8 * 1024;
+
+/// The longest list of rotations a link may hold.
+pub const MAX_TURNS: usize = 16;
+
+/// A rotation as a link stores it: an axis (not necessarily unit) and an angle in degrees.
+pub type Turn = ([f32; 3], f32);
+
+/// Something a link asked for that the page could not do; shown to the user as plain text.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Note {
+    /// The fragment is longer than [`MAX_LINK_BYTES`] and was ignored.
+    TooLong {
+        /// Its length in bytes.
+        bytes: usize,
+    },
+    /// The link was made by a newer version of the page.
+    FutureVersion(String),
+    /// The version field is not a number.
+    BadVersion(String),
+    /// The lesson id is not one of ours.
+    UnknownLesson(String),
+    /// A key no lesson uses.
+    UnknownKey(String),
+    /// A value that is not in the expected form (text, NaN, infinity, wrong count).
+    Unreadable(String),
+    /// A number outside the range the lesson accepts.
+    OutOfRange(String),
+    /// A quaternion that was not unit and was normalised.
+    Normalised(String),
+    /// A key given twice (the last one is used).
+    Repeated(String),
+}
+
+impl Note {
+    /// The note as a sentence in the user's language.
+    #[must_use]
+    pub fn text(&self, s: &crate::i18n::Strings) -> String {
+        match self {
+            Self::TooLong { bytes } => format!("{} ({bytes} {}).", s.note_too_long, s.bytes),
+            Self::FutureVersion(v) => format!("{} (v={v}).", s.note_future_version),
+            Self::BadVersion(v) => format!("{}: {v}", s.note_bad_version),
+            Self::UnknownLesson(id) => format!("{}: {id}", s.note_unknown_lesson),
+            Self::UnknownKey(k) => format!("{}: {k}", s.note_unknown_key),
+            Self::Unreadable(k) => format!("{} \"{k}\"", s.note_unreadable),
+            Self::OutOfRange(k) => format!("{} \"{k}\"", s.note_out_of_range),
+            Self::Normalised(k) => format!("{} \"{k}\"", s.note_normalised),
+            Self::Repeated(k) => format!("{}: {k}", s.note_repeated),
+        }
+    }
+}
+
+/// Shortens and cleans text taken from a link before it is shown (it is only ever shown as text).
+#[must_use]
+pub fn printable(raw: &str) -> String {
+    let mut out: String = raw
+        .chars()
+        .take(24)
+        .map(|c| {
+            if c.is_ascii_graphic() || c == ' ' {
+                c
+            } else {
+                '?'
+            }
+        })
+        .collect();
+    if raw.chars().count() > 24 {
+        out.push_str("...");
+    }
+    out
+}
+
+/// One method per kind of value: a lesson calls these on its own fields.
+///
+/// A reader sets the field when the link holds a valid value (and leaves it alone otherwise);
+/// a writer records it; a randomiser (tests) sets a random valid value.
+pub trait Visitor {
+    /// A number in `range`.
+    fn float(&mut self, key: &'static str, value: &mut f32, range: RangeInclusive<f32>);
+    /// A fixed-size list of numbers, each in `range`.
+    fn floats(&mut self, key: &'static str, values: &mut [f32], range: RangeInclusive<f32>);
+    /// A flag.
+    fn flag(&mut self, key: &'static str, value: &mut bool);
+    /// A fixed-size set of flags.
+    fn flags(&mut self, key: &'static str, values: &mut [bool]);
+    /// A whole number in `range`.
+    fn uint(&mut self, key: &'static str, value: &mut u64, range: RangeInclusive<u64>);
+    /// A list of rotations with a length in `len` and angles (degrees) in `degrees`.
+    fn turns(
+        &mut self,
+        key: &'static str,
+        values: &mut Vec<Turn>,
+        len: RangeInclusive<usize>,
+        degrees: RangeInclusive<f32>,
+    );
+}
+
+fn encode_float(v: f32) -> String {
+    // Display is the shortest text that parses back to the same f32; "-0" keeps the sign.
+    format!("{v}")
+}
+
+fn encode_floats(values: &[f32]) -> String {
+    values
+        .iter()
+        .map(|&v| encode_float(v))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// Records every field as link text (key order is the lesson's visiting order).
+#[derive(Default)]
+pub struct Collector {
+    /// `(key, value)` pairs, in visiting order.
+    pub fields: Vec<(&'static str, String)>,
+}
+
+impl Visitor for Collector {
+    fn float(&mut self, key: &'static str, value: &mut f32, _range: RangeInclusive<f32>) {
+        self.fields.push((key, encode_float(*value)));
+    }
+
+    fn floats(&mut self, key: &'static str, values: &mut [f32], _range: RangeInclusive<f32>) {
+        self.fields.push((key, encode_floats(values)));
+    }
+
+    fn flag(&mut self, key: &'static str, value: &mut bool) {
+        self.fields
+            .push((key, if *value { "1" } else { "0" }.to_owned()));
+    }
+
+    fn flags(&mut self, key: &'static str, values: &mut [bool]) {
+        let text = values.iter().map(|&b| if b { '1' } else { '0' }).collect();
+        self.fields.push((key, text));
+    }
+
+    fn uint(&mut self, key: &'static str, value: &mut u64, _range: RangeInclusive<u64>) {
+        self.fields.push((key, value.to_string()));
+    }
+
+    fn turns(
+        &mut self,
+        key: &'static str,
+        values: &mut Vec<Turn>,
+        _len: RangeInclusive<usize>,
+        _degrees: RangeInclusive<f32>,
+    ) {
+        let text = values
+            .iter()
+            .map(|(axis, deg)| encode_floats(&[axis[0], axis[1], axis[2], *deg]))
+            .collect::<Vec<_>>()
+            .join(";");
+        self.fields.push((key, text));
+    }
+}
+
+/// Writes the fields of `state` that differ from `default` as `&key=value` pairs.
+#[must_use]
+pub fn encode_changes(default: &Collector, state: &Collector) -> String {
+    let mut out = String::new();
+    for (key, value) in &state.fields {
+        let unchanged = default.fields.iter().any(|(k, v)| k == key && v == value);
+        if !unchanged {
+            out.push('&');
+            out.push_str(key);
+            out.push('=');
+            out.push_str(value);
+        }
+    }
+    out
+}
+
+/// A parsed fragment: its fields, which of them were used, and what could not be read.
+#[derive(Debug, Default)]
+pub struct Reader {
+    fields: Vec<(String, String, bool)>,
+    /// What could not be read so far.
+    pub notes: Vec<Note>,
+}
+
+impl Reader {
+    /// Splits `fragment` (with or without its leading `#`) into fields; never fails.
+    #[must_use]
+    pub fn parse(fragment: &str) -> Self {
+        let mut reader = Self::default();
+        let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+        if fragment.len() > MAX_LINK_BYTES {
+            reader.notes.push(Note::TooLong {
+                bytes: fragment.len(),
+            });
+            return reader;
+        }
+        for pair in fragment.split('&').filter(|p| !p.is_empty()) {
+            let (key, value) = pair.split_once('=').unwrap_or((pair, ""));
+            if let Some(old) = reader.fields.iter_mut().find(|(k, _, _)| k == key) {
+                reader.notes.push(Note::Repeated(printable(key)));
+                value.clone_into(&mut old.1);
+            } else {
+                reader
+                    .fields
+                    .push((key.to_owned(), value.to_owned(), false));
+            }
+        }
+        reader
+    }
+
+    /// Takes the raw value of `key` (marking it used).
+    pub fn take(&mut self, key: &str) -> Option<String> {
+        self.fields.iter_mut().find(|(k, _, _)| k == key).map(|f| {
+            f.2 = true;
+            f.1.clone()
+        })
+    }
+
+    /// Whether the fragment held no field at all.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.fields.is_empty()
+    }
+
+    /// Notes every field nobody took as unknown.
+    pub fn finish(&mut self) {
+        for (key, _, used) in &self.fields {
+            if !used {
+                self.notes.push(Note::UnknownKey(printable(key)));
+            }
+        }
+    }
+
+    fn number(
+        &mut self,
+        key: &'static str,
+        text: &str,
+        range: &RangeInclusive<f32>,
+    ) -> Option<f32> {
+        match text.trim().parse::<f32>() {
+            Ok(v) if v.is_finite() => {
+                if range.contains(&v) {
+                    Some(v)
+                } else {
+                    self.notes.push(Note::OutOfRange(key.to_owned()));
+                    None
+                }
+            }
+            _ => {
+                self.notes.push(Note::Unreadable(key.to_owned()));
+                None
+            }
+        }
+    }
+
+    fn numbers(
+        &mut self,
+        key: &'static str,
+        text: &str,
+        count: usize,
+        range: &RangeInclusive<f32>,
+    ) -> Option<Vec<f32>> {
+        let parts: Vec<&str> = text.split(',').collect();
+        if parts.len() != count {
+            self.notes.push(Note::Unreadable(key.to_owned()));
+            return None;
+        }
+        let mut out = Vec::with_capacity(count);
+        for part in parts {
+            out.push(self.number(key, part, range)?);
+        }
+        Some(out)
+    }
+
+    fn turn(
+        &mut self,
+        key: &'static str,
+        text: &str,
+        degrees: &RangeInclusive<f32>,
+    ) -> Option<Turn> {
+        if let Some(quat) = text.strip_prefix('q') {
+            let q = self.numbers(key, quat, 4, &(-1e6..=1e6))?;
+            let norm = q.iter().map(|v| f64::from(*v).powi(2)).sum::<f64>().sqrt();
+            if !(norm > 1e-6 && norm.is_finite()) {
+                self.notes.push(Note::Unreadable(key.to_owned()));
+                return None;
+            }
+            if (norm - 1.0).abs() > 1e-4 {
+                self.notes.push(Note::Normalised(key.to_owned()));
+            }
+            let (w, v) = (
+                f64::from(q[0]) / norm,
+                [q[1], q[2], q[3]].map(|c| f64::from(c) / norm),
+            );
+            let sin = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+            // Q = cos Φ + sin Φ N turns by 2Φ about N.
+            let angle = 2.0 * sin.atan2(w).to_degrees();
+            let axis = if sin > 1e-9 {
+                v.map(|c| (c / sin) as f32)
+            } else {
+                [0.0, 0.0, 1.0]
+            };
+            let angle = angle as f32;
+            if !degrees.contains(&angle) {
+                self.notes.push(Note::OutOfRange(key.to_owned()));
+                return None;
+            }
+            return Some((axis, angle));
+        }
+        let v = self.numbers(key, text, 4, &(-1e3..=1e3))?;
+        if v[..3].iter().all(|c| *c == 0.0) {
+            self.notes.push(Note::Unreadable(key.to_owned()));
+            return None;
+        }
+        if !degrees.contains(&v[3]) {
+            self.notes.push(Note::OutOfRange(key.to_owned()));
+            return None;
+        }
+        Some(([v[0], v[1], v[2]], v[3]))
+    }
+}
+
+impl Visitor for Reader {
+    fn float(&mut self, key: &'static str, value: &mut f32, range: RangeInclusive<f32>) {
+        if let Some(text) = self.take(key)
+            && let Some(v) = self.number(key, &text, &range)
+        {
+            *value = v;
+        }
+    }
+
+    fn floats(&mut self, key: &'static str, values: &mut [f32], range: RangeInclusive<f32>) {
+        if let Some(text) = self.take(key)
+            && let Some(v) = self.numbers(key, &text, values.len(), &range)
+        {
+            values.copy_from_slice(&v);
+        }
+    }
+
+    fn flag(&mut self, key: &'static str, value: &mut bool) {
+        match self.take(key).as_deref() {
+            None => {}
+            Some("1") => *value = true,
+            Some("0") => *value = false,
+            Some(_) => self.notes.push(Note::Unreadable(key.to_owned())),
+        }
+    }
+
+    fn flags(&mut self, key: &'static str, values: &mut [bool]) {
+        let Some(text) = self.take(key) else { return };
+        let bits: Option<Vec<bool>> = text
+            .chars()
+            .map(|c| match c {
+                '1' => Some(true),
+                '0' => Some(false),
+                _ => None,
+            })
+            .collect();
+        match bits {
+            Some(bits) if bits.len() == values.len() => values.copy_from_slice(&bits),
+            _ => self.notes.push(Note::Unreadable(key.to_owned())),
+        }
+    }
+
+    fn uint(&mut self, key: &'static str, value: &mut u64, range: RangeInclusive<u64>) {
+        let Some(text) = self.take(key) else { return };
+        match text.parse::<u64>() {
+            Ok(v) if range.contains(&v) => *value = v,
+            Ok(_) => self.notes.push(Note::OutOfRange(key.to_owned())),
+            Err(_) => self.notes.push(Note::Unreadable(key.to_owned())),
+        }
+    }
+
+    fn turns(
+        &mut self,
+        key: &'static str,
+        values: &mut Vec<Turn>,
+        len: RangeInclusive<usize>,
+        degrees: RangeInclusive<f32>,
+    ) {
+        let Some(text) = self.take(key) else { return };
+        let parts: Vec<&str> = text.split(';').collect();
+        if !len.contains(&parts.len()) {
+            self.notes.push(Note::OutOfRange(key.to_owned()));
+            return;
+        }
+        let mut out = Vec::with_capacity(parts.len());
+        for part in parts {
+            match self.turn(key, part, &degrees) {
+                Some(t) => out.push(t),
+                None => return,
+            }
+        }
+        *values = out;
+    }
+}
+
+/// Sets every field to a random valid value: the property tests' source of states.
+pub struct Randomizer {
+    rng: qp_core::stability::SplitMix64,
+}
+
+impl Randomizer {
+    /// A randomiser with a fixed seed (tests are reproducible).
+    #[must_use]
+    pub fn new(seed: u64) -> Self {
+        Self {
+            rng: qp_core::stability::SplitMix64::new(seed),
+        }
+    }
+
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.rng.next_u64()
+    }
+
+    /// A number in `range`; often a "round" one, as a teacher would type.
+    pub fn in_range(&mut self, range: &RangeInclusive<f32>) -> f32 {
+        let u = (self.next_u64() >> 40) as f32 / (1u64 << 24) as f32;
+        let v = range.start() + (range.end() - range.start()) * u;
+        let v = if self.next_u64().is_multiple_of(2) {
+            v.round()
+        } else {
+            v
+        };
+        v.clamp(*range.start(), *range.end())
+    }
+}
+
+impl Visitor for Randomizer {
+    fn float(&mut self, _key: &'static str, value: &mut f32, range: RangeInclusive<f32>) {
+        *value = self.in_range(&range);
+    }
+
+    fn floats(&mut self, _key: &'static str, values: &mut [f32], range: RangeInclusive<f32>) {
+        for v in values {
+            *v = self.in_range(&range);
+        }
+    }
+
+    fn flag(&mut self, _key: &'static str, value: &mut bool) {
+        *value = self.next_u64().is_multiple_of(2);
+    }
+
+    fn flags(&mut self, _key: &'static str, values: &mut [bool]) {
+        for v in values {
+            *v = self.next_u64().is_multiple_of(2);
+        }
+    }
+
+    fn uint(&mut self, _key: &'static str, value: &mut u64, range: RangeInclusive<u64>) {
+        // `span` is 0 when the range is all of u64 (it wrapped): then any value will do.
+        let span = (range.end() - range.start()).wrapping_add(1);
+        let r = self.next_u64();
+        *value = if span == 0 {
+            r
+        } else {
+            range.start() + r % span
+        };
+    }
+
+    fn turns(
+        &mut self,
+        _key: &'static str,
+        values: &mut Vec<Turn>,
+        len: RangeInclusive<usize>,
+        degrees: RangeInclusive<f32>,
+    ) {
+        let span = (len.end() - len.start() + 1) as u64;
+        let n = len.start() + (self.next_u64() % span) as usize;
+        *values = (0..n)
+            .map(|_| {
+                let mut axis = [0.0_f32; 3];
+                while axis.iter().all(|c: &f32| c.abs() < 1e-3) {
+                    axis = [(); 3].map(|()| self.in_range(&(-1.0..=1.0)));
+                }
+                (axis, self.in_range(&degrees))
+            })
+            .collect();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_use_only_the_digits_they_need_and_read_back_exactly() {
+        assert_eq!(encode_float(40.0), "40");
+        assert_eq!(encode_float(-0.25), "-0.25");
+        assert_eq!(encode_float(0.1), "0.1");
+        let mut r = Randomizer::new(7);
+        for _ in 0..10_000 {
+            let v = r.in_range(&(-1e3..=1e3));
+            assert_eq!(
+                encode_float(v).parse::<f32>().map(f32::to_bits),
+                Ok(v.to_bits())
+            );
+        }
+    }
+
+    #[test]
+    fn a_reader_refuses_nan_infinity_text_and_out_of_range_values() {
+        let mut r = Reader::parse("#a=NaN&b=inf&c=abc&d=5&e=1,2&f=2");
+        let mut v = [0.5_f32; 6];
+        for (i, key) in ["a", "b", "c", "d"].into_iter().enumerate() {
+            r.float(key, &mut v[i], 0.0..=1.0);
+        }
+        let mut pair = [0.0; 3];
+        r.floats("e", &mut pair, 0.0..=9.0);
+        let mut flag = false;
+        r.flag("f", &mut flag);
+        assert_eq!(v.map(f32::to_bits), [0.5_f32.to_bits(); 6]);
+        assert_eq!(pair.map(f32::to_bits), [0.0_f32.to_bits(); 3]);
+        assert!(!flag);
+        assert_eq!(r.notes.len(), 6, "{:?}", r.notes);
+        assert!(r.notes.contains(&Note::OutOfRange("d".into())));
+    }
+
+    #[test]
+    fn quaternion_turns_are_normalised_with_a_note() {
+        let mut r = Reader::parse("r=q2,0,0,2");
+        let mut turns = vec![];
+        r.turns("r", &mut turns, 1..=4, -720.0..=720.0);
+        assert_eq!(r.notes, vec![Note::Normalised("r".into())]);
+        let (axis, deg) = turns[0];
+        assert!((deg - 90.0).abs() < 1e-4 && (axis[2] - 1.0).abs() < 1e-6);
+        let mut r = Reader::parse("r=q0,0,0,0");
+        r.turns("r", &mut turns, 1..=4, -720.0..=720.0);
+        assert_eq!(r.notes, vec![Note::Unreadable("r".into())]);
+    }
+
+    #[test]
+    fn huge_fragments_are_ignored_whole_and_unknown_keys_noted() {
+        let huge = "a=1&".repeat(300_000);
+        let r = Reader::parse(&huge);
+        assert!(r.is_empty());
+        assert!(matches!(r.notes[..], [Note::TooLong { .. }]));
+        let mut r = Reader::parse("zz=1&x=2&x=3");
+        assert_eq!(r.take("x").as_deref(), Some("3"));
+        r.finish();
+        assert_eq!(
+            r.notes,
+            vec![Note::Repeated("x".into()), Note::UnknownKey("zz".into())]
+        );
+    }
+
+    #[test]
+    fn printable_text_is_short_and_plain() {
+        assert_eq!(printable("<script>\n"), "<script>?");
+        assert_eq!(printable(&"a".repeat(40)), format!("{}...", "a".repeat(24)));
+    }
+}

@@ -1,0 +1,202 @@
+// Share links, embed mode, the postMessage API, the offline file and the strict CSP, in Chromium (WebGL2).
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels } from "./lib.mjs";
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const DIST = process.env.QP_DIST || path.resolve(here, "../../dist");
+const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
+
+function assert(cond, message) {
+  if (!cond) throw new Error(message);
+}
+
+// Records CSP violations from the first script on, in every frame.
+async function recordViolations(context) {
+  await context.addInitScript(() => {
+    window.__qpViolations = [];
+    document.addEventListener("securitypolicyviolation", (e) => window.__qpViolations.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
+}
+
+async function still(page) {
+  await page.mouse.move(5, 5);
+  await page.waitForTimeout(400);
+  return decode(await page.screenshot());
+}
+
+/** Sends `message` from the host page to the first embedded playground and waits for its answer. */
+async function ask(page, message) {
+  return page.evaluate(
+    (message) =>
+      new Promise((resolve, reject) => {
+        const frame = [...document.querySelectorAll("iframe")].find((f) => !f.closest("[hidden]"));
+        const id = Math.random();
+        const timer = setTimeout(() => reject(new Error(`no answer to ${message.type}`)), 5000);
+        window.addEventListener("message", function onMessage(e) {
+          if (e.data && e.data.id === id) {
+            window.removeEventListener("message", onMessage);
+            clearTimeout(timer);
+            resolve(e.data);
+          }
+        });
+        frame.contentWindow.postMessage({ ...message, id }, window.location.origin);
+      }),
+    message,
+  );
+}
+
+export async function shareSuite(URL_BASE, check) {
+  const ORIGIN = new URL(URL_BASE).origin;
+  const browser = await launch("webgl2");
+  await recordViolations(browser.context);
+  try {
+    const link = "#v=1&l=compose&r=1,0,0,90;0,0,1,90&t=1.5&c=0.9,0.3,6";
+    let first;
+    await check("link: the page is served with a strict Content-Security-Policy and breaks none of it", async () => {
+      const page = await browser.context.newPage();
+      const problems = watch(page, ORIGIN);
+      const response = await page.goto(URL_BASE + link);
+      assert(response.headers()["content-security-policy"] === CSP, `CSP header: ${response.headers()["content-security-policy"]}`);
+      await waitForFrames(page, 2);
+      first = await still(page);
+      const violations = await page.evaluate(() => window.__qpViolations);
+      assert(violations.length === 0, `violations: ${violations.join(", ")}`);
+      assert(problems.consoleErrors.length === 0 && problems.pageErrors.length === 0, `errors: ${problems.consoleErrors} ${problems.pageErrors}`);
+      assert(problems.foreign.length === 0, `foreign requests: ${problems.foreign}`);
+      const hash = await page.evaluate(() => location.hash);
+      assert(hash === "#v=1&l=compose&lang=en&r=1,0,0,90;0,0,1,90&t=1.5&c=0.9,0.3,6", `canonical fragment ${hash}`);
+      await page.close();
+    });
+    await check("link: opening the same link again gives a pixel-identical picture", async () => {
+      const page = await browser.context.newPage();
+      await page.goto(URL_BASE + link);
+      await waitForFrames(page, 2);
+      const again = await still(page);
+      const n = changedPixels(first, again, 0);
+      assert(n === 0, `${n} pixels differ`);
+      await page.close();
+    });
+    await check("link: a step is a new history entry, and back restores the earlier state", async () => {
+      const page = await browser.context.newPage();
+      await page.goto(URL_BASE + link);
+      await waitForFrames(page, 2);
+      const before = await still(page);
+      const length = await page.evaluate(() => history.length);
+      await page.mouse.click(900, 780);
+      await page.waitForTimeout(1100);
+      await page.keyboard.press("ArrowRight");
+      await page.waitForTimeout(300);
+      const hash = await page.evaluate(() => location.hash);
+      assert(hash.includes("t=1.75"), `after a step the fragment is ${hash}`);
+      assert((await page.evaluate(() => history.length)) === length + 1, "no new history entry");
+      await page.goBack();
+      await page.waitForTimeout(500);
+      const back = await page.evaluate(() => location.hash);
+      assert(back.includes("t=1.5"), `after back the fragment is ${back}`);
+      const restored = await still(page);
+      const n = changedPixels(before, restored, 0);
+      assert(n === 0, `${n} pixels differ from the picture before the step`);
+      await page.close();
+    });
+    await check("link: a garbled link opens the page with defaults and notes what it could not read", async () => {
+      const page = await browser.context.newPage();
+      const problems = watch(page, ORIGIN);
+      const warnings = [];
+      page.on("console", (m) => m.type() === "warning" && warnings.push(m.text()));
+      await page.goto(URL_BASE + "#v=9&l=rotate&a=NaN&n=0,0&zz=%3Cscript%3Ealert(1)%3C/script%3E");
+      await waitForFrames(page, 2);
+      assert(await page.evaluate(() => document.body.dataset.state) === "running", "not running");
+      const hash = await page.evaluate(() => location.hash);
+      assert(hash === "#v=1&l=rotate&lang=en", `fragment ${hash}`);
+      const text = warnings.join(" | ");
+      for (const w of ["FutureVersion", "Unreadable(\"a\")", "Unreadable(\"n\")", "UnknownKey"]) assert(text.includes(w), `no ${w} in ${text}`);
+      assert(problems.pageErrors.length === 0 && problems.consoleErrors.length === 0, "errors");
+      await page.goto("about:blank");
+      await page.goto(URL_BASE + "#v=1&l=compose&" + "r=".repeat(400000));
+      await waitForFrames(page, 2);
+      assert(await page.evaluate(() => document.body.dataset.state) === "running", "a 1 MB link stopped the page");
+      await page.close();
+    });
+    await check("embed: no side panel, the view fills the frame without scrollbars, 320x200 and 4K", async () => {
+      for (const [w, h] of [[320, 200], [3840, 2160]]) {
+        const page = await browser.context.newPage();
+        await page.setViewportSize({ width: w, height: h });
+        await page.goto(URL_BASE + "?embed" + link);
+        await waitForFrames(page, 2);
+        const size = await page.evaluate(() => {
+          const e = document.scrollingElement;
+          const c = document.getElementById("qp-canvas").getBoundingClientRect();
+          return { sw: e.scrollWidth, sh: e.scrollHeight, iw: innerWidth, ih: innerHeight, cw: c.width, ch: c.height };
+        });
+        assert(size.sw <= size.iw && size.sh <= size.ih, `scrollable: ${JSON.stringify(size)}`);
+        assert(size.cw === w && size.ch === h, `canvas ${size.cw}x${size.ch}`);
+        const shot = await still(page);
+        const bg = pixel(shot, 2, Math.floor(h / 2));
+        // The left quarter is 3D view (a side panel would be a flat panel colour there).
+        const left = coverage(shot, [0, 0, 0.25, 0.7], [27, 27, 27], 2);
+        assert(left > 0.9, `left quarter looks like a panel (${left}, ${bg})`);
+        assert(coverage(shot, [0.2, 0.1, 0.8, 0.9], bg) > 0.02, "nothing drawn in the middle");
+        await page.close();
+      }
+    });
+    await check("embed: the example deck embeds states and drives them by postMessage", async () => {
+      const page = await browser.context.newPage();
+      const problems = watch(page, ORIGIN);
+      const warnings = [];
+      page.on("console", (m) => m.type() === "warning" && warnings.push(m.text()));
+      await page.goto(URL_BASE + "web/slides.html");
+      const frame = () => page.frames().find((f) => f.url().includes("index.html"));
+      await page.waitForFunction(() => document.querySelector("iframe").contentDocument?.getElementById("qp-canvas")?.dataset.frames > 1, null, { timeout: 60000 });
+      let r = await ask(page, { type: "qp:get" });
+      assert(r.type === "qp:state" && r.link.startsWith("v=1&l=rotate&lang=fr"), JSON.stringify(r));
+      r = await ask(page, { type: "qp:set", link: "#v=1&l=compose&t=2" });
+      assert(r.type === "qp:done" && r.link.includes("l=compose") && r.link.includes("t=2") && r.notes.length === 0, JSON.stringify(r));
+      r = await ask(page, { type: "qp:seek", t: 0.5 });
+      assert(r.link.includes("t=0.5"), JSON.stringify(r));
+      r = await ask(page, { type: "qp:step", n: 2 });
+      assert(r.link.includes("t=1&") || r.link.endsWith("t=1"), JSON.stringify(r));
+      r = await ask(page, { type: "qp:play" });
+      await page.waitForTimeout(600);
+      r = await ask(page, { type: "qp:pause" });
+      assert(!/t=1(&|$)/.test(r.link), `play did not move t: ${r.link}`);
+      r = await ask(page, { type: "qp:reset" });
+      assert(r.link === "v=1&l=compose&lang=fr", JSON.stringify(r));
+      r = await ask(page, { type: "qp:set", link: "#v=1&l=rotate&a=NaN" });
+      assert(r.notes.length === 1, JSON.stringify(r));
+      // Malformed messages: a warning in the console, no answer, no error.
+      await page.evaluate(() => {
+        const w = document.querySelector("iframe").contentWindow;
+        w.postMessage({ type: "qp:seek", t: "soon" }, location.origin);
+        w.postMessage({ type: "qp:launch" }, location.origin);
+        w.postMessage({ type: "qp:set" }, location.origin);
+        w.postMessage("hello", location.origin);
+        w.postMessage(null, location.origin);
+      });
+      await page.waitForTimeout(300);
+      const text = warnings.join(" | ");
+      for (const w of ["qp:seek needs", "unknown message type", "qp:set needs"]) assert(text.includes(w), `no warning ${w}: ${text}`);
+      assert((await frame().evaluate(() => document.body.dataset.state)) === "running", "the embedded page stopped");
+      const shot = decode(await page.screenshot());
+      assert(coverage(shot, [0.2, 0.3, 0.8, 0.8], pixel(shot, 5, 5)) > 0.05, "the embedded view is blank");
+      assert(problems.pageErrors.length === 0 && problems.consoleErrors.length === 0, `errors ${problems.consoleErrors}`);
+      assert(problems.foreign.length === 0, `foreign: ${problems.foreign}`);
+      await page.close();
+    });
+    await check("offline: the single-file page works opened from file://", async () => {
+      const page = await browser.context.newPage();
+      const problems = watch(page, "null");
+      await page.goto("file://" + path.join(DIST, "quaternion-playground-offline.html") + "#v=1&l=interpolate&t=0.5");
+      await waitForFrames(page, 2);
+      const shot = await still(page);
+      assert(coverage(shot, [0.4, 0.2, 0.9, 0.8], pixel(shot, shot.width - 5, shot.height - 5)) > 0.03, "blank");
+      const requests = problems.foreign.filter((u) => !u.startsWith("file://"));
+      assert(requests.length === 0, `requests: ${requests}`);
+      assert(problems.pageErrors.length === 0, `page errors ${problems.pageErrors}`);
+      assert((await page.evaluate(() => location.hash)).includes("l=interpolate"), "link not applied");
+      await page.close();
+    });
+  } finally {
+    await browser.close();
+  }
+}

@@ -1,0 +1,38 @@
+// The example deck's script: slide navigation, and the embedded page driven by postMessage.
+const slides = [...document.querySelectorAll(".slide")];
+let current = 0;
+
+function show(i) {
+  current = Math.max(0, Math.min(slides.length - 1, i));
+  slides.forEach((s, k) => (s.hidden = k !== current));
+  document.getElementById("counter").textContent = `${current + 1} / ${slides.length}`;
+}
+
+function frame() {
+  return slides[current].querySelector("iframe");
+}
+
+// Only our own pages answer: messages go to the iframe's origin (here, the deck's own).
+function send(message) {
+  frame().contentWindow.postMessage(message, window.location.origin === "null" ? "*" : window.location.origin);
+}
+
+document.getElementById("prev").addEventListener("click", () => show(current - 1));
+document.getElementById("next").addEventListener("click", () => show(current + 1));
+for (const b of document.querySelectorAll("[data-send]")) {
+  b.addEventListener("click", () => send({ type: b.dataset.send }));
+}
+
+window.addEventListener("message", (event) => {
+  const m = event.data;
+  if (!m || typeof m.type !== "string" || !m.type.startsWith("qp:")) return;
+  document.getElementById("status").textContent = `${m.type}${m.request ? ` (${m.request})` : ""}`;
+});
+
+// Page Up / Page Down (what presentation clickers send) change slides; keys inside a slide go to it.
+document.addEventListener("keydown", (e) => {
+  if (e.key === "PageDown") show(current + 1);
+  if (e.key === "PageUp") show(current - 1);
+});
+
+show(0);
