@@ -1,4 +1,5 @@
 // Share links, embed mode, the postMessage API, the offline file and the strict CSP, in Chromium (WebGL2).
+import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels } from "./lib.mjs";
@@ -45,6 +46,13 @@ async function ask(page, message) {
     message,
   );
 }
+
+// Links the native renderer must draw as the browser does (tests/tests/browser_match.rs reads these).
+export const MATCH_LINKS = [
+  ["compose_full", "#v=1&l=compose&r=1,0,0,90;0,0,1,90&t=1.5&c=0.9,0.3,6", 1280, 800],
+  ["interpolate_embed", "?embed#v=1&l=interpolate&lang=fr&t=0.5", 640, 360],
+  ["rotate_embed", "?embed#v=1&l=rotate&n=0,0,1&a=90&neg=1", 480, 320],
+];
 
 export async function shareSuite(URL_BASE, check) {
   const ORIGIN = new URL(URL_BASE).origin;
@@ -173,15 +181,31 @@ export async function shareSuite(URL_BASE, check) {
         w.postMessage("hello", location.origin);
         w.postMessage(null, location.origin);
       });
-      await page.waitForTimeout(300);
+      const expected = ["qp:seek needs", "unknown message type", "qp:set needs"];
+      for (let i = 0; i < 30 && !expected.every((w) => warnings.join(" | ").includes(w)); i++) await page.waitForTimeout(100);
       const text = warnings.join(" | ");
-      for (const w of ["qp:seek needs", "unknown message type", "qp:set needs"]) assert(text.includes(w), `no warning ${w}: ${text}`);
+      for (const w of expected) assert(text.includes(w), `no warning ${w}: ${text}`);
       assert((await frame().evaluate(() => document.body.dataset.state)) === "running", "the embedded page stopped");
       const shot = decode(await page.screenshot());
       assert(coverage(shot, [0.2, 0.3, 0.8, 0.8], pixel(shot, 5, 5)) > 0.05, "the embedded view is blank");
       assert(problems.pageErrors.length === 0 && problems.consoleErrors.length === 0, `errors ${problems.consoleErrors}`);
       assert(problems.foreign.length === 0, `foreign: ${problems.foreign}`);
       await page.close();
+    });
+    await check("render: browser screenshots of the links the native renderer is compared with", async () => {
+      const dir = process.env.QP_SHOTS || path.resolve(here, "../../target/qp-browser-shots");
+      fs.mkdirSync(dir, { recursive: true });
+      for (const [name, link, w, h] of MATCH_LINKS) {
+        const page = await browser.context.newPage();
+        await page.setViewportSize({ width: w, height: h });
+        await page.goto(URL_BASE + link);
+        await waitForFrames(page, 3);
+        // No mouse move: a hovering pointer would show the viewport's hint.
+        await page.waitForTimeout(300);
+        fs.writeFileSync(path.join(dir, `${name}.png`), await page.screenshot());
+        fs.writeFileSync(path.join(dir, `${name}.link`), link);
+        await page.close();
+      }
     });
     await check("offline: the single-file page works opened from file://", async () => {
       const page = await browser.context.newPage();

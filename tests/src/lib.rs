@@ -47,3 +47,46 @@ pub fn lavapipe_render_state() -> egui_wgpu::RenderState {
     );
     rs
 }
+
+/// Renders `fragment` (a share link's state) at `size` pixels on lavapipe.
+///
+/// Returns `frames` images taken `1/fps` s apart (the animation plays if the link says so),
+/// each with the notes the link produced (in the link's language).
+///
+/// # Errors
+/// When a frame cannot be rendered.
+pub fn render_link(
+    fragment: &str,
+    size: (u32, u32),
+    embed: bool,
+    frames: u32,
+    fps: u32,
+) -> Result<Vec<(image::RgbaImage, Vec<String>)>, String> {
+    use egui_kittest::{Harness, wgpu::WgpuTestRenderer};
+    use qp_app::{PlaygroundApp, i18n::Lang};
+
+    let render_state = lavapipe_render_state();
+    let mut notes = Vec::new();
+    // Built as eframe builds the page: the same creation path, theme and full-window root.
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(size.0 as f32, size.1 as f32))
+        .with_step_dt(1.0 / fps as f32)
+        .renderer(WgpuTestRenderer::from_render_state(render_state))
+        .build_eframe(|cc| {
+            let mut app: PlaygroundApp = qp_app::create(cc, Lang::En);
+            app.set_embed(embed);
+            let read = app.apply_link(fragment).to_vec();
+            let s = app.lang().strings();
+            notes = read.iter().map(|n| n.text(s)).collect();
+            app
+        });
+    // Two passes settle layout (egui sizes some widgets on the first pass), as the page does.
+    h.step();
+    h.step();
+    let mut out = Vec::new();
+    for _ in 0..frames {
+        out.push((h.render()?, notes.clone()));
+        h.step();
+    }
+    Ok(out)
+}

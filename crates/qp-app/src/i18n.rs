@@ -63,6 +63,7 @@ impl Lang {
 
 /// The user-facing strings of one language.
 #[allow(missing_docs, reason = "each field is the UI string its name says")]
+#[derive(Debug)]
 pub struct Strings {
     pub app_title: &'static str,
     pub lessons: &'static str,

@@ -360,7 +360,7 @@ impl PlaygroundApp {
                 });
             });
         egui::CentralPanel::default()
-            .frame(egui::Frame::NONE)
+            .frame(egui::Frame::NONE.fill(ui.visuals().panel_fill))
             .show(ui, |ui| {
                 self.lessons[self.current].central(ui, &cx);
             });
@@ -395,8 +395,9 @@ impl PlaygroundApp {
 impl PlaygroundApp {
     /// Embed mode: the lesson's view fills the frame; a small link opens the full page.
     fn embed_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
+        // Filled, so what no lesson paints is the same colour on every backend.
         egui::CentralPanel::default()
-            .frame(egui::Frame::NONE)
+            .frame(egui::Frame::NONE.fill(ui.visuals().panel_fill))
             .show(ui, |ui| {
                 self.lessons[self.current].central(ui, cx);
             });

@@ -31,6 +31,21 @@ fn main() -> ExitCode {
         Some("test") => test::run(),
         Some("bench-web") => web::bench(),
         Some("update-snapshots") => test::update_snapshots(),
+        Some("render") => setup::ensure_render_tools().and_then(|()| {
+            run(test::test_env(
+                cargo()
+                    .args([
+                        "run",
+                        "--quiet",
+                        "-p",
+                        "qp-tests",
+                        "--bin",
+                        "render-link",
+                        "--",
+                    ])
+                    .args(&args[1..]),
+            ))
+        }),
         Some("fuzz-links") => fuzz_links(args.get(1).map_or("1000000", String::as_str)),
         Some("-h" | "--help" | "help") => {
             print!("{}", usage());

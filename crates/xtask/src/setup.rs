@@ -22,6 +22,11 @@ pub fn ensure_test_tools() -> Result<(), String> {
     ensure_npm()
 }
 
+/// What `render` needs: Mesa's lavapipe.
+pub fn ensure_render_tools() -> Result<(), String> {
+    ensure_debian(&["mesa-vulkan-drivers", "libvulkan1"])
+}
+
 fn ensure_wasm_target() -> Result<(), String> {
     let out = Command::new("rustup")
         .args(["target", "list", "--installed"])

@@ -76,7 +76,7 @@ fn summary_counts(out: &str) -> Option<(u64, u64)> {
     Some((nums.next()?.parse().ok()?, nums.next()?.parse().ok()?))
 }
 
-fn test_env(cmd: &mut Command) -> &mut Command {
+pub fn test_env(cmd: &mut Command) -> &mut Command {
     let runtime = std::env::temp_dir().join("qp-xdg-runtime");
     let _ = std::fs::create_dir_all(&runtime);
     cmd.env("XDG_RUNTIME_DIR", runtime)
@@ -139,13 +139,35 @@ pub fn run() -> Result<(), String> {
     match web::build_dist() {
         Ok(dist) => {
             let server = crate::serve::spawn(&dist, 0)?;
+            let shots = root().join("target/qp-browser-shots");
+            let _ = std::fs::remove_dir_all(&shots);
             let (ok, out) = run_capture(
                 Command::new("node")
                     .arg("run.mjs")
                     .env("QP_URL", format!("http://127.0.0.1:{}/", server.port))
                     .env("QP_DIST", &dist)
+                    .env("QP_SHOTS", &shots)
                     .current_dir(root().join("tests/browser")),
             );
+            // The native renderer against the browser's screenshots of the same links.
+            let (ok_match, out_match) = run_capture(
+                test_env(cargo().args([
+                    "test",
+                    "-p",
+                    "qp-tests",
+                    "--test",
+                    "browser_match",
+                    "--",
+                    "--ignored",
+                ]))
+                .env("QP_BROWSER_SHOTS", &shots),
+            );
+            let (p, f) = libtest_counts(&out_match);
+            tally.passed += p;
+            tally.failed += f;
+            if !ok_match && f == 0 {
+                tally.check("native render vs browser (build or crash)", false);
+            }
             match summary_counts(&out) {
                 Some((p, f)) => {
                     tally.passed += p;
