@@ -144,6 +144,28 @@ async function main() {
   }, 1000);
 }
 
+// Records the canvas for `seconds` and downloads a WebM file (called by the app's video button).
+window.qpRecordVideo = (seconds) => {
+  const types = ["video/webm;codecs=vp9", "video/webm;codecs=vp8", "video/webm"];
+  const type = window.MediaRecorder && types.find((t) => MediaRecorder.isTypeSupported(t));
+  if (!type) {
+    console.warn("Quaternion Playground: this browser cannot record video (no WebM MediaRecorder)");
+    return;
+  }
+  const recorder = new MediaRecorder($("qp-canvas").captureStream(30), { mimeType: type });
+  const chunks = [];
+  recorder.ondataavailable = (e) => e.data.size && chunks.push(e.data);
+  recorder.onstop = () => {
+    const link = document.createElement("a");
+    link.href = URL.createObjectURL(new Blob(chunks, { type: "video/webm" }));
+    link.download = "quaternion-playground.webm";
+    link.click();
+    setTimeout(() => URL.revokeObjectURL(link.href), 60000);
+  };
+  recorder.start();
+  setTimeout(() => recorder.stop(), seconds * 1000);
+};
+
 // Back, forward and an edited address restore the state in the fragment.
 function listenToAddress() {
   const apply = () => {

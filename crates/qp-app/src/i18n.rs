@@ -258,6 +258,9 @@ pub struct Strings {
     pub note_normalised: &'static str,
     pub note_repeated: &'static str,
     pub bytes: &'static str,
+    pub save_png: &'static str,
+    pub record_video: &'static str,
+    pub recording: &'static str,
 }
 
 /// English.
@@ -455,6 +458,9 @@ pub const EN: Strings = Strings {
     note_normalised: "Quaternion not unit, normalised, for",
     note_repeated: "Field given twice, the last one is used",
     bytes: "bytes",
+    save_png: "Save PNG",
+    record_video: "Record WebM (4 s)",
+    recording: "Recording… the file downloads when done.",
 };
 
 /// French.
@@ -652,4 +658,7 @@ pub const FR: Strings = Strings {
     note_normalised: "Quaternion non unitaire, normalisé, pour",
     note_repeated: "Champ donné deux fois, le dernier est utilisé",
     bytes: "octets",
+    save_png: "Image PNG",
+    record_video: "Vidéo WebM (4 s)",
+    recording: "Enregistrement… le fichier se télécharge à la fin.",
 };

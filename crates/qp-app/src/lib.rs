@@ -15,6 +15,19 @@ pub mod viewport;
 use i18n::{Lang, Strings};
 use lessons::{Command, Lesson, LessonContext, Shortcuts};
 
+/// A file the platform layer should save for the user (the page downloads it).
+pub enum Export {
+    /// The 3D view as it is on screen.
+    Png(egui::ColorImage),
+    /// The animation, recorded for this many seconds from the screen.
+    Video {
+        /// Length of the recording, seconds.
+        seconds: f32,
+    },
+}
+
+type ScreenshotSlot = std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>;
+
 /// What the app knows about the GPU it draws with.
 #[derive(Clone, Debug, Default)]
 pub struct GpuInfo {
@@ -77,6 +90,16 @@ pub struct PlaygroundApp {
     copied_at: Option<f64>,
     /// Whether the last frame's lesson was animating.
     moving: bool,
+    /// Whether the platform can save files (the page can; kittest and native cannot).
+    export_supported: bool,
+    /// Filled by the screenshot callback, emptied into `export`.
+    screenshot: ScreenshotSlot,
+    /// A file waiting for the platform layer.
+    export: Option<Export>,
+    /// Where the central view was drawn last frame (points), to crop screenshots.
+    central_rect: egui::Rect,
+    /// When a recording started (seconds of egui time).
+    recording_since: Option<f64>,
 }
 
 impl PlaygroundApp {
@@ -107,6 +130,11 @@ impl PlaygroundApp {
             show_embed_code: false,
             copied_at: None,
             moving: false,
+            export_supported: false,
+            screenshot: ScreenshotSlot::default(),
+            export: None,
+            central_rect: egui::Rect::NOTHING,
+            recording_since: None,
         }
     }
 
@@ -263,6 +291,16 @@ impl PlaygroundApp {
         }
     }
 
+    /// Offers the PNG and video buttons (the platform will act on [`Self::take_export`]).
+    pub fn set_export_supported(&mut self, supported: bool) {
+        self.export_supported = supported;
+    }
+
+    /// A file the user asked for, if any (taken once).
+    pub fn take_export(&mut self) -> Option<Export> {
+        self.export.take()
+    }
+
     /// Whether the current lesson was animating at the last frame.
     #[must_use]
     pub fn is_playing(&self) -> bool {
@@ -305,6 +343,14 @@ impl PlaygroundApp {
         };
         let moving = self.lessons[self.current].tick(&cx);
         self.moving = moving;
+        let shot = self.screenshot.lock().ok().and_then(|mut s| s.take());
+        if let Some(image) = shot {
+            self.export = Some(Export::Png(crop(
+                &image,
+                self.central_rect,
+                ui.ctx().pixels_per_point(),
+            )));
+        }
         if self.embed {
             self.embed_ui(ui, &cx);
             if moving {
@@ -362,6 +408,7 @@ impl PlaygroundApp {
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE.fill(ui.visuals().panel_fill))
             .show(ui, |ui| {
+                self.central_rect = ui.max_rect();
                 self.lessons[self.current].central(ui, &cx);
             });
         self.notes_ui(ui.ctx(), s);
@@ -439,6 +486,34 @@ impl PlaygroundApp {
                 self.copied_at = None;
             }
         }
+        if self.export_supported {
+            ui.horizontal(|ui| {
+                if ui.button(s.save_png).clicked() {
+                    let slot = self.screenshot.clone();
+                    let ctx = ui.ctx().clone();
+                    ui.ctx().request_screenshot(move |image| {
+                        if let Ok(mut s) = slot.lock() {
+                            *s = Some(image);
+                        }
+                        ctx.request_repaint();
+                    });
+                }
+                if ui.button(s.record_video).clicked() {
+                    self.lessons[self.current].set_playing(true);
+                    self.export = Some(Export::Video { seconds: 4.0 });
+                    self.recording_since = Some(now);
+                }
+            });
+            if let Some(at) = self.recording_since {
+                if now - at < 4.5 {
+                    ui.small(s.recording);
+                    ui.ctx()
+                        .request_repaint_after(std::time::Duration::from_millis(250));
+                } else {
+                    self.recording_since = None;
+                }
+            }
+        }
         if self.show_embed_code {
             ui.small(s.embed_code);
             let mut code = self.embed_code();
@@ -478,6 +553,20 @@ impl PlaygroundApp {
         if close {
             self.link_notes.clear();
         }
+    }
+}
+
+/// The part of a screenshot inside `rect` (points), clamped to the image.
+fn crop(image: &egui::ColorImage, rect: egui::Rect, pixels_per_point: f32) -> egui::ColorImage {
+    let full = egui::Rect::from_min_size(
+        egui::Pos2::ZERO,
+        egui::vec2(image.size[0] as f32, image.size[1] as f32) / pixels_per_point,
+    );
+    let rect = rect.intersect(full);
+    if rect.is_positive() {
+        image.region(&rect, Some(pixels_per_point))
+    } else {
+        image.clone()
     }
 }
 

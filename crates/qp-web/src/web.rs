@@ -5,6 +5,7 @@ use qp_app::lessons::Command;
 
 use crate::bench::Bench;
 use qp_app::i18n::Lang;
+use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
 /// Pushes of history entries closer than this are merged (typing a number is one change).
@@ -101,6 +102,15 @@ impl eframe::App for WebApp {
         {
             let _ = self.canvas.set_attribute("data-bench", &report);
         }
+        match self.inner.take_export() {
+            Some(qp_app::Export::Png(image)) => {
+                if let Err(e) = save_png(&image) {
+                    log::warn!("cannot save the picture: {e:?}");
+                }
+            }
+            Some(qp_app::Export::Video { seconds }) => record_video(seconds),
+            None => {}
+        }
         // The benchmark drives lessons itself; its states are not worth a link.
         if self.bench.is_none() {
             let fragment = self.inner.link();
@@ -113,6 +123,50 @@ impl eframe::App for WebApp {
 
     fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
         Some(self)
+    }
+}
+
+/// Downloads `image` as a PNG file (the browser encodes it through a 2D canvas).
+fn save_png(image: &egui::ColorImage) -> Result<(), JsValue> {
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let [w, h] = image.size.map(|n| n as u32);
+    let canvas: web_sys::HtmlCanvasElement = document.create_element("canvas")?.dyn_into()?;
+    canvas.set_width(w);
+    canvas.set_height(h);
+    let context: web_sys::CanvasRenderingContext2d = canvas
+        .get_context("2d")?
+        .ok_or("no 2D context")?
+        .dyn_into()?;
+    let bytes: Vec<u8> = image
+        .pixels
+        .iter()
+        .flat_map(egui::Color32::to_srgba_unmultiplied)
+        .collect();
+    let data =
+        web_sys::ImageData::new_with_u8_clamped_array_and_sh(wasm_bindgen::Clamped(&bytes), w, h)?;
+    context.put_image_data(&data, 0.0, 0.0)?;
+    let url = canvas.to_data_url_with_type("image/png")?;
+    let link: web_sys::HtmlAnchorElement = document.create_element("a")?.dyn_into()?;
+    link.set_href(&url);
+    link.set_download("quaternion-playground.png");
+    link.click();
+    Ok(())
+}
+
+/// Asks the page shell to record the canvas (its `qpRecordVideo`, a `MediaRecorder`).
+fn record_video(seconds: f32) {
+    let record = web_sys::window()
+        .and_then(|w| js_sys::Reflect::get(&w, &JsValue::from_str("qpRecordVideo")).ok())
+        .and_then(|f| f.dyn_into::<js_sys::Function>().ok());
+    match record {
+        Some(f) => {
+            if let Err(e) = f.call1(&JsValue::NULL, &JsValue::from_f64(f64::from(seconds))) {
+                log::warn!("cannot record: {e:?}");
+            }
+        }
+        None => log::warn!("this page shell cannot record video"),
     }
 }
 
@@ -189,6 +243,7 @@ impl WebHandle {
                         let _ = canvas_for_app.set_attribute("data-backend", &backend);
                     }
                     app.set_embed(query_flag("embed"));
+                    app.set_export_supported(true);
                     app.set_page_url(&page_url());
                     let fragment = current_fragment();
                     for note in app.apply_link(&fragment) {
