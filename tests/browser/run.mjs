@@ -77,8 +77,9 @@ async function suite(backend, expectedName) {
       assert(frames > 5, `only ${frames} frames while playing`);
     });
     // The other lessons, picked in the side panel's lesson list (egui draws it; rows are 23 px apart).
-    // Rows: 0 complex numbers, 1 algebra, 2 rotation (the landing lesson), 3 composition, 4 interpolation.
-    for (const [i, name, plays] of [[0, "2D complex numbers", true], [1, "algebra", false], [3, "composition", true], [4, "interpolation", true], [5, "cost", false], [6, "stability", false]]) {
+    // Rows: 0 complex numbers, 1 algebra, 2 rotation (the landing lesson), 3 composition, 4 interpolation,
+    // 5 representations, 6 the 3-sphere, 7 cost, 8 stability.
+    for (const [i, name, plays] of [[0, "2D complex numbers", true], [1, "algebra", false], [3, "composition", true], [4, "interpolation", true], [5, "representations (Space: gimbal lock)", true], [6, "3-sphere", true], [7, "cost", false], [8, "stability", false]]) {
       await check(`${backend}: ${name} lesson draws and plays`, async () => {
         await page.mouse.click(60, 86 + 23 * i);
         await page.mouse.move(5, 5);

@@ -118,10 +118,11 @@ fn play_moves_every_lesson() {
     for id in ids {
         let mut h = harness(id);
         let before = h.render().expect("render");
-        // The algebra and cost lessons are calculators: nothing to play.
+        // Calculators and tables have nothing to play; the representations lesson plays its
+        // gimbal-lock demonstration from its own button (and Space).
         if h.query_by_label("Play").is_none() {
             assert!(
-                ["algebra", "cost", "stability"].contains(&id),
+                ["algebra", "cost", "stability", "represent"].contains(&id),
                 "{id} has no Play button"
             );
             continue;

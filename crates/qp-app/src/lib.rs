@@ -9,6 +9,7 @@ pub mod i18n;
 pub mod lessons;
 pub mod link;
 pub mod plot;
+pub mod snippets;
 pub mod timeline;
 pub mod viewport;
 
@@ -515,14 +516,15 @@ impl PlaygroundApp {
             }
         }
         if self.show_embed_code {
-            ui.small(s.embed_code);
+            let label = ui.small(s.embed_code);
             let mut code = self.embed_code();
             ui.add(
                 egui::TextEdit::multiline(&mut code)
                     .font(egui::TextStyle::Monospace)
                     .desired_rows(3)
                     .desired_width(f32::INFINITY),
-            );
+            )
+            .labelled_by(label.id);
         }
     }
 

@@ -115,6 +115,8 @@ pub trait Visitor {
     fn flags(&mut self, key: &'static str, values: &mut [bool]);
     /// A whole number in `range`.
     fn uint(&mut self, key: &'static str, value: &mut u64, range: RangeInclusive<u64>);
+    /// A unit quaternion (w, x, y, z); a reader normalises a non-unit one, with a note.
+    fn unit_quat(&mut self, key: &'static str, value: &mut [f32; 4]);
     /// A list of rotations with a length in `len` and angles (degrees) in `degrees`.
     fn turns(
         &mut self,
@@ -166,6 +168,10 @@ impl Visitor for Collector {
 
     fn uint(&mut self, key: &'static str, value: &mut u64, _range: RangeInclusive<u64>) {
         self.fields.push((key, value.to_string()));
+    }
+
+    fn unit_quat(&mut self, key: &'static str, value: &mut [f32; 4]) {
+        self.fields.push((key, encode_floats(value)));
     }
 
     fn turns(
@@ -397,6 +403,24 @@ impl Visitor for Reader {
         }
     }
 
+    fn unit_quat(&mut self, key: &'static str, value: &mut [f32; 4]) {
+        let Some(text) = self.take(key) else { return };
+        let Some(q) = self.numbers(key, &text, 4, &(-1e6..=1e6)) else {
+            return;
+        };
+        let norm = q.iter().map(|v| f64::from(*v).powi(2)).sum::<f64>().sqrt();
+        if !(norm > 1e-6 && norm.is_finite()) {
+            self.notes.push(Note::Unreadable(key.to_owned()));
+            return;
+        }
+        if (norm - 1.0).abs() > 1e-4 {
+            self.notes.push(Note::Normalised(key.to_owned()));
+            *value = [q[0], q[1], q[2], q[3]].map(|c| (f64::from(c) / norm) as f32);
+        } else {
+            *value = [q[0], q[1], q[2], q[3]];
+        }
+    }
+
     fn turns(
         &mut self,
         key: &'static str,
@@ -471,6 +495,17 @@ impl Visitor for Randomizer {
     fn flags(&mut self, _key: &'static str, values: &mut [bool]) {
         for v in values {
             *v = self.next_u64().is_multiple_of(2);
+        }
+    }
+
+    fn unit_quat(&mut self, _key: &'static str, value: &mut [f32; 4]) {
+        loop {
+            let q = [(); 4].map(|()| self.in_range(&(-1.0..=1.0)));
+            let norm = q.iter().map(|v| f64::from(*v).powi(2)).sum::<f64>().sqrt();
+            if norm > 0.1 {
+                *value = q.map(|c| (f64::from(c) / norm) as f32);
+                return;
+            }
         }
     }
 

@@ -44,9 +44,7 @@ fn literals(src: &str) -> Vec<(usize, String, String)> {
 }
 
 /// Literals with words that are still not prose to translate, and why.
-const NOT_PROSE: [(&str, &str); 8] = [
-    ("start", "an egui id of the start orientation's widgets"),
-    ("end", "an egui id of the end orientation's widgets"),
+const NOT_PROSE: [(&str, &str); 6] = [
     ("key{i}", "an egui id of a keyframe's widgets"),
     ("cost_{group:?}", "an egui id of a cost table"),
     (
@@ -78,6 +76,8 @@ fn allowed(text: &str, before: &str) -> bool {
         "visit_turns(v, ",
         "visit_camera(v, ",
         "id: &str = ",
+        // The id argument of `AxisAngleInput::ui`.
+        ".ui(ui, s, ",
     ];
     if id_contexts
         .iter()
@@ -86,7 +86,11 @@ fn allowed(text: &str, before: &str) -> bool {
         return true;
     }
     // A lesson's id is returned alone on its line.
-    if before.trim().is_empty() && !text.is_empty() && text.chars().all(|c| c.is_ascii_lowercase())
+    if before.trim().is_empty()
+        && !text.is_empty()
+        && text
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit())
     {
         return true;
     }
@@ -111,7 +115,7 @@ fn allowed(text: &str, before: &str) -> bool {
 }
 
 /// Function names of the lecture's formulas, the same in both languages.
-const NOTATION: [&str; 6] = ["arg", "det", "sin", "cos", "sqrt", "ZYX"];
+const NOTATION: [&str; 7] = ["arg", "det", "sin", "cos", "sqrt", "ZYX", "rad"];
 
 #[test]
 fn no_lesson_file_holds_a_literal_ui_string() {

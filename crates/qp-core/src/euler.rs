@@ -61,7 +61,9 @@ impl Axis {
         }
     }
 
-    const fn letter(self, upper: bool) -> char {
+    /// The axis's letter: uppercase for a moving (intrinsic) axis, lowercase for a fixed one.
+    #[must_use]
+    pub const fn letter(self, upper: bool) -> char {
         match (self, upper) {
             (Self::X, true) => 'X',
             (Self::Y, true) => 'Y',

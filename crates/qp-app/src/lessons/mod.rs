@@ -6,7 +6,9 @@ mod complex2d;
 mod composition;
 mod cost;
 mod interpolation;
+mod represent;
 mod rotation;
+mod sphere3;
 mod stability;
 
 use crate::i18n::Strings;
@@ -111,6 +113,8 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
         Box::new(rotation::RotationLesson::default()),
         Box::new(composition::CompositionLesson::default()),
         Box::new(interpolation::InterpolationLesson::default()),
+        Box::new(represent::RepresentLesson::default()),
+        Box::new(sphere3::Sphere3Lesson::default()),
         Box::new(cost::CostLesson::default()),
         Box::new(stability::StabilityLesson::default()),
     ]

@@ -1,0 +1,739 @@
+//! One rotation, every representation: quaternion, matrix, axis–angle, rotation vector and
+//! Euler angles in the 24 conventions, converted live; gimbal lock; copy as code.
+//!
+//! The lecture's memory table (matrix 9, quaternion 4, axis–angle 4, rotation vector 3)
+//! is here as editable numbers: each group is a way of writing the same rotation.
+
+use qp_core::euler::{EulerAngles, EulerSequence};
+use qp_core::{AxisAngle, Mat3, Quat, RotationError, RotationVector, Vec3};
+use qp_render::{OrbitCamera, Scene};
+
+use super::common;
+use super::{Command, Lesson, LessonContext};
+use crate::i18n::Strings;
+use crate::link::Visitor;
+use crate::snippets::{self, Library};
+use crate::timeline::Timeline;
+use crate::viewport;
+
+/// The representations, in the order the panel shows them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Group {
+    Quat,
+    Matrix,
+    AxisAngle,
+    RotVec,
+    Euler,
+}
+
+/// Text as typed in each field (so a wrong entry stays on screen with its message).
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Fields {
+    quat: [String; 4],
+    matrix: [String; 9],
+    axis: [String; 3],
+    angle: String,
+    rotvec: [String; 3],
+    euler: [String; 3],
+}
+
+/// Why a group's entry is refused, and the repair it offers.
+#[derive(Clone, Debug, PartialEq)]
+struct Refusal {
+    group: Group,
+    message: String,
+    /// "Normalise" / "orthonormalise": the rotation the repair gives.
+    repair: Option<Quat<f64>>,
+}
+
+/// State of the representations lesson.
+pub struct RepresentLesson {
+    /// The rotation every group shows: unit, (w, x, y, z), f32 as links carry it.
+    q: [f32; 4],
+    /// Index into [`EulerSequence::all`].
+    seq: u64,
+    /// Angles in degrees (else radians).
+    degrees: bool,
+    /// Quaternion fields in (x, y, z, w) order (else (w, x, y, z)).
+    xyzw: bool,
+    fields: Fields,
+    refusal: Option<Refusal>,
+    library: usize,
+    /// The gimbal-lock demonstration: angle 1 swings on [0, 1], angle 3 on [1, 2].
+    timeline: Timeline,
+    camera: OrbitCamera,
+    /// The values the fields were last written from (to refresh them only on a change).
+    shown: ([f32; 4], u64, bool, bool),
+}
+
+impl Default for RepresentLesson {
+    fn default() -> Self {
+        // Yaw, pitch, roll (intrinsic ZYX): the convention most students meet first.
+        let seq = EulerSequence::all()
+            .iter()
+            .position(|q| q.to_string() == "ZYX")
+            .unwrap_or(0) as u64;
+        let q = Quat::from_euler(
+            sequence(seq),
+            [
+                30_f64.to_radians(),
+                20_f64.to_radians(),
+                10_f64.to_radians(),
+            ],
+        );
+        let mut lesson = Self {
+            q: [q.w, q.x, q.y, q.z].map(|v| v as f32),
+            seq,
+            degrees: true,
+            xyzw: false,
+            fields: Fields::default(),
+            refusal: None,
+            library: 0,
+            timeline: Timeline::new(2.0, 0.4, 0.1),
+            camera: OrbitCamera::default(),
+            shown: ([0.0; 4], u64::MAX, false, false),
+        };
+        lesson.refresh(None);
+        lesson
+    }
+}
+
+fn sequence(i: u64) -> EulerSequence {
+    let all = EulerSequence::all();
+    all[(i as usize).min(all.len() - 1)]
+}
+
+/// A number as the fields show it: six decimals, no trailing zeros, never "-0".
+fn show(v: f64) -> String {
+    let s = format!("{v:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" || s.is_empty() {
+        "0".to_owned()
+    } else {
+        s.to_owned()
+    }
+}
+
+/// Reads typed numbers; the message says which one and why.
+fn parse<const N: usize>(texts: &[String], s: &Strings) -> Result<[f64; N], String> {
+    let mut out = [0.0; N];
+    for (i, t) in texts.iter().take(N).enumerate() {
+        match t.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() => out[i] = v,
+            Ok(_) => return Err(s.err_not_finite.to_owned()),
+            Err(_) => {
+                return Err(format!(
+                    "{}: \"{}\"",
+                    s.err_not_a_number,
+                    crate::link::printable(t.trim())
+                ));
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn error_text(e: &RotationError, s: &Strings) -> String {
+    match e {
+        RotationError::NonFinite => s.err_not_finite.to_owned(),
+        RotationError::ZeroVector | RotationError::ZeroNorm => s.err_zero_axis.to_owned(),
+        RotationError::NotARotation {
+            orthogonality_error,
+            determinant,
+        } => format!(
+            "{} (|R^T R - I| = {orthogonality_error:.2e}, det = {determinant:.4})",
+            s.err_not_rotation
+        ),
+        other => other.to_string(),
+    }
+}
+
+impl RepresentLesson {
+    fn quat(&self) -> Quat<f64> {
+        let [w, x, y, z] = self.q.map(f64::from);
+        Quat::new(w, x, y, z)
+    }
+
+    fn set_quat(&mut self, q: Quat<f64>) {
+        let q = q.normalize().unwrap_or_else(|_| Quat::identity());
+        self.q = [q.w, q.x, q.y, q.z].map(|v| v as f32);
+    }
+
+    fn unit(&self) -> f64 {
+        if self.degrees {
+            1_f64.to_radians()
+        } else {
+            1.0
+        }
+    }
+
+    /// Rewrites every group's fields from the rotation, except `keep` (the one being typed in).
+    fn refresh(&mut self, keep: Option<Group>) {
+        let q = self.quat();
+        let u = self.unit();
+        let f = &mut self.fields;
+        if keep != Some(Group::Quat) {
+            let values = if self.xyzw {
+                [q.x, q.y, q.z, q.w]
+            } else {
+                [q.w, q.x, q.y, q.z]
+            };
+            f.quat = values.map(show);
+        }
+        if keep != Some(Group::Matrix) {
+            let m = q.to_mat3().m;
+            f.matrix = std::array::from_fn(|i| show(m[i / 3][i % 3]));
+        }
+        if keep != Some(Group::AxisAngle) {
+            let aa = q.to_axis_angle();
+            f.axis = [aa.axis.x, aa.axis.y, aa.axis.z].map(show);
+            f.angle = show(aa.angle / u);
+        }
+        if keep != Some(Group::RotVec) {
+            let v = RotationVector::from_quat(q).v;
+            f.rotvec = [v.x, v.y, v.z].map(|c| show(c / u));
+        }
+        if keep != Some(Group::Euler) {
+            let e = q.to_euler(sequence(self.seq));
+            f.euler = e.angles.map(|a| show(a / u));
+        }
+        self.shown = (self.q, self.seq, self.degrees, self.xyzw);
+    }
+
+    /// Reads the group just edited; on success the rotation and every other group follow.
+    fn edited(&mut self, group: Group, s: &Strings) {
+        match self.read(group, s) {
+            Ok(q) => {
+                self.set_quat(q);
+                self.refusal = None;
+                self.refresh(Some(group));
+            }
+            Err((message, repair)) => {
+                self.refusal = Some(Refusal {
+                    group,
+                    message,
+                    repair,
+                });
+            }
+        }
+    }
+
+    #[allow(clippy::type_complexity, reason = "a message and an optional repair")]
+    fn read(&self, group: Group, s: &Strings) -> Result<Quat<f64>, (String, Option<Quat<f64>>)> {
+        let no_repair = |m: String| (m, None);
+        let u = self.unit();
+        match group {
+            Group::Quat => {
+                let v = parse::<4>(&self.fields.quat, s).map_err(no_repair)?;
+                let q = if self.xyzw {
+                    Quat::new(v[3], v[0], v[1], v[2])
+                } else {
+                    Quat::new(v[0], v[1], v[2], v[3])
+                };
+                let norm = q.norm();
+                if (norm - 1.0).abs() > 1e-4 {
+                    let repair = q.normalize().ok();
+                    return Err((format!("{} (|Q| = {norm:.6})", s.err_not_unit), repair));
+                }
+                Ok(q)
+            }
+            Group::Matrix => {
+                let v = parse::<9>(&self.fields.matrix, s).map_err(no_repair)?;
+                let m =
+                    Mat3::from_rows([[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]]);
+                match m.check_rotation(1e-4) {
+                    Ok(()) => Ok(m.to_quat()),
+                    Err(e) => {
+                        let repair = m
+                            .orthonormalize()
+                            .ok()
+                            .filter(|r| r.determinant() > 0.0)
+                            .map(|r| r.to_quat());
+                        Err((error_text(&e, s), repair))
+                    }
+                }
+            }
+            Group::AxisAngle => {
+                let n = parse::<3>(&self.fields.axis, s).map_err(no_repair)?;
+                let [a] =
+                    parse::<1>(std::slice::from_ref(&self.fields.angle), s).map_err(no_repair)?;
+                AxisAngle::new(Vec3::new(n[0], n[1], n[2]), a * u)
+                    .map(|aa| aa.to_quat())
+                    .map_err(|e| no_repair(error_text(&e, s)))
+            }
+            Group::RotVec => {
+                let v = parse::<3>(&self.fields.rotvec, s).map_err(no_repair)?;
+                Ok(RotationVector::new(Vec3::new(v[0], v[1], v[2]) * u).to_quat())
+            }
+            Group::Euler => {
+                let a = parse::<3>(&self.fields.euler, s).map_err(no_repair)?;
+                Ok(Quat::from_euler(sequence(self.seq), a.map(|x| x * u)))
+            }
+        }
+    }
+
+    /// The Euler angles shown (radians): the fields while they are valid, else the rotation's.
+    fn euler_angles(&self, s: &Strings) -> EulerAngles<f64> {
+        let seq = sequence(self.seq);
+        match parse::<3>(&self.fields.euler, s) {
+            Ok(a) => EulerAngles {
+                seq,
+                angles: a.map(|x| x * self.unit()),
+                gimbal_lock: false,
+            },
+            Err(_) => self.quat().to_euler(seq),
+        }
+    }
+
+    /// How close the middle angle is to its singular value (1: locked).
+    fn lock_closeness(seq: EulerSequence, middle: f64) -> f64 {
+        if seq.is_tait_bryan() {
+            middle.sin().abs()
+        } else {
+            middle.cos().abs()
+        }
+    }
+
+    /// The angles drawn: during the demonstration, angle 1 then angle 3 swing by 40°.
+    fn drawn_angles(&self, s: &Strings) -> [f64; 3] {
+        let mut a = self.euler_angles(s).angles;
+        let t = f64::from(self.timeline.t);
+        let swing = 40_f64.to_radians();
+        if self.timeline.playing || t > 0.0 {
+            if t < 1.0 {
+                a[0] += swing * (std::f64::consts::PI * t).sin();
+            } else {
+                a[2] += swing * (std::f64::consts::PI * (t - 1.0)).sin();
+            }
+        }
+        a
+    }
+
+    fn scene(&self, s: &Strings) -> Scene {
+        let mut scene = Scene::default();
+        scene.add_world_axes(1.9);
+        let seq = sequence(self.seq);
+        let angles = self.drawn_angles(s);
+        let q = Quat::from_euler(seq, angles);
+        scene
+            .items
+            .push(common::aeroplane(common::world_from_body(q.cast()), 1.0));
+        // The gimbals as an intrinsic chain: ring k turns about its axis carried by rings 0..k.
+        let (axes, angles) = if seq.intrinsic {
+            (seq.axes, angles)
+        } else {
+            let r = seq.reversed();
+            (r.axes, [angles[2], angles[1], angles[0]])
+        };
+        let mut carried = Quat::<f64>::identity();
+        for (k, (axis, angle)) in axes.iter().zip(angles).enumerate() {
+            let mut e = [0.0; 3];
+            e[axis.index()] = 1.0;
+            let d = carried.mul_vec3(Vec3::new(e[0], e[1], e[2]));
+            let radius = 1.75 - 0.2 * k as f64;
+            let color = [
+                egui::Color32::from_rgb(235, 90, 90),
+                egui::Color32::from_rgb(90, 200, 110),
+                egui::Color32::from_rgb(90, 140, 245),
+            ][axis.index()];
+            scene.add_polyline(&ring(d, carried, radius), 0.022, common::rgba(color));
+            common::add_axis(&mut scene, [d.x as f32, d.y as f32, d.z as f32], color);
+            let turn = Quat::from_axis_angle(Vec3::new(e[0], e[1], e[2]), angle)
+                .unwrap_or_else(|_| Quat::identity());
+            carried *= turn;
+        }
+        scene
+    }
+}
+
+/// A circle of `radius` about direction `d`, turning with `frame` (so it shows the gimbal's angle).
+fn ring(d: Vec3<f64>, frame: Quat<f64>, radius: f64) -> Vec<[f32; 3]> {
+    let helper = if d.x.abs() < 0.9 {
+        Vec3::new(1.0, 0.0, 0.0)
+    } else {
+        Vec3::new(0.0, 1.0, 0.0)
+    };
+    let u = frame.mul_vec3(helper);
+    let u = (u - d * d.dot(u))
+        .normalize()
+        .unwrap_or(Vec3::new(0.0, 0.0, 1.0));
+    let v = d.cross(u);
+    (0..=72)
+        .map(|i| {
+            let a = f64::from(i) / 72.0 * std::f64::consts::TAU;
+            let p = (u * a.cos() + v * a.sin()) * radius;
+            [p.x as f32, p.y as f32, p.z as f32]
+        })
+        .collect()
+}
+
+fn number_fields(ui: &mut egui::Ui, texts: &mut [String], names: &[&str]) -> bool {
+    let mut changed = false;
+    for (text, name) in texts.iter_mut().zip(names) {
+        let label = ui.label(*name);
+        changed |= ui
+            .add(egui::TextEdit::singleline(text).desired_width(62.0))
+            .labelled_by(label.id)
+            .changed();
+    }
+    changed
+}
+
+impl Lesson for RepresentLesson {
+    fn id(&self) -> &'static str {
+        "represent"
+    }
+
+    fn title(&self, s: &'static Strings) -> &'static str {
+        s.represent_title
+    }
+
+    fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
+        let s = cx.s;
+        ui.label(s.represent_intro);
+        ui.horizontal(|ui| {
+            let mut changed = ui
+                .radio_value(&mut self.degrees, true, s.unit_degrees)
+                .changed();
+            changed |= ui
+                .radio_value(&mut self.degrees, false, s.unit_radians)
+                .changed();
+            if changed {
+                self.refresh(None);
+            }
+        });
+        let mut edited = None;
+        let names = |xyzw: bool| {
+            if xyzw {
+                ["x", "y", "z", "w"]
+            } else {
+                ["w", "x", "y", "z"]
+            }
+        };
+
+        ui.separator();
+        ui.horizontal(|ui| {
+            ui.strong(s.quaternion);
+            if ui.checkbox(&mut self.xyzw, s.order_xyzw).changed() {
+                self.refresh(None);
+            }
+        });
+        ui.horizontal(|ui| {
+            if number_fields(ui, &mut self.fields.quat, &names(self.xyzw)) {
+                edited = Some(Group::Quat);
+            }
+        });
+        self.refusal_ui(ui, s, Group::Quat);
+
+        ui.strong(s.matrix_title);
+        for r in 0..3 {
+            ui.horizontal(|ui| {
+                let label = ui.small(format!("{} {}", s.row, r + 1));
+                for c in 0..3 {
+                    let text = &mut self.fields.matrix[3 * r + c];
+                    if ui
+                        .add(egui::TextEdit::singleline(text).desired_width(78.0))
+                        .labelled_by(label.id)
+                        .changed()
+                    {
+                        edited = Some(Group::Matrix);
+                    }
+                }
+            });
+        }
+        self.refusal_ui(ui, s, Group::Matrix);
+
+        ui.strong(s.axis_angle_title);
+        ui.horizontal(|ui| {
+            if number_fields(ui, &mut self.fields.axis, &[s.axis_x, s.axis_y, s.axis_z]) {
+                edited = Some(Group::AxisAngle);
+            }
+        });
+        ui.horizontal(|ui| {
+            let label = ui.label(s.angle_short);
+            if ui
+                .add(egui::TextEdit::singleline(&mut self.fields.angle).desired_width(80.0))
+                .labelled_by(label.id)
+                .changed()
+            {
+                edited = Some(Group::AxisAngle);
+            }
+            ui.label(if self.degrees { "°" } else { "rad" });
+        });
+        self.refusal_ui(ui, s, Group::AxisAngle);
+
+        ui.strong(s.rotation_vector_title);
+        ui.horizontal(|ui| {
+            if number_fields(ui, &mut self.fields.rotvec, &["x", "y", "z"]) {
+                edited = Some(Group::RotVec);
+            }
+        });
+        self.refusal_ui(ui, s, Group::RotVec);
+
+        ui.separator();
+        ui.strong(s.euler_title);
+        let seq = sequence(self.seq);
+        let describe = |q: EulerSequence| {
+            format!(
+                "{q} — {}",
+                if q.intrinsic {
+                    s.intrinsic
+                } else {
+                    s.extrinsic
+                }
+            )
+        };
+        ui.horizontal(|ui| {
+            let label = ui.label(s.convention);
+            egui::ComboBox::from_id_salt("represent_sequence")
+                .selected_text(describe(seq))
+                .show_ui(ui, |ui| {
+                    for (i, q) in EulerSequence::all().into_iter().enumerate() {
+                        ui.selectable_value(&mut self.seq, i as u64, describe(q));
+                    }
+                })
+                .response
+                .labelled_by(label.id);
+        });
+        if self.seq != self.shown.1 {
+            self.refresh(None);
+        }
+        let frame = if seq.intrinsic {
+            s.about_moving
+        } else {
+            s.about_fixed
+        };
+        for (k, ordinal) in [s.first, s.second, s.third].into_iter().enumerate() {
+            ui.horizontal(|ui| {
+                let label = ui.label(format!(
+                    "{ordinal}: {} {}",
+                    seq.axes[k].letter(seq.intrinsic),
+                    frame
+                ));
+                if ui
+                    .add(egui::TextEdit::singleline(&mut self.fields.euler[k]).desired_width(80.0))
+                    .labelled_by(label.id)
+                    .changed()
+                {
+                    edited = Some(Group::Euler);
+                }
+            });
+        }
+        self.refusal_ui(ui, s, Group::Euler);
+        let angles = self.euler_angles(s).angles;
+        let closeness = Self::lock_closeness(seq, angles[1]);
+        if closeness > 0.995 {
+            ui.colored_label(ui.visuals().warn_fg_color, s.gimbal_locked);
+        } else {
+            ui.small(s.gimbal_hint);
+        }
+        ui.horizontal(|ui| {
+            if ui.button(s.gimbal_demo).clicked() {
+                // Put the middle angle at its singular value, then swing angle 1, then angle 3.
+                let middle = if seq.is_tait_bryan() { 90.0_f64 } else { 0.0 };
+                let u = self.unit();
+                self.fields.euler[1] = show(middle.to_radians() / u);
+                self.edited(Group::Euler, s);
+                self.timeline.t = 0.0;
+                self.timeline.playing = true;
+                self.timeline.looping = true;
+            }
+            if self.timeline.playing && ui.button(s.pause).clicked() {
+                self.timeline.command(Command::Pause);
+                self.timeline.t = 0.0;
+            }
+        });
+        if self.timeline.playing {
+            ui.small(if self.timeline.t < 1.0 {
+                s.gimbal_moving_first
+            } else {
+                s.gimbal_moving_third
+            });
+        }
+        if let Some(group) = edited {
+            self.edited(group, s);
+        }
+
+        ui.separator();
+        let code_heading = ui.strong(s.copy_as_code);
+        ui.horizontal(|ui| {
+            let label = ui.label(s.library);
+            egui::ComboBox::from_id_salt("represent_library")
+                .selected_text(Library::ALL[self.library.min(4)].name())
+                .show_ui(ui, |ui| {
+                    for (i, lib) in Library::ALL.into_iter().enumerate() {
+                        ui.selectable_value(&mut self.library, i, lib.name());
+                    }
+                })
+                .response
+                .labelled_by(label.id);
+        });
+        let q = self.quat();
+        let mut code = snippets::snippet(Library::ALL[self.library.min(4)], [q.w, q.x, q.y, q.z]);
+        if ui.button(s.copy_code).clicked() {
+            ui.ctx().copy_text(code.clone());
+        }
+        ui.add(
+            egui::TextEdit::multiline(&mut code)
+                .font(egui::TextStyle::Monospace)
+                .desired_rows(3)
+                .desired_width(f32::INFINITY),
+        )
+        .labelled_by(code_heading.id);
+    }
+
+    fn central(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
+        if !cx.has_renderer {
+            ui.centered_and_justified(|ui| ui.label(cx.s.no_gpu));
+            return;
+        }
+        let size = ui.available_size();
+        let scene = self.scene(cx.s);
+        viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+    }
+
+    fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
+        self.timeline.tick(cx.dt)
+    }
+
+    fn set_playing(&mut self, playing: bool) {
+        self.timeline.playing = playing;
+    }
+
+    fn command(&mut self, command: Command) {
+        if command == Command::Reset {
+            *self = Self::default();
+        }
+        self.timeline.command(command);
+    }
+
+    fn visit_link(&mut self, v: &mut dyn Visitor) {
+        v.unit_quat("q", &mut self.q);
+        v.uint("seq", &mut self.seq, 0..=23);
+        v.flag("deg", &mut self.degrees);
+        v.flag("xyzw", &mut self.xyzw);
+        self.timeline.visit_link(v);
+        super::visit_camera(v, "c", &mut self.camera);
+        // Fields follow a loaded link; writing a link leaves the user's typing alone.
+        if self.shown != (self.q, self.seq, self.degrees, self.xyzw) {
+            self.refusal = None;
+            self.refresh(None);
+        }
+    }
+}
+
+impl RepresentLesson {
+    /// The refusal message under `group`, with its repair button.
+    fn refusal_ui(&mut self, ui: &mut egui::Ui, s: &Strings, group: Group) {
+        let Some(r) = self.refusal.as_ref().filter(|r| r.group == group) else {
+            return;
+        };
+        ui.colored_label(ui.visuals().error_fg_color, &r.message);
+        ui.small(s.nothing_changed);
+        if let Some(q) = r.repair {
+            let label = if group == Group::Matrix {
+                s.orthonormalise
+            } else {
+                s.normalise
+            };
+            if ui.button(label).clicked() {
+                self.set_quat(q);
+                self.refusal = None;
+                self.refresh(None);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::i18n::EN;
+
+    fn lesson() -> RepresentLesson {
+        RepresentLesson::default()
+    }
+
+    #[test]
+    fn a_valid_edit_moves_every_other_group() {
+        let mut l = lesson();
+        l.fields.axis = ["0".into(), "0".into(), "1".into()];
+        l.fields.angle = "90".into();
+        l.edited(Group::AxisAngle, &EN);
+        assert!(l.refusal.is_none());
+        assert_eq!(
+            l.fields.quat,
+            ["0.707107", "0", "0", "0.707107"].map(String::from)
+        );
+        assert_eq!(l.fields.matrix[1], "-1");
+        assert_eq!(l.fields.rotvec, ["0", "0", "90"].map(String::from));
+    }
+
+    #[test]
+    fn invalid_entries_change_nothing_and_offer_the_repair() {
+        let mut l = lesson();
+        let before = (l.q, l.fields.matrix.clone());
+        l.fields.quat = ["1".into(), "1".into(), "0".into(), "0".into()];
+        l.edited(Group::Quat, &EN);
+        let r = l.refusal.clone().expect("refused");
+        assert!(r.message.contains("1.414214"), "{}", r.message);
+        assert_eq!(l.q.map(f32::to_bits), before.0.map(f32::to_bits));
+        assert_eq!(l.fields.matrix, before.1);
+        let fixed = r.repair.expect("normalise");
+        assert!((fixed.w - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12);
+        for bad in ["abc", "NaN", "inf", ""] {
+            l.fields.euler[0] = bad.into();
+            l.edited(Group::Euler, &EN);
+            assert!(
+                l.refusal.as_ref().is_some_and(|r| r.repair.is_none()),
+                "{bad}"
+            );
+            assert_eq!(l.q.map(f32::to_bits), before.0.map(f32::to_bits));
+        }
+        l.fields.matrix = ["1", "0.1", "0", "0", "1", "0", "0", "0", "1"].map(String::from);
+        l.edited(Group::Matrix, &EN);
+        let r = l.refusal.clone().expect("not a rotation");
+        assert!(
+            r.repair.is_some() && r.message.contains("det"),
+            "{}",
+            r.message
+        );
+        l.fields.matrix = ["1", "0", "0", "0", "1", "0", "0", "0", "-1"].map(String::from);
+        l.edited(Group::Matrix, &EN);
+        // A reflection is refused (det −1); Gram–Schmidt keeps its first two columns.
+        let r = l.refusal.clone().expect("a reflection");
+        assert!(r.message.contains("det = -1"), "{}", r.message);
+        assert!(
+            r.repair
+                .is_some_and(|q| q.same_rotation(Quat::identity(), 1e-12))
+        );
+        assert_eq!(l.q.map(f32::to_bits), before.0.map(f32::to_bits));
+    }
+
+    #[test]
+    fn every_convention_reads_back_the_same_rotation() {
+        let mut l = lesson();
+        let q = l.quat();
+        for i in 0..24 {
+            l.seq = i;
+            l.refresh(None);
+            l.edited(Group::Euler, &EN);
+            assert!(l.quat().same_rotation(q, 1e-5), "{}", sequence(i));
+        }
+    }
+
+    #[test]
+    fn the_demonstration_puts_the_middle_angle_at_the_lock() {
+        for i in [0_u64, 1, 6] {
+            let mut l = lesson();
+            l.seq = i;
+            l.refresh(None);
+            let seq = sequence(i);
+            let middle = if seq.is_tait_bryan() { 90_f64 } else { 0.0 };
+            l.fields.euler[1] = show(middle);
+            l.edited(Group::Euler, &EN);
+            let a = l.euler_angles(&EN).angles;
+            assert!(RepresentLesson::lock_closeness(seq, a[1]) > 0.999, "{seq}");
+        }
+    }
+}
