@@ -43,15 +43,21 @@ impl Library {
     }
 }
 
-/// A number with nine decimals, without trailing zeros (and never "-0").
-fn num(v: f64) -> String {
-    let s = format!("{v:.9}");
+/// `v` with `decimals` decimals, without trailing zeros (and never "-0").
+#[must_use]
+pub fn trimmed(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" || s.is_empty() {
         "0".to_owned()
     } else {
         s.to_owned()
     }
+}
+
+/// A number as snippets print it: nine decimals, enough for f32 and most f64 uses.
+fn num(v: f64) -> String {
+    trimmed(v, 9)
 }
 
 /// The rotation `q` = (w, x, y, z) of this page's frame, as code for `lib`.

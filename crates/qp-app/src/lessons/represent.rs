@@ -48,8 +48,8 @@ struct Refusal {
 
 /// State of the representations lesson.
 pub struct RepresentLesson {
-    /// The rotation every group shows: unit, (w, x, y, z), f32 as links carry it.
-    q: [f32; 4],
+    /// The rotation every group shows: unit, (w, x, y, z).
+    q: [f64; 4],
     /// Index into [`EulerSequence::all`].
     seq: u64,
     /// Angles in degrees (else radians).
@@ -63,7 +63,7 @@ pub struct RepresentLesson {
     timeline: Timeline,
     camera: OrbitCamera,
     /// The values the fields were last written from (to refresh them only on a change).
-    shown: ([f32; 4], u64, bool, bool),
+    shown: ([f64; 4], u64, bool, bool),
 }
 
 impl Default for RepresentLesson {
@@ -82,7 +82,7 @@ impl Default for RepresentLesson {
             ],
         );
         let mut lesson = Self {
-            q: [q.w, q.x, q.y, q.z].map(|v| v as f32),
+            q: [q.w, q.x, q.y, q.z],
             seq,
             degrees: true,
             xyzw: false,
@@ -105,13 +105,7 @@ fn sequence(i: u64) -> EulerSequence {
 
 /// A number as the fields show it: six decimals, no trailing zeros, never "-0".
 fn show(v: f64) -> String {
-    let s = format!("{v:.6}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" || s.is_empty() {
-        "0".to_owned()
-    } else {
-        s.to_owned()
-    }
+    snippets::trimmed(v, 6)
 }
 
 /// Reads typed numbers; the message says which one and why.
@@ -150,13 +144,13 @@ fn error_text(e: &RotationError, s: &Strings) -> String {
 
 impl RepresentLesson {
     fn quat(&self) -> Quat<f64> {
-        let [w, x, y, z] = self.q.map(f64::from);
+        let [w, x, y, z] = self.q;
         Quat::new(w, x, y, z)
     }
 
     fn set_quat(&mut self, q: Quat<f64>) {
         let q = q.normalize().unwrap_or_else(|_| Quat::identity());
-        self.q = [q.w, q.x, q.y, q.z].map(|v| v as f32);
+        self.q = [q.w, q.x, q.y, q.z];
     }
 
     fn unit(&self) -> f64 {
@@ -608,7 +602,13 @@ impl Lesson for RepresentLesson {
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {
-        v.unit_quat("q", &mut self.q);
+        // Links carry f32: the rotation changes only when the link says something else.
+        let before = self.q.map(|c| c as f32);
+        let mut q = before;
+        v.unit_quat("q", &mut q);
+        if q.map(f32::to_bits) != before.map(f32::to_bits) {
+            self.q = q.map(f64::from);
+        }
         v.uint("seq", &mut self.seq, 0..=23);
         v.flag("deg", &mut self.degrees);
         v.flag("xyzw", &mut self.xyzw);
@@ -677,7 +677,7 @@ mod tests {
         l.edited(Group::Quat, &EN);
         let r = l.refusal.clone().expect("refused");
         assert!(r.message.contains("1.414214"), "{}", r.message);
-        assert_eq!(l.q.map(f32::to_bits), before.0.map(f32::to_bits));
+        assert_eq!(l.q.map(f64::to_bits), before.0.map(f64::to_bits));
         assert_eq!(l.fields.matrix, before.1);
         let fixed = r.repair.expect("normalise");
         assert!((fixed.w - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12);
@@ -688,7 +688,7 @@ mod tests {
                 l.refusal.as_ref().is_some_and(|r| r.repair.is_none()),
                 "{bad}"
             );
-            assert_eq!(l.q.map(f32::to_bits), before.0.map(f32::to_bits));
+            assert_eq!(l.q.map(f64::to_bits), before.0.map(f64::to_bits));
         }
         l.fields.matrix = ["1", "0.1", "0", "0", "1", "0", "0", "0", "1"].map(String::from);
         l.edited(Group::Matrix, &EN);
@@ -707,7 +707,7 @@ mod tests {
             r.repair
                 .is_some_and(|q| q.same_rotation(Quat::identity(), 1e-12))
         );
-        assert_eq!(l.q.map(f32::to_bits), before.0.map(f32::to_bits));
+        assert_eq!(l.q.map(f64::to_bits), before.0.map(f64::to_bits));
     }
 
     #[test]
