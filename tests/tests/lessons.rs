@@ -136,3 +136,14 @@ fn play_moves_every_lesson() {
     }
     assert!(animated >= 4, "only {animated} lessons animate");
 }
+
+#[test]
+fn the_stability_repair_button_shows_the_repaired_errors() {
+    let s = &qp_app::i18n::EN;
+    let mut h = harness("stability");
+    assert!(h.query_by_label(s.stab_m_reortho).is_none());
+    h.get_by_label(s.stab_repair).click();
+    h.run();
+    assert!(h.query_by_label(s.stab_m_reortho).is_some());
+    assert!(h.query_by_label(s.stab_q_renorm).is_some());
+}

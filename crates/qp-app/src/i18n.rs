@@ -301,6 +301,8 @@ pub struct Strings {
     pub sphere3_legend_family: &'static str,
     pub sphere3_legend_minus: &'static str,
     pub row: &'static str,
+    pub stab_repair: &'static str,
+    pub stab_repair_hint: &'static str,
 }
 
 /// English.
@@ -541,6 +543,8 @@ pub const EN: Strings = Strings {
     sphere3_legend_family: "Yellow: the rotations about q0's axis, cos(θ/2) + sin(θ/2) N, a circle through 1 and −1: a full turn (θ = 360°) reaches −1, two turns come back to 1.",
     sphere3_legend_minus: "A point too close to the pole goes off to infinity and is not drawn.",
     row: "row",
+    stab_repair: "Repair: re-orthonormalise / renormalise at every step",
+    stab_repair_hint: "After every composition the matrix takes one polar step and the quaternion is divided by its norm; the light curves and the extra rows show what that buys.",
 };
 
 /// French.
@@ -781,4 +785,6 @@ pub const FR: Strings = Strings {
     sphere3_legend_family: "Jaune : les rotations autour de l'axe de q0, cos(θ/2) + sin(θ/2) N, un cercle par 1 et −1 : un tour (θ = 360°) atteint −1, deux tours reviennent à 1.",
     sphere3_legend_minus: "Un point trop proche du pôle part à l'infini et n'est pas dessiné.",
     row: "ligne",
+    stab_repair: "Réparer : réorthonormaliser / renormaliser à chaque pas",
+    stab_repair_hint: "Après chaque composition, la matrice fait un pas polaire et le quaternion est divisé par sa norme ; les courbes claires et les lignes en plus montrent ce que cela apporte.",
 };

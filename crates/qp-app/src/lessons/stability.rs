@@ -18,6 +18,8 @@ pub struct StabilityLesson {
     max_angle_deg: f64,
     seed: u64,
     run: Option<Vec<StabilityStep>>,
+    /// Show the repaired runs (re-orthonormalised matrix, renormalised quaternion).
+    repair: bool,
 }
 
 impl Default for StabilityLesson {
@@ -27,6 +29,7 @@ impl Default for StabilityLesson {
             max_angle_deg: 3.0,
             seed: 2008,
             run: None,
+            repair: false,
         }
     }
 }
@@ -94,18 +97,26 @@ impl Lesson for StabilityLesson {
         if ui.button(s.stab_run).clicked() || self.run.is_none() {
             self.compute();
         }
+        // The repair: a matrix re-orthonormalised (one polar step) and a quaternion renormalised
+        // after every composition; the table and the plots add their errors.
+        ui.toggle_value(&mut self.repair, s.stab_repair)
+            .on_hover_text(s.stab_repair_hint);
         if let Some(last) = self.run.as_ref().and_then(|r| r.last()) {
             ui.separator();
             ui.strong(format!("{} N = {}", s.stab_after, last.step));
             egui::Grid::new("stab_last").striped(true).show(ui, |ui| {
-                for (name, v) in [
-                    ("|R^T R − I|", last.matrix_orthogonality),
-                    (s.stab_m_reortho, last.matrix_reortho_orthogonality),
-                    ("| |q| − 1 |", last.quat_norm_error),
-                    (s.stab_q_renorm, last.quat_renorm_norm_error),
-                    (s.stab_m_angle, last.matrix_angle_error.to_degrees()),
-                    (s.stab_q_angle, last.quat_angle_error.to_degrees()),
-                ] {
+                let rows = [
+                    ("|R^T R − I|", last.matrix_orthogonality, false),
+                    (s.stab_m_reortho, last.matrix_reortho_orthogonality, true),
+                    ("| |q| − 1 |", last.quat_norm_error, false),
+                    (s.stab_q_renorm, last.quat_renorm_norm_error, true),
+                    (s.stab_m_angle, last.matrix_angle_error.to_degrees(), false),
+                    (s.stab_q_angle, last.quat_angle_error.to_degrees(), false),
+                ];
+                for (name, v, repaired) in rows {
+                    if repaired && !self.repair {
+                        continue;
+                    }
                     ui.label(name);
                     ui.monospace(format!("{v:.2e}"));
                     ui.end_row();
@@ -121,6 +132,29 @@ impl Lesson for StabilityLesson {
         egui::Frame::central_panel(ui.style()).show(ui, |ui| {
             let x1 = (run.len().max(10) as f32).log10();
             let h = (ui.available_height() / 2.0 - 40.0).max(120.0);
+            let red = egui::Color32::from_rgb(240, 80, 80);
+            let blue = egui::Color32::from_rgb(80, 160, 255);
+            let light_red = egui::Color32::from_rgb(255, 170, 170);
+            let light_blue = egui::Color32::from_rgb(170, 210, 255);
+            let mut constraint = vec![
+                series(run, "matrix", red, |s| s.matrix_orthogonality),
+                series(run, "quat", blue, |s| s.quat_norm_error),
+            ];
+            let mut angle = vec![
+                series(run, "matrix", red, |s| s.matrix_angle_error),
+                series(run, "quat", blue, |s| s.quat_angle_error),
+            ];
+            if self.repair {
+                constraint.push(series(run, "matrix+polar", light_red, |s| {
+                    s.matrix_reortho_orthogonality
+                }));
+                constraint.push(series(run, "quat+renorm", light_blue, |s| {
+                    s.quat_renorm_norm_error
+                }));
+                angle.push(series(run, "quat+renorm", light_blue, |s| {
+                    s.quat_renorm_angle_error
+                }));
+            }
             ui.strong(s.stab_plot_constraint);
             plot::line_plot(
                 ui,
@@ -129,50 +163,10 @@ impl Lesson for StabilityLesson {
                 h,
                 (0.0, x1),
                 x1,
-                &[
-                    series(run, "matrix", egui::Color32::from_rgb(240, 80, 80), |s| {
-                        s.matrix_orthogonality
-                    }),
-                    series(
-                        run,
-                        "matrix+polar",
-                        egui::Color32::from_rgb(255, 170, 170),
-                        |s| s.matrix_reortho_orthogonality,
-                    ),
-                    series(run, "quat", egui::Color32::from_rgb(80, 160, 255), |s| {
-                        s.quat_norm_error
-                    }),
-                    series(
-                        run,
-                        "quat+renorm",
-                        egui::Color32::from_rgb(170, 210, 255),
-                        |s| s.quat_renorm_norm_error,
-                    ),
-                ],
+                &constraint,
             );
             ui.strong(s.stab_plot_angle);
-            plot::line_plot(
-                ui,
-                s.stab_plot_angle,
-                "",
-                h,
-                (0.0, x1),
-                x1,
-                &[
-                    series(run, "matrix", egui::Color32::from_rgb(240, 80, 80), |s| {
-                        s.matrix_angle_error
-                    }),
-                    series(run, "quat", egui::Color32::from_rgb(80, 160, 255), |s| {
-                        s.quat_angle_error
-                    }),
-                    series(
-                        run,
-                        "quat+renorm",
-                        egui::Color32::from_rgb(170, 210, 255),
-                        |s| s.quat_renorm_angle_error,
-                    ),
-                ],
-            );
+            plot::line_plot(ui, s.stab_plot_angle, "", h, (0.0, x1), x1, &angle);
             ui.small(s.stab_legend);
         });
     }
@@ -188,6 +182,7 @@ impl Lesson for StabilityLesson {
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {
+        v.flag("rep", &mut self.repair);
         let before = (self.steps, self.max_angle_deg, self.seed);
         let mut steps = self.steps as u64;
         v.uint("n", &mut steps, 100..=200_000);
