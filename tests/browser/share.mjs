@@ -212,14 +212,15 @@ export async function shareSuite(URL_BASE, check) {
       await page.setViewportSize({ width: 1280, height: 1000 });
       await page.goto(URL_BASE + "#v=1&l=rotate&a=90");
       await waitForFrames(page, 2);
-      // The buttons under "Share" at the foot of the rotation lesson's panel (egui draws them).
+      // The buttons under "Share" at the foot of the rotation lesson's panel (egui draws them;
+      // they move down 23 px with every lesson added to the list).
       let download = page.waitForEvent("download", { timeout: 15000 });
-      await page.mouse.click(40, 768);
+      await page.mouse.click(40, 814);
       const png = decode(fs.readFileSync(await (await download).path()));
       assert(png.width > 900 && png.width < 1000 && png.height === 1000, `PNG is ${png.width}x${png.height}, not the view`);
       assert(coverage(png, [0.2, 0.2, 0.8, 0.8], pixel(png, 2, png.height - 2)) > 0.03, "the PNG is blank");
       download = page.waitForEvent("download", { timeout: 20000 });
-      await page.mouse.click(140, 768);
+      await page.mouse.click(140, 814);
       const webm = fs.readFileSync(await (await download).path());
       assert(webm.length > 2000 && webm.readUInt32BE(0) === 0x1a45dfa3, `not a WebM file (${webm.length} bytes)`);
       await page.close();

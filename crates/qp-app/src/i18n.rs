@@ -303,6 +303,7 @@ pub struct Strings {
     pub row: &'static str,
     pub stab_repair: &'static str,
     pub stab_repair_hint: &'static str,
+    pub sphere3_legend_sphere: &'static str,
 }
 
 /// English.
@@ -545,6 +546,7 @@ pub const EN: Strings = Strings {
     row: "row",
     stab_repair: "Repair: re-orthonormalise / renormalise at every step",
     stab_repair_hint: "After every composition the matrix takes one polar step and the quaternion is divided by its norm; the light curves and the extra rows show what that buys.",
+    sphere3_legend_sphere: "Grey sphere: from −k, the quaternions with no k part; from −1, the half-turns (w = 0).",
 };
 
 /// French.
@@ -787,4 +789,5 @@ pub const FR: Strings = Strings {
     row: "ligne",
     stab_repair: "Réparer : réorthonormaliser / renormaliser à chaque pas",
     stab_repair_hint: "Après chaque composition, la matrice fait un pas polaire et le quaternion est divisé par sa norme ; les courbes claires et les lignes en plus montrent ce que cela apporte.",
+    sphere3_legend_sphere: "Sphère grise : depuis −k, les quaternions sans partie k ; depuis −1, les demi-tours (w = 0).",
 };

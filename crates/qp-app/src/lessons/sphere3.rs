@@ -36,7 +36,7 @@ impl Default for Sphere3Lesson {
             from_minus_k: true,
             timeline: Timeline::new(1.0, 0.25, 0.05),
             camera: OrbitCamera {
-                distance: 7.0,
+                distance: 5.5,
                 ..OrbitCamera::default()
             },
         }
@@ -88,6 +88,8 @@ impl Sphere3Lesson {
     fn scene(&self) -> Scene {
         let mut scene = Scene::default();
         scene.add_world_axes(1.2);
+        // The unit sphere: the quaternions with z = 0 (from −k) or w = 0, the half-turns (from −1).
+        common::add_sphere_shell(&mut scene);
         let one = Quat::identity();
         let q0 = self.start.quat;
         let q1 = self.end.quat;
@@ -183,6 +185,7 @@ impl Lesson for Sphere3Lesson {
             s.sphere3_legend_arc,
             s.sphere3_legend_family,
             s.sphere3_legend_minus,
+            s.sphere3_legend_sphere,
         ] {
             ui.small(line);
         }
