@@ -85,6 +85,29 @@ export async function shareSuite(URL_BASE, check) {
       assert(n === 0, `${n} pixels differ`);
       await page.close();
     });
+    await check("link: for every lesson, the copied link opens on the same picture", async () => {
+      const ids = ["complex", "algebra", "rotate", "compose", "interpolate", "represent", "sphere3", "cost", "stability"];
+      const bad = [];
+      for (const id of ids) {
+        const page = await browser.context.newPage();
+        await page.goto(URL_BASE + `#v=1&l=${id}&c=1.1,0.3,6`);
+        await waitForFrames(page, 2);
+        // Change the state as a user would (a step with the arrow key), then copy the address.
+        await page.mouse.click(900, 400);
+        await page.keyboard.press("ArrowRight");
+        const before = await still(page);
+        const link = await page.evaluate(() => location.href);
+        await page.close();
+        const again = await browser.context.newPage();
+        await again.goto(link);
+        await waitForFrames(again, 2);
+        const after = await still(again);
+        const n = changedPixels(before, after, 0);
+        if (n !== 0) bad.push(`${id}: ${n} pixels differ (${link})`);
+        await again.close();
+      }
+      assert(bad.length === 0, bad.join("; "));
+    });
     await check("link: a step is a new history entry, and back restores the earlier state", async () => {
       const page = await browser.context.newPage();
       await page.goto(URL_BASE + link);
@@ -126,8 +149,8 @@ export async function shareSuite(URL_BASE, check) {
       assert(await page.evaluate(() => document.body.dataset.state) === "running", "a 1 MB link stopped the page");
       await page.close();
     });
-    await check("embed: no side panel, the view fills the frame without scrollbars, 320x200 and 4K", async () => {
-      for (const [w, h] of [[320, 200], [3840, 2160]]) {
+    await check("embed: no side panel, the view fills the frame without scrollbars, 320x200, 1280x720 and 4K", async () => {
+      for (const [w, h] of [[320, 200], [1280, 720], [3840, 2160]]) {
         const page = await browser.context.newPage();
         await page.setViewportSize({ width: w, height: h });
         await page.goto(URL_BASE + "?embed" + link);

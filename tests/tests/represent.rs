@@ -60,6 +60,13 @@ fn an_axis_and_an_angle_move_the_quaternion_the_matrix_and_the_euler_angles() {
 fn a_bad_entry_is_refused_and_a_non_unit_quaternion_can_be_normalised() {
     let mut h = harness();
     let before = value(&h, "row 1", 0);
+    type_into(&mut h, "Angle", 0, "NaN");
+    assert!(h.query_by_label_contains("not finite").is_some());
+    assert_eq!(
+        value(&h, "row 1", 0),
+        before,
+        "a NaN entry changed the matrix"
+    );
     type_into(&mut h, "Angle", 0, "abc");
     assert!(h.query_by_label_contains("Not a number").is_some());
     assert_eq!(

@@ -711,14 +711,32 @@ mod tests {
     }
 
     #[test]
-    fn every_convention_reads_back_the_same_rotation() {
-        let mut l = lesson();
-        let q = l.quat();
-        for i in 0..24 {
-            l.seq = i;
-            l.refresh(None);
-            l.edited(Group::Euler, &EN);
-            assert!(l.quat().same_rotation(q, 1e-5), "{}", sequence(i));
+    fn every_convention_reads_back_the_same_rotation_for_random_rotations() {
+        let mut rng = qp_core::stability::SplitMix64::new(11);
+        for _ in 0..200 {
+            let mut l = lesson();
+            let axis = rng.unit_vec3();
+            let q = Quat::from_axis_angle(axis, rng.uniform(-3.1, 3.1)).expect("unit axis");
+            l.set_quat(q);
+            for degrees in [true, false] {
+                l.degrees = degrees;
+                for i in 0..24 {
+                    l.seq = i;
+                    l.refresh(None);
+                    // The six printed decimals are what a user would copy.
+                    l.edited(Group::Euler, &EN);
+                    assert!(l.refusal.is_none());
+                    assert!(l.quat().same_rotation(q, 1e-5), "{} {q:?}", sequence(i));
+                    l.set_quat(q);
+                }
+            }
+            for group in [Group::Quat, Group::Matrix, Group::AxisAngle, Group::RotVec] {
+                l.refresh(None);
+                l.edited(group, &EN);
+                assert!(l.refusal.is_none(), "{group:?}: {:?}", l.refusal);
+                assert!(l.quat().same_rotation(q, 1e-5), "{group:?}");
+                l.set_quat(q);
+            }
         }
     }
 
