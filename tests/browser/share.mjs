@@ -86,14 +86,25 @@ export async function shareSuite(URL_BASE, check) {
       await page.close();
     });
     await check("link: for every lesson, the copied link opens on the same picture", async () => {
-      const ids = ["complex", "algebra", "rotate", "compose", "interpolate", "represent", "sphere3", "cost", "stability"];
+      // A changed field per lesson (the camera where there is one), then a keyboard step.
+      const lessons = [
+        ["complex", "th=0.5,1"],
+        ["algebra", "cell=6&q=1,2,0,0.5"],
+        ["rotate", "c=1.1,0.3,6&a=75"],
+        ["compose", "c=1.1,0.3,6"],
+        ["interpolate", "c=1.1,0.3,6&m=10111"],
+        ["represent", "c=1.1,0.3,6&seq=3"],
+        ["sphere3", "c=1.1,0.3,6&pk=0"],
+        ["cost", ""],
+        ["stability", "n=5000&rep=1"],
+      ];
       const bad = [];
-      for (const id of ids) {
+      for (const [id, fields] of lessons) {
         const page = await browser.context.newPage();
-        await page.goto(URL_BASE + `#v=1&l=${id}&c=1.1,0.3,6`);
+        await page.goto(URL_BASE + `#v=1&l=${id}&${fields}`);
         await waitForFrames(page, 2);
-        // Change the state as a user would (a step with the arrow key), then copy the address.
-        await page.mouse.click(900, 400);
+        // Focus the page on the panel's title (no widget there), step with the arrow key, copy the address.
+        await page.mouse.click(100, 14);
         await page.keyboard.press("ArrowRight");
         const before = await still(page);
         const link = await page.evaluate(() => location.href);
