@@ -31,12 +31,19 @@ for (const backend of process.env.QP_BENCH_MODE === "1" ? ["webgl2"] : []) {
   const page = await browser.context.newPage();
   await page.goto(`${URL_BASE}?bench`);
   await waitForFrames(page, 1);
-  await page.waitForFunction(() => document.getElementById("qp-canvas").dataset.bench, null, { timeout: 3600000 });
-  const report = JSON.parse(await page.getAttribute("#qp-canvas", "data-bench"));
-  for (const r of report) {
-    console.log(
-      `frame CPU (${backend}, ${r.lesson}): median ${r.median_ms.toFixed(2)} ms, p99 ${r.p99_ms.toFixed(2)} ms, max ${r.max_ms.toFixed(2)} ms over ${r.frames} frames; repaints in 3 s paused: ${r.paused_repaints}`,
-    );
+  // The page publishes its results after each lesson: print each one as soon as it is there.
+  let printed = 0;
+  for (;;) {
+    const text = await page.getAttribute("#qp-canvas", "data-bench");
+    const report = text ? JSON.parse(text) : { done: false, lessons: [] };
+    for (const r of report.lessons.slice(printed)) {
+      console.log(
+        `frame CPU (${backend}, ${r.lesson}): whole frame median ${r.median_ms.toFixed(2)} ms, p99 ${r.p99_ms.toFixed(2)} ms, max ${r.max_ms.toFixed(2)} ms over ${r.frames} frames; the app's pass median ${r.app_median_ms.toFixed(2)} ms, p99 ${r.app_p99_ms.toFixed(2)} ms; repaints in 3 s paused: ${r.paused_repaints}`,
+      );
+    }
+    printed = report.lessons.length;
+    if (report.done) break;
+    await page.waitForTimeout(2000);
   }
   await browser.close();
 }

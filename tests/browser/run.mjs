@@ -16,18 +16,46 @@ async function check(name, fn) {
     console.log(`not ok - ${name}: skipped, the page did not start`);
     return;
   }
+  const start = Date.now();
+  const took = () => `(${((Date.now() - start) / 1000).toFixed(1)} s)`;
   try {
     await fn();
     passed++;
-    console.log(`ok - ${name}`);
+    console.log(`ok - ${name} ${took()}`);
   } catch (e) {
     failed++;
-    console.log(`not ok - ${name}: ${e && e.message ? e.message : e}`);
+    console.log(`not ok - ${name}: ${e && e.message ? e.message : e} ${took()}`);
   }
 }
 
 function assert(cond, message) {
   if (!cond) throw new Error(message);
+}
+
+async function frameCount(page) {
+  return Number(await page.getAttribute("#qp-canvas", "data-frames"));
+}
+
+/** Waits until the app has drawn no frame for `ms`; throws after `timeout`. */
+async function quiet(page, ms, timeout) {
+  const end = Date.now() + timeout;
+  let last = await frameCount(page);
+  let since = Date.now();
+  while (Date.now() - since < ms) {
+    if (Date.now() > end) throw new Error(`still drawing after ${timeout / 1000} s without input`);
+    await page.waitForTimeout(100);
+    const now = await frameCount(page);
+    if (now !== last) {
+      last = now;
+      since = Date.now();
+    }
+  }
+}
+
+/** A screenshot once the picture has settled (no frame for 300 ms). */
+async function stillShot(page) {
+  await quiet(page, 300, 15000);
+  return decode(await page.screenshot({ timeout: 90000 }));
 }
 
 async function suite(backend, expectedName) {
@@ -68,13 +96,17 @@ async function suite(backend, expectedName) {
     });
     await check(`${backend}: play (space) turns the aeroplane`, async () => {
       await page.mouse.click(1200, 780);
+      const before = Number(await page.getAttribute("#qp-canvas", "data-frames"));
       await page.keyboard.press("Space");
       await page.waitForTimeout(800);
-      const after = decode(await page.screenshot());
+      const frames = Number(await page.getAttribute("#qp-canvas", "data-frames")) - before;
+      // Paused again before the screenshot: a software GPU drawing continuously can starve
+      // the compositor on a loaded machine, and the picture to compare is the one that stays.
+      await page.keyboard.press("Space");
+      const after = await stillShot(page);
       const n = changedPixels(first, after);
       assert(n > 500, `only ${n} pixels changed`);
-      const frames = Number(await page.getAttribute("#qp-canvas", "data-frames"));
-      assert(frames > 5, `only ${frames} frames while playing`);
+      assert(frames > 3, `only ${frames} frames drawn in 0.8 s of play`);
     });
     // The other lessons, picked in the side panel's lesson list (egui draws it; rows are 23 px apart).
     // Rows: 0 complex numbers, 1 algebra, 2 rotation (the landing lesson), 3 composition, 4 interpolation,
@@ -83,8 +115,7 @@ async function suite(backend, expectedName) {
       await check(`${backend}: ${name} lesson draws and plays`, async () => {
         await page.mouse.click(60, 86 + 23 * i);
         await page.mouse.move(5, 5);
-        await page.waitForTimeout(400);
-        const shown = decode(await page.screenshot());
+        const shown = await stillShot(page);
         const bg = pixel(shown, shown.width - 5, shown.height - 5);
         const c = coverage(shown, [0.3, 0.05, 1.0, 0.95], bg);
         assert(c > 0.03, `only ${(c * 100).toFixed(2)}% of the viewport differs from the background`);
@@ -93,20 +124,23 @@ async function suite(backend, expectedName) {
         await page.mouse.click(1200, 790);
         await page.keyboard.press("Space");
         await page.waitForTimeout(800);
-        const played = decode(await page.screenshot());
+        await page.keyboard.press("Space");
+        const played = await stillShot(page);
         const n = changedPixels(shown, played);
         assert(n > 500, `play changed only ${n} pixels`);
-        await page.keyboard.press("Space");
       });
     }
     await check(`${backend}: paused and idle means no repaint`, async () => {
       // The last lesson was paused above; nothing moves and the mouse rests outside the canvas widgets.
       await page.mouse.move(5, 5);
-      await page.waitForTimeout(500);
-      const a = Number(await page.getAttribute("#qp-canvas", "data-frames"));
-      await page.waitForTimeout(1000);
-      const b = Number(await page.getAttribute("#qp-canvas", "data-frames"));
-      assert(b - a <= 1, `${b - a} frames drawn in 1 s while idle`);
+      // On a loaded machine the frames asked for by the last clicks (egui's hover and
+      // selection fades) can still be in flight: first wait, at most 15 s, for a quiet second.
+      // A page that repaints continuously never gets one and fails here.
+      await quiet(page, 1000, 15000);
+      const a = await frameCount(page);
+      await page.waitForTimeout(2000);
+      const b = await frameCount(page);
+      assert(b - a === 0, `${b - a} frames drawn in 2 s while idle`);
     });
     await check(`${backend}: no console error, page error or foreign request`, async () => {
       assert(problems.consoleErrors.length === 0, `console: ${problems.consoleErrors.join(" | ")}`);

@@ -47,7 +47,7 @@ async function ask(page, message) {
   );
 }
 
-// Links the native renderer must draw as the browser does (tests/tests/browser_match.rs reads these).
+// Links the native renderer must draw as the browser does (tests/tests/integration/browser_match.rs reads these).
 export const MATCH_LINKS = [
   ["compose_full", "#v=1&l=compose&r=1,0,0,90;0,0,1,90&t=1.5&c=0.9,0.3,6", 1280, 800],
   ["interpolate_embed", "?embed#v=1&l=interpolate&lang=fr&t=0.5", 640, 360],

@@ -1,10 +1,12 @@
 //! The page's benchmark mode (`?bench`): each animated lesson plays for 600 frames, then rests.
 //!
-//! For every lesson it records the CPU time of each frame of the app in wasm (the egui
-//! pass: lesson logic, scene building, layout), reports the median and the 99th
-//! percentile, then pauses the lesson and counts the repaints over 3 s of rest (the
-//! reactive page should draw none). The result goes to the canvas's `data-bench`
-//! attribute as JSON, which `cargo xtask bench-web` prints.
+//! For every lesson it records two CPU times per frame in wasm: the whole frame as eframe
+//! measures it (the app's pass, egui's tessellation and the wgpu calls that hand the frame
+//! to the browser), and the app's pass alone (lesson logic, scene building, layout). It
+//! reports their median and 99th percentile, then pauses the lesson and counts the repaints
+//! over 3 s of rest (the reactive page should draw none). After each lesson the results so
+//! far go to the canvas's `data-bench` attribute as JSON, which `cargo xtask bench-web`
+//! prints as they come, so a run cut short still yields the lessons it finished.
 
 use std::time::Duration;
 
@@ -29,6 +31,7 @@ pub struct Bench {
     lesson: usize,
     phase: Phase,
     frame_ms: Vec<f64>,
+    app_ms: Vec<f64>,
     results: Vec<String>,
     done: bool,
 }
@@ -49,17 +52,20 @@ impl Bench {
             lesson: 0,
             phase: Phase::Animate,
             frame_ms: Vec::with_capacity(FRAMES),
+            app_ms: Vec::with_capacity(FRAMES),
             results: Vec::new(),
             done: false,
         }
     }
 
-    /// Records one frame that took `ms` of CPU; returns the JSON report once every lesson is done.
+    /// Records one frame: `app_ms` for the app's pass of this frame, `previous_frame_ms` for
+    /// eframe's whole previous frame. Returns the JSON report whenever a lesson is finished.
     pub fn after_frame(
         &mut self,
         app: &mut PlaygroundApp,
         ctx: &egui::Context,
-        ms: f64,
+        app_ms: f64,
+        previous_frame_ms: Option<f64>,
         now_ms: f64,
     ) -> Option<String> {
         if self.done {
@@ -67,7 +73,15 @@ impl Bench {
         }
         match &mut self.phase {
             Phase::Animate => {
-                self.frame_ms.push(ms);
+                // The first frame's predecessor belongs to the previous lesson's rest.
+                if !self.app_ms.is_empty()
+                    && let Some(ms) = previous_frame_ms
+                {
+                    self.frame_ms.push(ms);
+                }
+                if self.app_ms.len() < FRAMES {
+                    self.app_ms.push(app_ms);
+                }
                 if self.frame_ms.len() >= FRAMES {
                     app.set_playing(false);
                     self.phase = Phase::Settle {
@@ -99,26 +113,36 @@ impl Bench {
                         (*until - now_ms).max(1.0) / 1e3,
                     ));
                 } else {
-                    let mut sorted = std::mem::take(&mut self.frame_ms);
-                    sorted.sort_by(f64::total_cmp);
+                    let mut whole = std::mem::take(&mut self.frame_ms);
+                    whole.sort_by(f64::total_cmp);
+                    let mut own = std::mem::take(&mut self.app_ms);
+                    own.sort_by(f64::total_cmp);
                     self.results.push(format!(
-                        "{{\"lesson\":\"{}\",\"frames\":{},\"median_ms\":{:.3},\"p99_ms\":{:.3},\"max_ms\":{:.3},\"paused_repaints\":{}}}",
+                        "{{\"lesson\":\"{}\",\"frames\":{},\"median_ms\":{:.3},\"p99_ms\":{:.3},\"max_ms\":{:.3},\"app_median_ms\":{:.3},\"app_p99_ms\":{:.3},\"paused_repaints\":{}}}",
                         self.ids[self.lesson],
-                        sorted.len(),
-                        percentile(&sorted, 0.5),
-                        percentile(&sorted, 0.99),
-                        sorted.last().copied().unwrap_or(0.0),
+                        whole.len(),
+                        percentile(&whole, 0.5),
+                        percentile(&whole, 0.99),
+                        whole.last().copied().unwrap_or(0.0),
+                        percentile(&own, 0.5),
+                        percentile(&own, 0.99),
                         frames
                     ));
                     self.lesson += 1;
-                    if self.lesson == self.ids.len() {
-                        self.done = true;
-                        return Some(format!("[{}]", self.results.join(",")));
+                    self.done = self.lesson == self.ids.len();
+                    let report = format!(
+                        "{{\"done\":{},\"lessons\":[{}]}}",
+                        self.done,
+                        self.results.join(",")
+                    );
+                    if self.done {
+                        return Some(report);
                     }
                     app.select_lesson(self.ids[self.lesson]);
                     app.set_playing(true);
                     self.phase = Phase::Animate;
                     ctx.request_repaint();
+                    return Some(report);
                 }
             }
         }

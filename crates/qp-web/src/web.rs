@@ -88,7 +88,7 @@ fn now_ms() -> f64 {
 }
 
 impl eframe::App for WebApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let start = now_ms();
         self.inner.ui(ui);
         let end = now_ms();
@@ -98,7 +98,13 @@ impl eframe::App for WebApp {
             .canvas
             .set_attribute("data-frames", &self.frames.to_string());
         if let Some(bench) = &mut self.bench
-            && let Some(report) = bench.after_frame(&mut self.inner, ui.ctx(), end - start, end)
+            && let Some(report) = bench.after_frame(
+                &mut self.inner,
+                ui.ctx(),
+                end - start,
+                frame.info().cpu_usage.map(|s| f64::from(s) * 1e3),
+                end,
+            )
         {
             let _ = self.canvas.set_attribute("data-bench", &report);
         }

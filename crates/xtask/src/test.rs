@@ -151,14 +151,16 @@ pub fn run() -> Result<(), String> {
             );
             // The native renderer against the browser's screenshots of the same links.
             let (ok_match, out_match) = run_capture(
+                // `--workspace`, as above: `-p qp-tests` would unify features differently
+                // and rebuild half the graph (minutes on a clean run).
                 test_env(cargo().args([
                     "test",
-                    "-p",
-                    "qp-tests",
+                    "--workspace",
                     "--test",
-                    "browser_match",
+                    "integration",
                     "--",
                     "--ignored",
+                    "browser_match::",
                 ]))
                 .env("QP_BROWSER_SHOTS", &shots),
             );
@@ -201,7 +203,7 @@ pub fn update_snapshots() -> Result<(), String> {
     setup::ensure_test_tools()?;
     crate::run(test_env(
         cargo()
-            .args(["test", "-p", "qp-tests"])
+            .args(["test", "--workspace", "--test", "integration"])
             .env("UPDATE_SNAPSHOTS", "1"),
     ))
 }

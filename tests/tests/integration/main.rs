@@ -1,0 +1,9 @@
+//! The integration tests, one binary: every file here links egui, wgpu and kittest, and
+//! linking them once instead of six times is minutes off a clean CI run.
+
+mod browser_match;
+mod lessons;
+mod represent;
+mod shaders;
+mod share;
+mod snapshots;
