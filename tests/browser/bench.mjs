@@ -1,24 +1,52 @@
-// Navigation-to-first-frame of the built page in headless Chromium (WebGL2), median of 5 fresh loads.
+// Navigation-to-first-frame of the built page in headless Chromium, median of 5 fresh loads,
+// with where the time goes (the loader's and the app's performance marks). "First frame":
+// from navigation start to the next animation frame after the first was handed over.
 import { launch, waitForFrames } from "./lib.mjs";
 
 const URL_BASE = process.env.QP_URL || "http://127.0.0.1:8080/";
 const runs = Number(process.env.QP_RUNS || 5);
-const times = [];
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 for (const backend of ["webgl2", "webgpu"]) {
-  times.length = 0;
+  const times = [];
+  const parts = {};
   for (let i = 0; i < runs; i++) {
     const browser = await launch(backend);
     const page = await browser.context.newPage();
     await page.goto(URL_BASE);
-    await waitForFrames(page, 1);
-    // performance.now() is measured from navigation start.
-    const ms = await page.evaluate(() => performance.now());
-    times.push(ms);
+    await waitForFrames(page, 2);
+    const m = await page.evaluate(() => ({
+      marks: Object.fromEntries(performance.getEntriesByType("mark").map((e) => [e.name, e.startTime])),
+      cpu: Number(document.getElementById("qp-canvas").dataset.firstFrameCpuMs),
+    }));
+    // From navigation start to the next animation frame after the first frame was handed
+    // over (the app's mark at its second frame; measured in the page, no test-harness delay).
+    times.push(m.marks["qp-second-ui"]);
+    const add = (name, v) => (parts[name] ||= []).push(v);
+    add("fetch (bindings and wasm)", m.marks["qp-fetched"] - m.marks["qp-fetch-start"]);
+    add("compile and instantiate", m.marks["qp-instantiated"] - m.marks["qp-fetched"]);
+    add("start (GPU device, renderer, app)", m.marks["qp-started"] - m.marks["qp-instantiated"]);
+    add("first frame: the app's pass", m.marks["qp-first-ui-end"] - m.marks["qp-first-ui"]);
+    add("first frame: CPU in wasm (app, tessellation, wgpu)", m.cpu);
+    add("first frame to the next (GPU process, compositor)", m.marks["qp-second-ui"] - m.marks["qp-first-ui"] - m.cpu);
     await browser.close();
   }
-  times.sort((a, b) => a - b);
-  const median = times[Math.floor(times.length / 2)];
-  console.log(`first frame (${backend}): median ${median.toFixed(0)} ms over ${runs} loads [${times.map((t) => t.toFixed(0)).join(", ")}]`);
+  console.log(`first frame (${backend}): median ${median(times).toFixed(0)} ms over ${runs} loads [${times.map((t) => t.toFixed(0)).join(", ")}]`);
+  for (const [name, xs] of Object.entries(parts)) console.log(`  ${name}: median ${median(xs).toFixed(0)} ms`);
+}
+
+// The browser's own share: a bare WebGL2 page (tests/browser/baseline/) measured the same way.
+{
+  const times = [];
+  const baseline = new URL("./baseline/index.html", import.meta.url).href;
+  for (let i = 0; i < runs; i++) {
+    const browser = await launch("webgl2");
+    const page = await browser.context.newPage();
+    await page.goto(baseline);
+    await waitForFrames(page, 2);
+    times.push(await page.evaluate(() => performance.getEntriesByName("qp-second-ui")[0].startTime));
+    await browser.close();
+  }
+  console.log(`first frame of a bare WebGL2 page (one triangle, file://): median ${median(times).toFixed(0)} ms [${times.map((t) => t.toFixed(0)).join(", ")}]`);
 }
 
 // Benchmark mode of the page: per-lesson CPU time per animated frame, and repaints while paused.

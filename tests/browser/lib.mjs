@@ -79,6 +79,48 @@ export async function waitForFrames(page, n, timeout = 60000) {
   }
 }
 
+export async function frameCount(page) {
+  return Number(await page.getAttribute("#qp-canvas", "data-frames"));
+}
+
+/** Waits until the app has drawn no frame for `ms`; throws after `timeout`. */
+export async function quiet(page, ms, timeout) {
+  const end = Date.now() + timeout;
+  let last = await frameCount(page);
+  let since = Date.now();
+  while (Date.now() - since < ms) {
+    if (Date.now() > end) throw new Error(`still drawing after ${timeout / 1000} s without input`);
+    await page.waitForTimeout(100);
+    const now = await frameCount(page);
+    if (now !== last) {
+      last = now;
+      since = Date.now();
+    }
+  }
+}
+
+/** A screenshot once the picture has settled (no frame for 300 ms). */
+export async function stillShot(page) {
+  await quiet(page, 300, 15000);
+  return decode(await page.screenshot({ timeout: 90000 }));
+}
+
+/**
+ * Space, at least `ms` of play with at least three new frames, Space again. Fails if play does not animate.
+ * Paused before any screenshot: a software GPU drawing continuously can starve Chromium's
+ * compositor on a loaded machine, and the picture to compare is the one that stays.
+ */
+export async function playFor(page, ms) {
+  const before = await frameCount(page);
+  await page.keyboard.press("Space");
+  await page.waitForTimeout(ms);
+  await page.waitForFunction(
+    (n) => Number(document.getElementById("qp-canvas").dataset.frames) >= n,
+    before + 3,
+    { timeout: 30000 },
+  );
+  await page.keyboard.press("Space");
+}
 export function decode(pngBuffer) {
   return PNG.sync.read(pngBuffer);
 }

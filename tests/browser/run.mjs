@@ -1,6 +1,6 @@
 // Browser end-to-end suite: the built page (dist/) in Debian's headless Chromium, both backends.
 // Prints one line per check and ends with `N passed, M failed`.
-import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels } from "./lib.mjs";
+import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, frameCount, quiet, stillShot, playFor } from "./lib.mjs";
 import { shareSuite } from "./share.mjs";
 
 const URL_BASE = process.env.QP_URL || "http://127.0.0.1:8080/";
@@ -30,32 +30,6 @@ async function check(name, fn) {
 
 function assert(cond, message) {
   if (!cond) throw new Error(message);
-}
-
-async function frameCount(page) {
-  return Number(await page.getAttribute("#qp-canvas", "data-frames"));
-}
-
-/** Waits until the app has drawn no frame for `ms`; throws after `timeout`. */
-async function quiet(page, ms, timeout) {
-  const end = Date.now() + timeout;
-  let last = await frameCount(page);
-  let since = Date.now();
-  while (Date.now() - since < ms) {
-    if (Date.now() > end) throw new Error(`still drawing after ${timeout / 1000} s without input`);
-    await page.waitForTimeout(100);
-    const now = await frameCount(page);
-    if (now !== last) {
-      last = now;
-      since = Date.now();
-    }
-  }
-}
-
-/** A screenshot once the picture has settled (no frame for 300 ms). */
-async function stillShot(page) {
-  await quiet(page, 300, 15000);
-  return decode(await page.screenshot({ timeout: 90000 }));
 }
 
 async function suite(backend, expectedName) {
@@ -88,25 +62,17 @@ async function suite(backend, expectedName) {
     });
     let first;
     await check(`${backend}: the aeroplane is visible`, async () => {
-      await page.waitForTimeout(300);
-      first = decode(await page.screenshot());
+      first = await stillShot(page);
       const bg = pixel(first, first.width - 5, first.height - 5);
       const c = coverage(first, [0.5, 0.25, 0.9, 0.75], bg);
       assert(c > 0.03, `only ${(c * 100).toFixed(2)}% of the viewport's middle differs from the background ${bg}`);
     });
     await check(`${backend}: play (space) turns the aeroplane`, async () => {
       await page.mouse.click(1200, 780);
-      const before = Number(await page.getAttribute("#qp-canvas", "data-frames"));
-      await page.keyboard.press("Space");
-      await page.waitForTimeout(800);
-      const frames = Number(await page.getAttribute("#qp-canvas", "data-frames")) - before;
-      // Paused again before the screenshot: a software GPU drawing continuously can starve
-      // the compositor on a loaded machine, and the picture to compare is the one that stays.
-      await page.keyboard.press("Space");
+      await playFor(page, 800);
       const after = await stillShot(page);
       const n = changedPixels(first, after);
       assert(n > 500, `only ${n} pixels changed`);
-      assert(frames > 3, `only ${frames} frames drawn in 0.8 s of play`);
     });
     // The other lessons, picked in the side panel's lesson list (egui draws it; rows are 23 px apart).
     // Rows: 0 complex numbers, 1 algebra, 2 rotation (the landing lesson), 3 composition, 4 interpolation,
@@ -122,9 +88,7 @@ async function suite(backend, expectedName) {
         assert(changedPixels(first, shown) > 2000, "the picture did not change when switching lesson");
         if (!plays) return;
         await page.mouse.click(1200, 790);
-        await page.keyboard.press("Space");
-        await page.waitForTimeout(800);
-        await page.keyboard.press("Space");
+        await playFor(page, 800);
         const played = await stillShot(page);
         const n = changedPixels(shown, played);
         assert(n > 500, `play changed only ${n} pixels`);
@@ -169,11 +133,34 @@ async function noBackend() {
   }
 }
 
+async function panicScreen() {
+  const browser = await launch("webgl2");
+  try {
+    const page = await browser.context.newPage();
+    await check("panic: a panic in the app shows a readable message instead of a frozen canvas", async () => {
+      // `?panic-test` makes the app panic on purpose a few frames after it started.
+      await page.goto(URL_BASE + "?panic-test");
+      await page.waitForFunction(() => document.body.dataset.state === "error", null, { timeout: 60000 });
+      const title = await page.textContent("#qp-error-title");
+      const detail = await page.textContent("#qp-error-detail");
+      const advice = await page.textContent("#qp-error-try");
+      assert(title === "The app stopped", `title: ${title}`);
+      assert(detail.includes("deliberate panic"), `detail: ${detail}`);
+      assert(/Reload the page/.test(advice), `advice: ${advice}`);
+      assert(await page.isVisible("#qp-error"), "the message is not visible");
+      assert((await page.evaluate(() => getComputedStyle(document.getElementById("qp-canvas")).visibility)) === "hidden", "the frozen canvas is still shown");
+    });
+  } finally {
+    await browser.close();
+  }
+}
+
 if (!process.env.QP_ONLY) {
   await suite("webgl2", "WebGL2");
   await suite("webgpu", "WebGPU");
   await noBackend();
 }
+if (!process.env.QP_ONLY || process.env.QP_ONLY === "panic") await panicScreen();
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "share") await shareSuite(URL_BASE, check);
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);

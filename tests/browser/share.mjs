@@ -2,7 +2,7 @@
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels } from "./lib.mjs";
+import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, stillShot, quiet } from "./lib.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const DIST = process.env.QP_DIST || path.resolve(here, "../../dist");
@@ -22,8 +22,7 @@ async function recordViolations(context) {
 
 async function still(page) {
   await page.mouse.move(5, 5);
-  await page.waitForTimeout(400);
-  return decode(await page.screenshot());
+  return stillShot(page);
 }
 
 /** Sends `message` from the host page to the first embedded playground and waits for its answer. */
@@ -100,7 +99,9 @@ export async function shareSuite(URL_BASE, check) {
       ];
       const bad = [];
       for (const [id, fields] of lessons) {
+        // A smaller window than the other checks: eighteen loads, each drawn in software.
         const page = await browser.context.newPage();
+        await page.setViewportSize({ width: 900, height: 560 });
         await page.goto(URL_BASE + `#v=1&l=${id}&${fields}`);
         await waitForFrames(page, 2);
         // Focus the page on the panel's title (no widget there), step with the arrow key, copy the address.
@@ -110,6 +111,7 @@ export async function shareSuite(URL_BASE, check) {
         const link = await page.evaluate(() => location.href);
         await page.close();
         const again = await browser.context.newPage();
+        await again.setViewportSize({ width: 900, height: 560 });
         await again.goto(link);
         await waitForFrames(again, 2);
         const after = await still(again);
@@ -235,8 +237,8 @@ export async function shareSuite(URL_BASE, check) {
         await page.goto(URL_BASE + link);
         await waitForFrames(page, 3);
         // No mouse move: a hovering pointer would show the viewport's hint.
-        await page.waitForTimeout(300);
-        fs.writeFileSync(path.join(dir, `${name}.png`), await page.screenshot());
+        await quiet(page, 300, 15000);
+        fs.writeFileSync(path.join(dir, `${name}.png`), await page.screenshot({ timeout: 90000 }));
         fs.writeFileSync(path.join(dir, `${name}.link`), link);
         await page.close();
       }

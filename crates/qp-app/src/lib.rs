@@ -323,13 +323,13 @@ impl PlaygroundApp {
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         let s = self.lang.strings();
         let keys = shortcuts(ui.ctx());
-        for (pressed, command) in [
+        for (presses, command) in [
+            (keys.reset, Command::Reset),
             (keys.toggle_play, Command::TogglePlay),
             (keys.step_forward, Command::Step(1)),
             (keys.step_back, Command::Step(-1)),
-            (keys.reset, Command::Reset),
         ] {
-            if pressed {
+            for _ in 0..presses {
                 self.command(command);
             }
         }
@@ -572,16 +572,29 @@ fn crop(image: &egui::ColorImage, rect: egui::Rect, pixels_per_point: f32) -> eg
     }
 }
 
+/// Presses of `key` this frame, counting key-repeat events only if `with_repeats`.
+fn presses(input: &egui::InputState, key: egui::Key, with_repeats: bool) -> usize {
+    input
+        .events
+        .iter()
+        .filter(|e| {
+            matches!(e, egui::Event::Key { key: k, pressed: true, repeat, .. }
+                if *k == key && (with_repeats || !*repeat))
+        })
+        .count()
+}
+
 fn shortcuts(ctx: &egui::Context) -> Shortcuts {
     // Typing a number in a field must not trigger shortcuts.
     if ctx.egui_wants_keyboard_input() {
         return Shortcuts::default();
     }
     ctx.input(|i| Shortcuts {
-        toggle_play: i.key_pressed(egui::Key::Space),
-        step_forward: i.key_pressed(egui::Key::ArrowRight),
-        step_back: i.key_pressed(egui::Key::ArrowLeft),
-        reset: i.key_pressed(egui::Key::R),
+        // Holding Space or R must not flicker; holding an arrow steps on (key repeat).
+        toggle_play: presses(i, egui::Key::Space, false),
+        step_forward: presses(i, egui::Key::ArrowRight, true),
+        step_back: presses(i, egui::Key::ArrowLeft, true),
+        reset: presses(i, egui::Key::R, false),
     })
 }
 

@@ -76,9 +76,21 @@ struct WebApp {
     inner: PlaygroundApp,
     canvas: web_sys::HtmlCanvasElement,
     frames: u64,
+    /// `?panic-test`: panic on purpose once running, so the tests see the panic screen.
+    panic_test: bool,
     bench: Option<Bench>,
     history: History,
     ctx: egui::Context,
+}
+
+/// The frame at which `?panic-test` panics: the second, after the page has started and drawn.
+const PANIC_TEST_FRAME: u64 = 1;
+
+/// A `performance.mark`, so `cargo xtask bench-web` can show where the first frame's time goes.
+fn mark(name: &str) {
+    if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
+        let _ = p.mark(name);
+    }
 }
 
 fn now_ms() -> f64 {
@@ -89,9 +101,34 @@ fn now_ms() -> f64 {
 
 impl eframe::App for WebApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        assert!(
+            !(self.panic_test && self.frames == PANIC_TEST_FRAME),
+            "deliberate panic asked for by ?panic-test (it checks the page's panic screen)"
+        );
+        let first = self.frames == 0;
+        if first {
+            mark("qp-first-ui");
+        } else if self.frames == 1 {
+            mark("qp-second-ui");
+            // eframe's CPU time of the first frame: the app's pass, tessellation, wgpu calls.
+            if let Some(seconds) = frame.info().cpu_usage {
+                let _ = self.canvas.set_attribute(
+                    "data-first-frame-cpu-ms",
+                    &format!("{:.1}", f64::from(seconds) * 1e3),
+                );
+            }
+        }
         let start = now_ms();
         self.inner.ui(ui);
         let end = now_ms();
+        if first {
+            mark("qp-first-ui-end");
+            // From the second frame on, egui may lay a frame out twice when sizes change
+            // (no one-frame jitter); the first frame is drawn at once, see `start`.
+            ui.ctx().options_mut(|o| {
+                o.max_passes = std::num::NonZeroUsize::new(2).unwrap_or(o.max_passes);
+            });
+        }
         self.frames += 1;
         // Failing to set an attribute only affects tests, never the user.
         let _ = self
@@ -244,6 +281,10 @@ impl WebHandle {
                 canvas,
                 eframe::WebOptions::default(),
                 Box::new(move |cc| {
+                    // The first frame in one layout pass: it is the one the visitor waits
+                    // for, and any size egui learns in it is used by the next frame at once.
+                    cc.egui_ctx
+                        .options_mut(|o| o.max_passes = std::num::NonZeroUsize::MIN);
                     let mut app = qp_app::create(cc, lang);
                     if let Some(backend) = qp_app_backend(&app) {
                         let _ = canvas_for_app.set_attribute("data-backend", &backend);
@@ -266,6 +307,7 @@ impl WebHandle {
                         inner: app,
                         canvas: canvas_for_app,
                         frames: 0,
+                        panic_test: query_flag("panic-test"),
                         bench,
                         history,
                         ctx: cc.egui_ctx.clone(),

@@ -147,3 +147,42 @@ fn the_stability_repair_button_shows_the_repaired_errors() {
     assert!(h.query_by_label(s.stab_m_reortho).is_some());
     assert!(h.query_by_label(s.stab_q_renorm).is_some());
 }
+
+#[test]
+fn every_key_press_counts_even_when_one_slow_frame_holds_several() {
+    // A slow device can deliver "Space (play) … Space (pause)" to a single frame.
+    // (kittest's `key_press` gives each event its own frame, so the events go in by hand.)
+    fn presses_in_one_frame(h: &mut Harness<'static, PlaygroundApp>, key: egui::Key, n: usize) {
+        for _ in 0..n {
+            for pressed in [true, false] {
+                h.input_mut().events.push(egui::Event::Key {
+                    key,
+                    physical_key: None,
+                    pressed,
+                    repeat: false,
+                    modifiers: egui::Modifiers::NONE,
+                });
+            }
+        }
+        h.step();
+    }
+    let mut h = harness("compose");
+    presses_in_one_frame(&mut h, egui::Key::Space, 2);
+    assert!(
+        !h.state().is_playing(),
+        "two presses in one frame must leave it paused"
+    );
+    presses_in_one_frame(&mut h, egui::Key::Space, 1);
+    assert!(h.state().is_playing(), "one press plays");
+    presses_in_one_frame(&mut h, egui::Key::Space, 3);
+    assert!(!h.state().is_playing(), "three presses pause");
+
+    // Three arrow presses in one frame step as far as three frames with one press each.
+    let mut one_frame = harness("compose");
+    presses_in_one_frame(&mut one_frame, egui::Key::ArrowRight, 3);
+    let mut three_frames = harness("compose");
+    step_right(&mut three_frames, 3);
+    let stepped = one_frame.state_mut().link();
+    assert_eq!(stepped, three_frames.state_mut().link());
+    assert_ne!(stepped, harness("compose").state_mut().link());
+}

@@ -28,18 +28,18 @@ pub struct LessonContext<'a> {
     pub _marker: std::marker::PhantomData<&'a ()>,
 }
 
-/// Keyboard shortcuts pressed this frame.
+/// Keyboard shortcuts pressed this frame, as counts: on a slow device one frame can hold
+/// two presses (play, then pause), and each one must count.
 #[derive(Clone, Copy, Debug, Default)]
-#[allow(clippy::struct_excessive_bools, reason = "one flag per key")]
 pub struct Shortcuts {
     /// Space: play / pause.
-    pub toggle_play: bool,
+    pub toggle_play: usize,
     /// Right arrow: step forward.
-    pub step_forward: bool,
+    pub step_forward: usize,
     /// Left arrow: step back.
-    pub step_back: bool,
+    pub step_back: usize,
     /// R: reset.
-    pub reset: bool,
+    pub reset: usize,
 }
 
 /// An order from the keyboard or from the host page (the postMessage API).
