@@ -27,7 +27,8 @@ for (const backend of ["webgl2", "webgpu"]) {
     add("start (GPU device, renderer, app)", m.marks["qp-started"] - m.marks["qp-instantiated"]);
     add("first frame: the app's pass", m.marks["qp-first-ui-end"] - m.marks["qp-first-ui"]);
     add("first frame: CPU in wasm (app, tessellation, wgpu)", m.cpu);
-    add("first frame to the next (GPU process, compositor)", m.marks["qp-second-ui"] - m.marks["qp-first-ui"] - m.cpu);
+    // WebGPU hands frames over without blocking, so this part can be nothing (never below 0).
+    add("first frame to the next (GPU process, compositor)", Math.max(0, m.marks["qp-second-ui"] - m.marks["qp-first-ui"] - m.cpu));
     await browser.close();
   }
   console.log(`first frame (${backend}): median ${median(times).toFixed(0)} ms over ${runs} loads [${times.map((t) => t.toFixed(0)).join(", ")}]`);
@@ -50,12 +51,14 @@ for (const backend of ["webgl2", "webgpu"]) {
 }
 
 // Benchmark mode of the page: per-lesson CPU time per animated frame, and repaints while paused.
-// A small window: SwiftShader draws every pixel in software, and 600 frames per lesson must
-// not take minutes; the figure measured is the CPU time of the app's frame, not of drawing.
-// Headless SwiftShader draws only a few frames per second here, so this part takes many
-// minutes: it runs only when asked, with QP_BENCH_MODE=1.
+// A 640x400 window (CSS pixels) drawn at half resolution (QP_BENCH_SCALE, default 0.5):
+// egui lays out and tessellates the same 640x400 points, so the CPU work measured is that
+// of a 640x400 window, while SwiftShader, which draws every pixel in software, has a
+// quarter of the pixels to fill. At scale 1 the eight lessons' 4 800 frames take over
+// 45 minutes here. It runs only when asked, with QP_BENCH_MODE=1.
+const scale = Number(process.env.QP_BENCH_SCALE || 0.5);
 for (const backend of process.env.QP_BENCH_MODE === "1" ? ["webgl2"] : []) {
-  const browser = await launch(backend, { width: 640, height: 400 });
+  const browser = await launch(backend, { width: 640, height: 400 }, scale);
   const page = await browser.context.newPage();
   await page.goto(`${URL_BASE}?bench`);
   await waitForFrames(page, 1);
@@ -66,7 +69,7 @@ for (const backend of process.env.QP_BENCH_MODE === "1" ? ["webgl2"] : []) {
     const report = text ? JSON.parse(text) : { done: false, lessons: [] };
     for (const r of report.lessons.slice(printed)) {
       console.log(
-        `frame CPU (${backend}, ${r.lesson}): whole frame median ${r.median_ms.toFixed(2)} ms, p99 ${r.p99_ms.toFixed(2)} ms, max ${r.max_ms.toFixed(2)} ms over ${r.frames} frames; the app's pass median ${r.app_median_ms.toFixed(2)} ms, p99 ${r.app_p99_ms.toFixed(2)} ms; repaints in 3 s paused: ${r.paused_repaints}`,
+        `frame CPU (${backend}, 640x400 at scale ${scale}, ${r.lesson}): whole frame median ${r.median_ms.toFixed(2)} ms, p99 ${r.p99_ms.toFixed(2)} ms, max ${r.max_ms.toFixed(2)} ms over ${r.frames} frames; the app's pass median ${r.app_median_ms.toFixed(2)} ms, p99 ${r.app_p99_ms.toFixed(2)} ms; repaints in 3 s paused: ${r.paused_repaints}`,
       );
     }
     printed = report.lessons.length;

@@ -26,8 +26,8 @@ const WEBGPU_FLAGS = [
   "--use-angle=swiftshader",
 ];
 
-/** Launches Chromium for `backend` ("webgl2", "webgpu" or "none") with a fresh profile. */
-export async function launch(backend, viewport = { width: 1280, height: 800 }) {
+/** Launches Chromium for `backend` ("webgl2", "webgpu" or "none") with a fresh profile (viewport in CSS pixels). */
+export async function launch(backend, viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1) {
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), "qp-chromium-"));
   const args = [...BASE_FLAGS];
   if (backend === "webgpu") args.push(...WEBGPU_FLAGS);
@@ -37,7 +37,7 @@ export async function launch(backend, viewport = { width: 1280, height: 800 }) {
     headless: true,
     args,
     viewport,
-    deviceScaleFactor: 1,
+    deviceScaleFactor,
   });
   return {
     context,
