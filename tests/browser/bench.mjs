@@ -6,13 +6,20 @@ import { launch, waitForFrames } from "./lib.mjs";
 const URL_BASE = process.env.QP_URL || "http://127.0.0.1:8080/";
 const runs = Number(process.env.QP_RUNS || 5);
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-for (const backend of ["webgl2", "webgpu"]) {
+// `?bare` is the same bundle showing one egui label and nothing of ours: eframe's, wgpu's
+// and the browser's floor for any page built like this one.
+for (const [backend, query, what] of [
+  ["webgl2", "", "the playground"],
+  ["webgl2", "?bare", "bare eframe page, one label"],
+  ["webgpu", "", "the playground"],
+  ["webgpu", "?bare", "bare eframe page, one label"],
+]) {
   const times = [];
   const parts = {};
   for (let i = 0; i < runs; i++) {
     const browser = await launch(backend);
     const page = await browser.context.newPage();
-    await page.goto(URL_BASE);
+    await page.goto(URL_BASE + query);
     await waitForFrames(page, 2);
     const m = await page.evaluate(() => ({
       marks: Object.fromEntries(performance.getEntriesByType("mark").map((e) => [e.name, e.startTime])),
@@ -31,7 +38,7 @@ for (const backend of ["webgl2", "webgpu"]) {
     add("first frame to the next (GPU process, compositor)", Math.max(0, m.marks["qp-second-ui"] - m.marks["qp-first-ui"] - m.cpu));
     await browser.close();
   }
-  console.log(`first frame (${backend}): median ${median(times).toFixed(0)} ms over ${runs} loads [${times.map((t) => t.toFixed(0)).join(", ")}]`);
+  console.log(`first frame (${backend}, ${what}): median ${median(times).toFixed(0)} ms over ${runs} loads [${times.map((t) => t.toFixed(0)).join(", ")}]`);
   for (const [name, xs] of Object.entries(parts)) console.log(`  ${name}: median ${median(xs).toFixed(0)} ms`);
 }
 
@@ -69,7 +76,7 @@ for (const backend of process.env.QP_BENCH_MODE === "1" ? ["webgl2"] : []) {
     const report = text ? JSON.parse(text) : { done: false, lessons: [] };
     for (const r of report.lessons.slice(printed)) {
       console.log(
-        `frame CPU (${backend}, 640x400 at scale ${scale}, ${r.lesson}): whole frame median ${r.median_ms.toFixed(2)} ms, p99 ${r.p99_ms.toFixed(2)} ms, max ${r.max_ms.toFixed(2)} ms over ${r.frames} frames; the app's pass median ${r.app_median_ms.toFixed(2)} ms, p99 ${r.app_p99_ms.toFixed(2)} ms; repaints in 3 s paused: ${r.paused_repaints}`,
+        `frame CPU (${backend}, 640x400 at scale ${scale}, ${r.lesson}): whole frame median ${r.median_ms.toFixed(2)} ms, p99 ${r.p99_ms.toFixed(2)} ms, max ${r.max_ms.toFixed(2)} ms over ${r.frames} frames; the app's pass median ${r.app_median_ms.toFixed(2)} ms, p99 ${r.app_p99_ms.toFixed(2)} ms; repaints in 3 s paused: ${r.paused_repaints} (rest began ${r.settle_ms} ms after the pause, after 1 s without a frame)`,
       );
     }
     printed = report.lessons.length;

@@ -283,6 +283,14 @@ pub fn sphere() -> Mesh {
     m
 }
 
+/// A coarse unit sphere, white: the joints of tubes, matching the cylinders' 12 sides.
+#[must_use]
+pub fn dot() -> Mesh {
+    let mut m = Mesh::default();
+    m.add_sphere(1.0, 6, 12, [1.0, 1.0, 1.0, 1.0]);
+    m
+}
+
 /// A cylinder of radius 1 along +z from 0 to 1, white (tinted per instance).
 #[must_use]
 pub fn cylinder() -> Mesh {
@@ -297,7 +305,7 @@ mod tests {
 
     #[test]
     fn meshes_are_well_formed() {
-        for mesh in [aeroplane(), arrow(), sphere(), cylinder()] {
+        for mesh in [aeroplane(), arrow(), sphere(), dot(), cylinder()] {
             assert_eq!(mesh.indices.len() % 3, 0);
             assert!(
                 mesh.indices

@@ -236,6 +236,7 @@ impl ViewportRenderer {
                 Shape::Aeroplane => mesh::aeroplane(),
                 Shape::Arrow => mesh::arrow(),
                 Shape::Sphere => mesh::sphere(),
+                Shape::Dot => mesh::dot(),
                 Shape::Cylinder => mesh::cylinder(),
             };
             let base = all.vertices.len() as u32;
@@ -321,8 +322,13 @@ impl ViewportRenderer {
                 )
             })
             .collect();
-        // Opaque first, then translucent ones without depth writes, so ghosts never hide what is behind them.
-        instances.sort_by_key(|(_, translucent, _)| *translucent);
+        // Opaque first, then translucent ones without depth writes, so ghosts never hide what
+        // is behind them. Opaque ones are grouped by shape (the depth test makes their order
+        // irrelevant) so that each group is one instanced draw; translucent ones keep the
+        // scene's order, which blending depends on.
+        instances.sort_by_key(|(shape, translucent, _)| {
+            (*translucent, if *translucent { None } else { Some(*shape) })
+        });
         if self.targets[&id].instance_capacity < instances.len() {
             let capacity = instances.len().next_power_of_two();
             let target = self.create_target(device, size, capacity);
@@ -391,18 +397,25 @@ impl ViewportRenderer {
         pass.set_index_buffer(self.indices.slice(..), wgpu::IndexFormat::Uint32);
         let mut translucent_bound = false;
         pass.set_pipeline(&self.opaque_pipeline);
-        for (slot, (shape, translucent, _)) in instances.iter().enumerate() {
-            if *translucent && !translucent_bound {
+        // One instanced draw per run of consecutive instances of the same shape and kind.
+        let mut first = 0;
+        while first < instances.len() {
+            let (shape, translucent, _) = instances[first];
+            let run = instances[first..]
+                .iter()
+                .take_while(|(s, t, _)| *s == shape && *t == translucent)
+                .count();
+            if translucent && !translucent_bound {
                 pass.set_pipeline(&self.translucent_pipeline);
                 translucent_bound = true;
             }
-            let range = &self.shapes[shape];
-            let slot = slot as u32;
+            let range = &self.shapes[&shape];
             pass.draw_indexed(
                 range.first_index..range.first_index + range.index_count,
                 0,
-                slot..slot + 1,
+                first as u32..(first + run) as u32,
             );
+            first += run;
         }
     }
 

@@ -5,7 +5,7 @@
 use crate::math::{Mat4, cross, normalize};
 
 /// The built-in shapes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Shape {
     /// The asymmetric aeroplane (nose +x, left wing +y, fin +z).
     Aeroplane,
@@ -13,13 +13,24 @@ pub enum Shape {
     Arrow,
     /// A unit sphere.
     Sphere,
+    /// A coarse unit sphere (144 triangles instead of 2 304) for the joints of thin tubes.
+    ///
+    /// A path of 200 points drew 200 full spheres: most of a frame's triangles, a few
+    /// pixels each, and most of the first frame's time in a software rasteriser.
+    Dot,
     /// A cylinder of radius 1 from z = 0 to z = 1, for path segments and arcs.
     Cylinder,
 }
 
 impl Shape {
     /// Every shape, in the order the renderer uploads them.
-    pub const ALL: [Self; 4] = [Self::Aeroplane, Self::Arrow, Self::Sphere, Self::Cylinder];
+    pub const ALL: [Self; 5] = [
+        Self::Aeroplane,
+        Self::Arrow,
+        Self::Sphere,
+        Self::Dot,
+        Self::Cylinder,
+    ];
 }
 
 /// One shape placed in the world.
@@ -174,7 +185,9 @@ impl Scene {
             let d = [w[1][0] - w[0][0], w[1][1] - w[0][1], w[1][2] - w[0][2]];
             if d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > 1e-12 {
                 self.items.push(DrawItem::segment(w[0], w[1], r, tint));
-                self.items.push(DrawItem::sphere(w[1], r, tint, false));
+                let mut joint = DrawItem::sphere(w[1], r, tint, false);
+                joint.shape = Shape::Dot;
+                self.items.push(joint);
             }
         }
     }

@@ -3,10 +3,11 @@
 //! For every lesson it records two CPU times per frame in wasm: the whole frame as eframe
 //! measures it (the app's pass, egui's tessellation and the wgpu calls that hand the frame
 //! to the browser), and the app's pass alone (lesson logic, scene building, layout). It
-//! reports their median and 99th percentile, then pauses the lesson and counts the repaints
-//! over 3 s of rest (the reactive page should draw none). After each lesson the results so
-//! far go to the canvas's `data-bench` attribute as JSON, which `cargo xtask bench-web`
-//! prints as they come, so a run cut short still yields the lessons it finished.
+//! reports their median and 99th percentile, then pauses the lesson, waits for a second
+//! without a frame, and counts the repaints over the next 3 s of rest (the reactive page
+//! should draw none). After each lesson the results so far go to the canvas's `data-bench`
+//! attribute as JSON, which `cargo xtask bench-web` prints as they come, so a run cut short
+//! still yields the lessons it finished.
 
 use std::time::Duration;
 
@@ -14,15 +15,30 @@ use qp_app::PlaygroundApp;
 
 /// Frames measured per lesson.
 const FRAMES: usize = 600;
-/// Time left for the last animation frame and hover effects to settle after pausing.
-const SETTLE: Duration = Duration::from_millis(500);
+/// The rest window starts after this long without a frame: at 1–2 frames/s under a
+/// software GPU, a frame asked for while playing can still arrive well after the pause.
+const SETTLE: Duration = Duration::from_secs(1);
+/// A frame this close to the wake-up the benchmark asked for is that wake-up (timers are
+/// not exact).
+const WAKE_UP_SLACK_MS: f64 = 25.0;
+/// If frames keep coming, rest is measured anyway after this long (and its count shows it).
+const SETTLE_MAX: Duration = Duration::from_secs(15);
 /// Rest window during which repaints are counted.
 const REST: Duration = Duration::from_secs(3);
 
 enum Phase {
     Animate,
-    Settle { until: f64 },
-    Rest { until: f64, frames: u32 },
+    Settle {
+        until: f64,
+        give_up: f64,
+        paused_at: f64,
+    },
+    /// `settle_ms`: from the pause to the start of the rest window.
+    Rest {
+        until: f64,
+        frames: u32,
+        settle_ms: f64,
+    },
 }
 
 /// Benchmark state, advanced once per frame.
@@ -86,17 +102,28 @@ impl Bench {
                     app.set_playing(false);
                     self.phase = Phase::Settle {
                         until: now_ms + SETTLE.as_secs_f64() * 1e3,
+                        give_up: now_ms + SETTLE_MAX.as_secs_f64() * 1e3,
+                        paused_at: now_ms,
                     };
                     ctx.request_repaint_after(SETTLE);
                 } else {
                     ctx.request_repaint();
                 }
             }
-            Phase::Settle { until } => {
-                if now_ms >= *until {
+            Phase::Settle {
+                until,
+                give_up,
+                paused_at,
+            } => {
+                if now_ms < *until - WAKE_UP_SLACK_MS && now_ms < *give_up {
+                    // Not the benchmark's wake-up: the page is still drawing, wait on.
+                    *until = now_ms + SETTLE.as_secs_f64() * 1e3;
+                }
+                if now_ms >= *until - WAKE_UP_SLACK_MS || now_ms >= *give_up {
                     self.phase = Phase::Rest {
                         until: now_ms + REST.as_secs_f64() * 1e3,
                         frames: 0,
+                        settle_ms: now_ms - *paused_at,
                     };
                     ctx.request_repaint_after(REST);
                 } else {
@@ -105,7 +132,11 @@ impl Bench {
                     ));
                 }
             }
-            Phase::Rest { until, frames } => {
+            Phase::Rest {
+                until,
+                frames,
+                settle_ms,
+            } => {
                 if now_ms < *until {
                     // A repaint the benchmark did not ask for.
                     *frames += 1;
@@ -118,7 +149,7 @@ impl Bench {
                     let mut own = std::mem::take(&mut self.app_ms);
                     own.sort_by(f64::total_cmp);
                     self.results.push(format!(
-                        "{{\"lesson\":\"{}\",\"frames\":{},\"median_ms\":{:.3},\"p99_ms\":{:.3},\"max_ms\":{:.3},\"app_median_ms\":{:.3},\"app_p99_ms\":{:.3},\"paused_repaints\":{}}}",
+                        "{{\"lesson\":\"{}\",\"frames\":{},\"median_ms\":{:.3},\"p99_ms\":{:.3},\"max_ms\":{:.3},\"app_median_ms\":{:.3},\"app_p99_ms\":{:.3},\"paused_repaints\":{},\"settle_ms\":{:.0}}}",
                         self.ids[self.lesson],
                         whole.len(),
                         percentile(&whole, 0.5),
@@ -126,7 +157,8 @@ impl Bench {
                         whole.last().copied().unwrap_or(0.0),
                         percentile(&own, 0.5),
                         percentile(&own, 0.99),
-                        frames
+                        frames,
+                        settle_ms
                     ));
                     self.lesson += 1;
                     self.done = self.lesson == self.ids.len();

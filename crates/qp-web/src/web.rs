@@ -169,6 +169,40 @@ impl eframe::App for WebApp {
     }
 }
 
+/// `?bare`: the same bundle starting eframe with one label and nothing of ours (no side
+/// panel, no 3D renderer), so `cargo xtask bench-web` can tell eframe's, wgpu's and the
+/// browser's share of the first frame from the playground's.
+struct BareApp {
+    frames: u64,
+    canvas: web_sys::HtmlCanvasElement,
+}
+
+impl eframe::App for BareApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        match self.frames {
+            0 => mark("qp-first-ui"),
+            1 => {
+                mark("qp-second-ui");
+                if let Some(seconds) = frame.info().cpu_usage {
+                    let _ = self.canvas.set_attribute(
+                        "data-first-frame-cpu-ms",
+                        &format!("{:.1}", f64::from(seconds) * 1e3),
+                    );
+                }
+            }
+            _ => {}
+        }
+        ui.label("eframe + wgpu, one label: the floor that bench-web measures.");
+        if self.frames == 0 {
+            mark("qp-first-ui-end");
+        }
+        self.frames += 1;
+        let _ = self
+            .canvas
+            .set_attribute("data-frames", &self.frames.to_string());
+    }
+}
+
 /// Downloads `image` as a PNG file (the browser encodes it through a 2D canvas).
 fn save_png(image: &egui::ColorImage) -> Result<(), JsValue> {
     let document = web_sys::window()
@@ -285,6 +319,12 @@ impl WebHandle {
                     // for, and any size egui learns in it is used by the next frame at once.
                     cc.egui_ctx
                         .options_mut(|o| o.max_passes = std::num::NonZeroUsize::MIN);
+                    if query_flag("bare") {
+                        return Ok(Box::new(BareApp {
+                            frames: 0,
+                            canvas: canvas_for_app,
+                        }) as Box<dyn eframe::App>);
+                    }
                     let mut app = qp_app::create(cc, lang);
                     if let Some(backend) = qp_app_backend(&app) {
                         let _ = canvas_for_app.set_attribute("data-backend", &backend);

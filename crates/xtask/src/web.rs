@@ -49,6 +49,7 @@ pub fn build_dist() -> Result<PathBuf, String> {
                 "--enable-mutable-globals",
                 "--enable-reference-types",
                 "--enable-multivalue",
+                "--enable-simd",
                 "-o",
             ])
             .arg(&opt))?;
