@@ -352,6 +352,12 @@ impl PlaygroundApp {
                 ui.ctx().pixels_per_point(),
             )));
         }
+        // The window's background in one flat fill; panels draw no fill of their own.
+        ui.painter().add(viewport::background(
+            ui.max_rect(),
+            ui.visuals().panel_fill,
+            cx.has_renderer,
+        ));
         if self.embed {
             self.embed_ui(ui, &cx);
             if moving {
@@ -361,6 +367,7 @@ impl PlaygroundApp {
         }
 
         egui::Panel::left("side_panel")
+            .frame(egui::Frame::side_top_panel(ui.style()).fill(egui::Color32::TRANSPARENT))
             .default_size(320.0)
             .resizable(true)
             .show(ui, |ui| {
@@ -407,7 +414,7 @@ impl PlaygroundApp {
                 });
             });
         egui::CentralPanel::default()
-            .frame(egui::Frame::NONE.fill(ui.visuals().panel_fill))
+            .frame(egui::Frame::NONE)
             .show(ui, |ui| {
                 self.central_rect = ui.max_rect();
                 self.lessons[self.current].central(ui, &cx);
@@ -443,9 +450,8 @@ impl PlaygroundApp {
 impl PlaygroundApp {
     /// Embed mode: the lesson's view fills the frame; a small link opens the full page.
     fn embed_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
-        // Filled, so what no lesson paints is the same colour on every backend.
         egui::CentralPanel::default()
-            .frame(egui::Frame::NONE.fill(ui.visuals().panel_fill))
+            .frame(egui::Frame::NONE)
             .show(ui, |ui| {
                 self.lessons[self.current].central(ui, cx);
             });

@@ -19,10 +19,16 @@ pub fn install_renderer(render_state: &egui_wgpu::RenderState) {
         .insert(renderer);
 }
 
-struct ViewportCallback {
-    id: u64,
-    size_px: [u32; 2],
-    scene: Scene,
+/// What a paint callback asks the renderer to draw.
+enum ViewportCallback {
+    /// A 3D viewport: `scene` drawn offscreen at `size_px`, then copied.
+    Scene {
+        id: u64,
+        size_px: [u32; 2],
+        scene: Scene,
+    },
+    /// A flat background, gamma-encoded RGBA.
+    Fill([f32; 4]),
 }
 
 impl egui_wgpu::CallbackTrait for ViewportCallback {
@@ -34,8 +40,10 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         encoder: &mut wgpu::CommandEncoder,
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
-        if let Some(renderer) = resources.get_mut::<ViewportRenderer>() {
-            renderer.prepare(device, queue, encoder, self.id, self.size_px, &self.scene);
+        if let Self::Scene { id, size_px, scene } = self
+            && let Some(renderer) = resources.get_mut::<ViewportRenderer>()
+        {
+            renderer.prepare(device, queue, encoder, *id, *size_px, scene);
         }
         Vec::new()
     }
@@ -46,9 +54,30 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         pass: &mut wgpu::RenderPass<'static>,
         resources: &egui_wgpu::CallbackResources,
     ) {
-        if let Some(renderer) = resources.get::<ViewportRenderer>() {
-            renderer.paint(pass, self.id);
+        let Some(renderer) = resources.get::<ViewportRenderer>() else {
+            return;
+        };
+        match self {
+            Self::Scene { id, .. } => renderer.paint(pass, *id),
+            Self::Fill(rgba) => renderer.paint_fill(pass, *rgba),
         }
+    }
+}
+
+/// A background rectangle of one opaque `color`: the renderer's flat fill when `gpu` is true.
+///
+/// egui's own rectangles are textured and blended; in Chromium without a GPU (`SwiftShader`)
+/// a window-sized one took about 190 ms a frame at 1280×800, this flat fill about 3 ms.
+/// Without the renderer, or for a translucent colour, this is egui's rectangle.
+pub fn background(rect: egui::Rect, color: egui::Color32, gpu: bool) -> egui::Shape {
+    if gpu && color.is_opaque() {
+        egui_wgpu::Callback::new_paint_callback(
+            rect,
+            ViewportCallback::Fill(color.to_normalized_gamma_f32()),
+        )
+        .into()
+    } else {
+        egui::Shape::rect_filled(rect, 0.0, color)
     }
 }
 
@@ -92,7 +121,7 @@ pub fn show(
     ];
     ui.painter().add(egui_wgpu::Callback::new_paint_callback(
         rect,
-        ViewportCallback { id, size_px, scene },
+        ViewportCallback::Scene { id, size_px, scene },
     ));
     response.on_hover_text(s.viewport_hint)
 }

@@ -11,7 +11,7 @@ mod renderer;
 pub mod scene;
 
 pub use math::Mat4;
-pub use renderer::{BLIT_WGSL, MESH_WGSL, ViewportRenderer};
+pub use renderer::{BLIT_WGSL, FILL_WGSL, MESH_WGSL, ViewportRenderer};
 pub use scene::{DrawItem, OrbitCamera, Scene, Shape};
 /// The wgpu version the renderer is built on, re-exported so hosts use the same one.
 pub use wgpu;

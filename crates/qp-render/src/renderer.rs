@@ -56,6 +56,8 @@ pub struct ViewportRenderer {
     opaque_pipeline: wgpu::RenderPipeline,
     translucent_pipeline: wgpu::RenderPipeline,
     blit_pipeline: wgpu::RenderPipeline,
+    fill_pipeline: wgpu::RenderPipeline,
+    target_is_srgb: bool,
     uniform_layout: wgpu::BindGroupLayout,
     blit_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
@@ -70,6 +72,8 @@ pub struct ViewportRenderer {
 pub const MESH_WGSL: &str = include_str!("shaders/mesh.wgsl");
 /// The blit shader source (validated by the naga test).
 pub const BLIT_WGSL: &str = include_str!("shaders/blit.wgsl");
+/// The flat fill shader source (validated by the naga test).
+pub const FILL_WGSL: &str = include_str!("shaders/fill.wgsl");
 
 impl ViewportRenderer {
     /// Creates pipelines and uploads meshes; `target_format` is the format of the pass `paint` draws into.
@@ -193,35 +197,74 @@ impl ViewportRenderer {
         };
         let opaque_pipeline = mesh_pipeline("qp opaque meshes", true);
         let translucent_pipeline = mesh_pipeline("qp translucent meshes", false);
-        let blit_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("qp blit"),
-            layout: Some(&blit_pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &blit_module,
-                entry_point: Some("vs_main"),
-                buffers: &[],
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &blit_module,
-                entry_point: Some(if target_format.is_srgb() {
-                    "fs_srgb_target"
-                } else {
-                    "fs_gamma_target"
+        // Pipelines that draw one screen-covering triangle into the host's pass.
+        let host_pipeline = |label: &str,
+                             layout: &wgpu::PipelineLayout,
+                             module: &wgpu::ShaderModule,
+                             fragment_entry: &str,
+                             blend: Option<wgpu::BlendState>| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(layout),
+                vertex: wgpu::VertexState {
+                    module,
+                    entry_point: Some("vs_main"),
+                    buffers: &[],
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module,
+                    entry_point: Some(fragment_entry),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: target_format,
+                        blend,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
                 }),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: target_format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-            }),
-            multiview_mask: None,
-            cache: None,
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let blit_pipeline = host_pipeline(
+            "qp blit",
+            &blit_pipeline_layout,
+            &blit_module,
+            if target_format.is_srgb() {
+                "fs_srgb_target"
+            } else {
+                "fs_gamma_target"
+            },
+            None,
+        );
+        let fill_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("qp fill shader"),
+            source: wgpu::ShaderSource::Wgsl(FILL_WGSL.into()),
         });
+        let fill_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("qp fill layout"),
+            bind_group_layouts: &[],
+            immediate_size: 0,
+        });
+        // out = shader's 1 × blend constant + destination × 0: the constant is the colour.
+        let constant = wgpu::BlendComponent {
+            src_factor: wgpu::BlendFactor::Constant,
+            dst_factor: wgpu::BlendFactor::Zero,
+            operation: wgpu::BlendOperation::Add,
+        };
+        let fill_pipeline = host_pipeline(
+            "qp fill",
+            &fill_layout,
+            &fill_module,
+            "fs_main",
+            Some(wgpu::BlendState {
+                color: constant,
+                alpha: constant,
+            }),
+        );
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("qp blit sampler"),
             mag_filter: wgpu::FilterMode::Linear,
@@ -265,6 +308,8 @@ impl ViewportRenderer {
             opaque_pipeline,
             translucent_pipeline,
             blit_pipeline,
+            fill_pipeline,
+            target_is_srgb: target_format.is_srgb(),
             uniform_layout,
             blit_layout,
             sampler,
@@ -430,6 +475,36 @@ impl ViewportRenderer {
         }
     }
 
+    /// Fills the current viewport of `pass` with `rgba`, gamma-encoded sRGB in 0–1 (egui's colour space).
+    ///
+    /// For large backgrounds: a software rasteriser draws this flat fill several times faster
+    /// than a textured, blended rectangle. Non-finite components count as 0.
+    pub fn paint_fill(&self, pass: &mut wgpu::RenderPass<'_>, rgba: [f32; 4]) {
+        let [r, g, b, a] = rgba.map(|c| {
+            if c.is_finite() {
+                c.clamp(0.0, 1.0)
+            } else {
+                0.0
+            }
+        });
+        // Blending happens before an sRGB target encodes, so it wants linear values.
+        let encode = |c: f32| {
+            if self.target_is_srgb {
+                f64::from(srgb_to_linear(c))
+            } else {
+                f64::from(c)
+            }
+        };
+        pass.set_pipeline(&self.fill_pipeline);
+        pass.set_blend_constant(wgpu::Color {
+            r: encode(r),
+            g: encode(g),
+            b: encode(b),
+            a: f64::from(a),
+        });
+        pass.draw(0..3, 0..1);
+    }
+
     /// Forgets the offscreen images of viewports not in `keep`, freeing their memory.
     pub fn retain_viewports(&mut self, keep: &[u64]) {
         self.targets.retain(|id, _| keep.contains(id));
@@ -527,6 +602,14 @@ impl ViewportRenderer {
             uniforms,
             uniform_bind_group,
         }
+    }
+}
+
+fn srgb_to_linear(c: f32) -> f32 {
+    if c <= 0.040_45 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
     }
 }
 

@@ -132,56 +132,61 @@ impl Lesson for AlgebraLesson {
 
     fn central(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
-        egui::Frame::central_panel(ui.style()).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                ui.heading(s.table_title);
-                ui.label(s.table_hint);
-                egui::Grid::new("unit_table")
-                    .spacing([6.0, 6.0])
-                    .show(ui, |ui| {
-                        ui.strong("·");
-                        for u in Unit::ALL {
-                            ui.strong(u.symbol());
-                        }
-                        ui.end_row();
-                        for (r, row) in UNIT_TABLE.iter().enumerate() {
-                            ui.strong(Unit::ALL[r].symbol());
-                            for (c, &(sign, u)) in row.iter().enumerate() {
-                                let text =
-                                    egui::RichText::new(signed(sign, u)).monospace().size(18.0);
-                                let label =
-                                    format!("{}·{}", Unit::ALL[r].symbol(), Unit::ALL[c].symbol());
-                                let b = ui
-                                    .add_sized(
-                                        [44.0, 32.0],
-                                        egui::Button::selectable(self.cell == (r, c), text),
-                                    )
-                                    .on_hover_text(&label);
-                                if b.clicked() {
-                                    self.cell = (r, c);
-                                }
+        egui::Frame::central_panel(ui.style())
+            .fill(egui::Color32::TRANSPARENT)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    ui.heading(s.table_title);
+                    ui.label(s.table_hint);
+                    egui::Grid::new("unit_table")
+                        .spacing([6.0, 6.0])
+                        .show(ui, |ui| {
+                            ui.strong("·");
+                            for u in Unit::ALL {
+                                ui.strong(u.symbol());
                             }
                             ui.end_row();
-                        }
-                    });
-                let (r, c) = self.cell;
-                let (sign, u) = UNIT_TABLE[r][c];
-                ui.label(
-                    egui::RichText::new(format!(
-                        "{}·{} = {}   {}",
-                        Unit::ALL[r].symbol(),
-                        Unit::ALL[c].symbol(),
-                        signed(sign, u),
-                        why(s, r, c)
-                    ))
-                    .size(16.0),
-                );
-                ui.separator();
-                self.product_steps(ui, s);
-                ui.separator();
-                self.identities(ui, s);
+                            for (r, row) in UNIT_TABLE.iter().enumerate() {
+                                ui.strong(Unit::ALL[r].symbol());
+                                for (c, &(sign, u)) in row.iter().enumerate() {
+                                    let text =
+                                        egui::RichText::new(signed(sign, u)).monospace().size(18.0);
+                                    let label = format!(
+                                        "{}·{}",
+                                        Unit::ALL[r].symbol(),
+                                        Unit::ALL[c].symbol()
+                                    );
+                                    let b = ui
+                                        .add_sized(
+                                            [44.0, 32.0],
+                                            egui::Button::selectable(self.cell == (r, c), text),
+                                        )
+                                        .on_hover_text(&label);
+                                    if b.clicked() {
+                                        self.cell = (r, c);
+                                    }
+                                }
+                                ui.end_row();
+                            }
+                        });
+                    let (r, c) = self.cell;
+                    let (sign, u) = UNIT_TABLE[r][c];
+                    ui.label(
+                        egui::RichText::new(format!(
+                            "{}·{} = {}   {}",
+                            Unit::ALL[r].symbol(),
+                            Unit::ALL[c].symbol(),
+                            signed(sign, u),
+                            why(s, r, c)
+                        ))
+                        .size(16.0),
+                    );
+                    ui.separator();
+                    self.product_steps(ui, s);
+                    ui.separator();
+                    self.identities(ui, s);
+                });
             });
-        });
     }
 
     fn tick(&mut self, _cx: &LessonContext<'_>) -> bool {

@@ -132,7 +132,11 @@ impl Lesson for ComplexLesson {
         response
             .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, s.complex_canvas));
         let painter = ui.painter_at(rect);
-        painter.rect_filled(rect, 0.0, egui::Color32::from_rgb(27, 31, 39));
+        painter.add(crate::viewport::background(
+            rect,
+            egui::Color32::from_rgb(27, 31, 39),
+            cx.has_renderer,
+        ));
         let center = rect.center();
         let scale = 0.38 * rect.width().min(rect.height());
         let to_screen = |p: [f32; 2]| egui::pos2(center.x + p[0] * scale, center.y - p[1] * scale);

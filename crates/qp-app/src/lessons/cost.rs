@@ -165,78 +165,82 @@ impl Lesson for CostLesson {
             self.rows = Some(cost::cost_table());
         }
         let rows = self.rows.as_deref().unwrap_or_default();
-        egui::Frame::central_panel(ui.style()).show(ui, |ui| {
-            egui::ScrollArea::both().show(ui, |ui| {
-                for group in [
-                    CostGroup::Composition,
-                    CostGroup::RotateVector,
-                    CostGroup::Conversion,
-                ] {
-                    ui.heading(group_title(s, group));
-                    egui::Grid::new(format!("cost_{group:?}"))
-                        .striped(true)
-                        .show(ui, |ui| {
-                            for h in [
-                                s.col_code,
-                                "×",
-                                "+ −",
-                                "sin cos",
-                                "÷ sqrt",
-                                s.col_total,
-                                s.lecture,
-                                s.col_formula,
-                            ] {
-                                ui.strong(h);
-                            }
-                            ui.end_row();
-                            for r in rows.iter().filter(|r| r.group == group) {
-                                let c = r.counts;
-                                ui.monospace(r.function);
-                                ui.monospace(c.mul.to_string());
-                                ui.monospace(c.add.to_string());
-                                ui.monospace(c.trig.to_string());
-                                ui.monospace((c.div + c.sqrt).to_string());
-                                ui.monospace((c.mul + c.add + c.trig + c.div + c.sqrt).to_string());
-                                match r.lecture {
-                                    Some(l) if r.matches_lecture() => {
-                                        ui.colored_label(
-                                            egui::Color32::from_rgb(90, 200, 110),
-                                            format!(
-                                                "{} ({})",
-                                                s.same_as_lecture,
-                                                l.mul + l.add + l.trig
-                                            ),
-                                        );
-                                    }
-                                    Some(l) => {
-                                        ui.colored_label(
-                                            ui.visuals().error_fg_color,
-                                            format!(
-                                                "{} {}",
-                                                s.lecture_says,
-                                                l.mul + l.add + l.trig
-                                            ),
-                                        );
-                                    }
-                                    None => {
-                                        ui.label(s.better_formula);
-                                    }
+        egui::Frame::central_panel(ui.style())
+            .fill(egui::Color32::TRANSPARENT)
+            .show(ui, |ui| {
+                egui::ScrollArea::both().show(ui, |ui| {
+                    for group in [
+                        CostGroup::Composition,
+                        CostGroup::RotateVector,
+                        CostGroup::Conversion,
+                    ] {
+                        ui.heading(group_title(s, group));
+                        egui::Grid::new(format!("cost_{group:?}"))
+                            .striped(true)
+                            .show(ui, |ui| {
+                                for h in [
+                                    s.col_code,
+                                    "×",
+                                    "+ −",
+                                    "sin cos",
+                                    "÷ sqrt",
+                                    s.col_total,
+                                    s.lecture,
+                                    s.col_formula,
+                                ] {
+                                    ui.strong(h);
                                 }
-                                ui.monospace(plain_math(r.formula));
                                 ui.end_row();
-                            }
-                        });
-                    ui.add_space(8.0);
-                }
-                let many = cost::rotate_many_cost(1000);
-                ui.label(format!(
-                    "{}: 1000 ×: {} ×, {} + −  ({})",
-                    s.many_vectors, many.mul, many.add, s.many_vectors_formula
-                ));
-                ui.separator();
-                timings_ui(&self.timings, ui, s);
+                                for r in rows.iter().filter(|r| r.group == group) {
+                                    let c = r.counts;
+                                    ui.monospace(r.function);
+                                    ui.monospace(c.mul.to_string());
+                                    ui.monospace(c.add.to_string());
+                                    ui.monospace(c.trig.to_string());
+                                    ui.monospace((c.div + c.sqrt).to_string());
+                                    ui.monospace(
+                                        (c.mul + c.add + c.trig + c.div + c.sqrt).to_string(),
+                                    );
+                                    match r.lecture {
+                                        Some(l) if r.matches_lecture() => {
+                                            ui.colored_label(
+                                                egui::Color32::from_rgb(90, 200, 110),
+                                                format!(
+                                                    "{} ({})",
+                                                    s.same_as_lecture,
+                                                    l.mul + l.add + l.trig
+                                                ),
+                                            );
+                                        }
+                                        Some(l) => {
+                                            ui.colored_label(
+                                                ui.visuals().error_fg_color,
+                                                format!(
+                                                    "{} {}",
+                                                    s.lecture_says,
+                                                    l.mul + l.add + l.trig
+                                                ),
+                                            );
+                                        }
+                                        None => {
+                                            ui.label(s.better_formula);
+                                        }
+                                    }
+                                    ui.monospace(plain_math(r.formula));
+                                    ui.end_row();
+                                }
+                            });
+                        ui.add_space(8.0);
+                    }
+                    let many = cost::rotate_many_cost(1000);
+                    ui.label(format!(
+                        "{}: 1000 ×: {} ×, {} + −  ({})",
+                        s.many_vectors, many.mul, many.add, s.many_vectors_formula
+                    ));
+                    ui.separator();
+                    timings_ui(&self.timings, ui, s);
+                });
             });
-        });
     }
 
     fn tick(&mut self, _cx: &LessonContext<'_>) -> bool {

@@ -129,46 +129,48 @@ impl Lesson for StabilityLesson {
     fn central(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         let Some(run) = &self.run else { return };
-        egui::Frame::central_panel(ui.style()).show(ui, |ui| {
-            let x1 = (run.len().max(10) as f32).log10();
-            let h = (ui.available_height() / 2.0 - 40.0).max(120.0);
-            let red = egui::Color32::from_rgb(240, 80, 80);
-            let blue = egui::Color32::from_rgb(80, 160, 255);
-            let light_red = egui::Color32::from_rgb(255, 170, 170);
-            let light_blue = egui::Color32::from_rgb(170, 210, 255);
-            let mut constraint = vec![
-                series(run, "matrix", red, |s| s.matrix_orthogonality),
-                series(run, "quat", blue, |s| s.quat_norm_error),
-            ];
-            let mut angle = vec![
-                series(run, "matrix", red, |s| s.matrix_angle_error),
-                series(run, "quat", blue, |s| s.quat_angle_error),
-            ];
-            if self.repair {
-                constraint.push(series(run, "matrix+polar", light_red, |s| {
-                    s.matrix_reortho_orthogonality
-                }));
-                constraint.push(series(run, "quat+renorm", light_blue, |s| {
-                    s.quat_renorm_norm_error
-                }));
-                angle.push(series(run, "quat+renorm", light_blue, |s| {
-                    s.quat_renorm_angle_error
-                }));
-            }
-            ui.strong(s.stab_plot_constraint);
-            plot::line_plot(
-                ui,
-                s.stab_plot_constraint,
-                "",
-                h,
-                (0.0, x1),
-                x1,
-                &constraint,
-            );
-            ui.strong(s.stab_plot_angle);
-            plot::line_plot(ui, s.stab_plot_angle, "", h, (0.0, x1), x1, &angle);
-            ui.small(s.stab_legend);
-        });
+        egui::Frame::central_panel(ui.style())
+            .fill(egui::Color32::TRANSPARENT)
+            .show(ui, |ui| {
+                let x1 = (run.len().max(10) as f32).log10();
+                let h = (ui.available_height() / 2.0 - 40.0).max(120.0);
+                let red = egui::Color32::from_rgb(240, 80, 80);
+                let blue = egui::Color32::from_rgb(80, 160, 255);
+                let light_red = egui::Color32::from_rgb(255, 170, 170);
+                let light_blue = egui::Color32::from_rgb(170, 210, 255);
+                let mut constraint = vec![
+                    series(run, "matrix", red, |s| s.matrix_orthogonality),
+                    series(run, "quat", blue, |s| s.quat_norm_error),
+                ];
+                let mut angle = vec![
+                    series(run, "matrix", red, |s| s.matrix_angle_error),
+                    series(run, "quat", blue, |s| s.quat_angle_error),
+                ];
+                if self.repair {
+                    constraint.push(series(run, "matrix+polar", light_red, |s| {
+                        s.matrix_reortho_orthogonality
+                    }));
+                    constraint.push(series(run, "quat+renorm", light_blue, |s| {
+                        s.quat_renorm_norm_error
+                    }));
+                    angle.push(series(run, "quat+renorm", light_blue, |s| {
+                        s.quat_renorm_angle_error
+                    }));
+                }
+                ui.strong(s.stab_plot_constraint);
+                plot::line_plot(
+                    ui,
+                    s.stab_plot_constraint,
+                    "",
+                    h,
+                    (0.0, x1),
+                    x1,
+                    &constraint,
+                );
+                ui.strong(s.stab_plot_angle);
+                plot::line_plot(ui, s.stab_plot_angle, "", h, (0.0, x1), x1, &angle);
+                ui.small(s.stab_legend);
+            });
     }
 
     fn tick(&mut self, _cx: &LessonContext<'_>) -> bool {
