@@ -19,6 +19,18 @@ pub fn install_renderer(render_state: &egui_wgpu::RenderState) {
         .insert(renderer);
 }
 
+/// Has the renderer draw each of its pipelines once, off screen (see [`ViewportRenderer::warm_up`]).
+pub fn warm_up(render_state: &egui_wgpu::RenderState) {
+    if let Some(renderer) = render_state
+        .renderer
+        .write()
+        .callback_resources
+        .get_mut::<ViewportRenderer>()
+    {
+        renderer.warm_up(&render_state.device, &render_state.queue);
+    }
+}
+
 /// What a paint callback asks the renderer to draw.
 enum ViewportCallback {
     /// A 3D viewport: `scene` drawn offscreen at `size_px`, then copied.

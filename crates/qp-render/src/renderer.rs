@@ -57,6 +57,7 @@ pub struct ViewportRenderer {
     translucent_pipeline: wgpu::RenderPipeline,
     blit_pipeline: wgpu::RenderPipeline,
     fill_pipeline: wgpu::RenderPipeline,
+    target_format: wgpu::TextureFormat,
     target_is_srgb: bool,
     uniform_layout: wgpu::BindGroupLayout,
     blit_layout: wgpu::BindGroupLayout,
@@ -309,6 +310,7 @@ impl ViewportRenderer {
             translucent_pipeline,
             blit_pipeline,
             fill_pipeline,
+            target_format,
             target_is_srgb: target_format.is_srgb(),
             uniform_layout,
             blit_layout,
@@ -325,6 +327,62 @@ impl ViewportRenderer {
     #[must_use]
     pub fn sample_count(&self) -> u32 {
         self.sample_count
+    }
+
+    /// Draws each pipeline once into 1×1 images and submits, so that a driver compiling its
+    /// shaders on first use (`SwiftShader` in Chromium) does it now, while the CPU lays out the
+    /// first frame, rather than inside that frame.
+    pub fn warm_up(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) {
+        const WARM_UP_ID: u64 = u64::MAX;
+        let mut scene = Scene::default();
+        scene.items.push(crate::scene::DrawItem::sphere(
+            [0.0; 3], 0.5, [1.0; 4], true,
+        ));
+        scene.items.push(crate::scene::DrawItem::sphere(
+            [0.0; 3],
+            0.5,
+            [1.0, 1.0, 1.0, 0.5],
+            true,
+        ));
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("qp warm-up"),
+        });
+        self.prepare(device, queue, &mut encoder, WARM_UP_ID, [1, 1], &scene);
+        let host = device
+            .create_texture(&wgpu::TextureDescriptor {
+                label: Some("qp warm-up host"),
+                size: wgpu::Extent3d {
+                    width: 1,
+                    height: 1,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: self.target_format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            })
+            .create_view(&wgpu::TextureViewDescriptor::default());
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("qp warm-up host"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &host,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                    depth_slice: None,
+                })],
+                ..wgpu::RenderPassDescriptor::default()
+            });
+            self.paint_fill(&mut pass, [0.0, 0.0, 0.0, 1.0]);
+            self.paint(&mut pass, WARM_UP_ID);
+        }
+        queue.submit([encoder.finish()]);
+        self.targets.remove(&WARM_UP_ID);
     }
 
     /// Renders `scene` into the offscreen image of viewport `id`, sized `size_px`, recording into `encoder`.

@@ -108,6 +108,14 @@ impl eframe::App for WebApp {
         let first = self.frames == 0;
         if first {
             mark("qp-first-ui");
+            // On WebGL2 the GPU process then compiles our pipelines while this first pass
+            // runs (measured: the first frame ~100 ms sooner in headless Chromium). Not on
+            // WebGPU, where the same warm-up made the first frame later.
+            if let Some(render_state) = frame.wgpu_render_state()
+                && render_state.adapter.get_info().backend == eframe::wgpu::Backend::Gl
+            {
+                qp_app::viewport::warm_up(render_state);
+            }
         } else if self.frames == 1 {
             mark("qp-second-ui");
             // eframe's CPU time of the first frame: the app's pass, tessellation, wgpu calls.

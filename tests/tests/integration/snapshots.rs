@@ -89,3 +89,23 @@ fn the_object_is_visible_and_play_turns_it() {
         "playing should move the aeroplane; {changed} pixels changed"
     );
 }
+
+#[test]
+fn warming_the_pipelines_up_leaves_the_picture_unchanged() {
+    let render_state = qp_tests::lavapipe_render_state();
+    let gpu = GpuInfo::install(&render_state);
+    let app = PlaygroundApp::new(Lang::En, gpu);
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1000.0, 640.0))
+        .renderer(WgpuTestRenderer::from_render_state(render_state.clone()))
+        .build_ui_state(|ui, app: &mut PlaygroundApp| app.ui(ui), app);
+    h.run();
+    let before = h.render().expect("render");
+    qp_app::viewport::warm_up(&render_state);
+    h.run();
+    let after = h.render().expect("render");
+    assert!(
+        before == after,
+        "the warm-up draws off screen only; the next frame must be identical"
+    );
+}
