@@ -75,33 +75,6 @@ impl Mat4 {
         ]
     }
 
-    /// The inverse transpose of the upper 3×3 block, column-major, for transforming normals.
-    ///
-    /// A singular block (a lerped matrix can collapse) gives the identity instead of NaN.
-    #[must_use]
-    pub fn normal_matrix(&self) -> [[f32; 3]; 3] {
-        let a = |r: usize, c: usize| self.cols[c][r];
-        // Cofactor matrix of A equals det(A) · (A⁻¹)ᵀ; normals are renormalised in the
-        // shader, so only the sign of det matters and the division can be skipped.
-        let cof = |r: usize, c: usize| {
-            let (r1, r2) = ((r + 1) % 3, (r + 2) % 3);
-            let (c1, c2) = ((c + 1) % 3, (c + 2) % 3);
-            a(r1, c1) * a(r2, c2) - a(r1, c2) * a(r2, c1)
-        };
-        let det = a(0, 0) * cof(0, 0) + a(0, 1) * cof(0, 1) + a(0, 2) * cof(0, 2);
-        if !det.is_finite() || det.abs() < 1e-12 {
-            return [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-        }
-        let s = det.signum();
-        let mut out = [[0.0; 3]; 3];
-        for (c, col) in out.iter_mut().enumerate() {
-            for (r, cell) in col.iter_mut().enumerate() {
-                *cell = s * cof(r, c);
-            }
-        }
-        out
-    }
-
     /// True when every entry is finite: the renderer refuses to send NaN to the GPU.
     #[must_use]
     pub fn is_finite(&self) -> bool {
@@ -179,12 +152,6 @@ mod tests {
             (p[0] - 3.0).abs() < 1e-6 && p[1].abs() < 1e-6 && p[2].abs() < 1e-6,
             "{p:?}"
         );
-    }
-
-    #[test]
-    fn normal_matrix_of_singular_block_is_finite() {
-        let m = Mat4::from_scale([0.0, 1.0, 1.0]);
-        assert!(m.normal_matrix().iter().flatten().all(|v| v.is_finite()));
     }
 
     #[test]

@@ -24,12 +24,11 @@ struct FrameUniforms {
     eye: [f32; 4],
 }
 
-/// Per-instance data, locations 3..=11 in `mesh.wgsl`.
+/// Per-instance data, locations 3..=8 in `mesh.wgsl` (which derives the normal matrix).
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
 struct Instance {
     world_from_body: [[f32; 4]; 4],
-    normal_from_body: [[f32; 4]; 3],
     tint: [f32; 4],
     params: [f32; 4],
 }
@@ -151,7 +150,7 @@ impl ViewportRenderer {
             step_mode: wgpu::VertexStepMode::Instance,
             attributes: &wgpu::vertex_attr_array![
                 3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4,
-                7 => Float32x4, 8 => Float32x4, 9 => Float32x4, 10 => Float32x4, 11 => Float32x4
+                7 => Float32x4, 8 => Float32x4
             ],
         };
         let mesh_pipeline = |label: &str, depth_write: bool| {
@@ -411,14 +410,12 @@ impl ViewportRenderer {
                 item.world_from_body.is_finite() && item.tint.iter().all(|v| v.is_finite())
             })
             .map(|item| {
-                let n = item.world_from_body.normal_matrix();
                 let translucent = item.tint[3] < 0.999;
                 (
                     item.shape,
                     translucent,
                     Instance {
                         world_from_body: item.world_from_body.cols,
-                        normal_from_body: n.map(|c| [c[0], c[1], c[2], 0.0]),
                         tint: item.tint,
                         params: [if item.lit { 1.0 } else { 0.0 }, 0.0, 0.0, 0.0],
                     },

@@ -21,14 +21,10 @@ struct VertexIn {
     @location(4) m1: vec4<f32>,
     @location(5) m2: vec4<f32>,
     @location(6) m3: vec4<f32>,
-    // Inverse transpose of the 3x3 part, so normals stay normal under shear or scale.
-    @location(7) n0: vec4<f32>,
-    @location(8) n1: vec4<f32>,
-    @location(9) n2: vec4<f32>,
     // rgb multiplies the vertex colour; a is the opacity; tint.a < 0 is never produced.
-    @location(10) tint: vec4<f32>,
+    @location(7) tint: vec4<f32>,
     // x: 1.0 lit, 0.0 unlit (flat colour, for axes and markers).
-    @location(11) params: vec4<f32>,
+    @location(8) params: vec4<f32>,
 };
 
 struct VertexOut {
@@ -39,10 +35,22 @@ struct VertexOut {
     @location(3) lit: f32,
 };
 
+// Normals stay normal under shear or scale with the inverse transpose of the 3x3 part.
+// For columns a, b, c that is [b×c, c×a, a×b] / det: the normal is renormalised in the
+// fragment shader, so only the sign of det is kept. A singular block (det ≈ 0, e.g. a
+// scale of 0) keeps the body's normals rather than producing zero or NaN.
+fn normal_from(a: vec3<f32>, b: vec3<f32>, c: vec3<f32>) -> mat3x3<f32> {
+    let det = dot(a, cross(b, c));
+    if abs(det) < 1e-12 {
+        return mat3x3<f32>(vec3<f32>(1.0, 0.0, 0.0), vec3<f32>(0.0, 1.0, 0.0), vec3<f32>(0.0, 0.0, 1.0));
+    }
+    return mat3x3<f32>(cross(b, c), cross(c, a), cross(a, b)) * sign(det);
+}
+
 @vertex
 fn vs_main(v: VertexIn) -> VertexOut {
     let world_from_body = mat4x4<f32>(v.m0, v.m1, v.m2, v.m3);
-    let normal_from_body = mat3x3<f32>(v.n0.xyz, v.n1.xyz, v.n2.xyz);
+    let normal_from_body = normal_from(v.m0.xyz, v.m1.xyz, v.m2.xyz);
     let world = world_from_body * vec4<f32>(v.position, 1.0);
     var out: VertexOut;
     out.clip = frame.clip_from_world * world;
