@@ -103,7 +103,55 @@ async function fetchWithProgress(url) {
   return bytes;
 }
 
+// egui-wgpu's fragment shader picks its texture filter by a uniform: hardware filtering, or
+// a four-tap filter in the shader kept for reproducible test snapshots. The page always has
+// the uniform at 0 (eframe's web painter never asks for the second). A software GPU such as
+// SwiftShader (Chromium without a usable GPU, and headless) runs both sides of a branch
+// under a lane mask, so every pixel of the interface paid for four texel fetches and integer
+// modulos it threw away: measured here, half of SwiftShader's time per frame. So the page
+// hands the browser egui's shader with the hardware-filtering call in place of the choice:
+// the same picture, as the browser tests check. The rewrite matches egui's text exactly
+// (its WGSL for WebGPU; naga's GLSL of it for WebGL2) and records on the canvas how many
+// shaders it changed, so that a dependency update which no longer matches fails the tests
+// instead of silently losing the speed.
+function filterEguiTexturesInHardware() {
+  const canvas = $("qp-canvas");
+  const changed = () => (canvas.dataset.eguiShaderRewrites = Number(canvas.dataset.eguiShaderRewrites || 0) + 1);
+  // WGSL: `let tex_gamma = sample_texture(in);` in both fragment entry points.
+  const wgslCall = "sample_texture(in)";
+  if (window.GPUDevice) {
+    const create = GPUDevice.prototype.createShaderModule;
+    GPUDevice.prototype.createShaderModule = function (descriptor) {
+      const code = descriptor && descriptor.code;
+      if (typeof code === "string" && code.includes("fn sample_texture(in: VertexOutput)") && code.includes(wgslCall)) {
+        changed();
+        const hardware = "textureSample(r_tex_color, r_tex_sampler, in.tex_coord)";
+        descriptor = { ...descriptor, code: code.replaceAll(wgslCall, hardware) };
+      }
+      return create.call(this, descriptor);
+    };
+  }
+  // GLSL from naga: the function keeps its name, its hardware side reads
+  // `texture(<sampler>, vec2(<arg>.tex_coord))`, and main calls it with one variable.
+  if (window.WebGL2RenderingContext) {
+    const source = WebGL2RenderingContext.prototype.shaderSource;
+    const definition = /vec4 sample_texture\(VertexOutput (\w+)\) \{[^}]*?texture\((\w+), vec2\(\1\.tex_coord\)\)/;
+    WebGL2RenderingContext.prototype.shaderSource = function (shader, text) {
+      const found = typeof text === "string" && definition.exec(text);
+      if (found) {
+        const calls = /\bsample_texture\((\w+)\)/g;
+        if (calls.test(text)) {
+          changed();
+          text = text.replace(calls, (_, arg) => `texture(${found[2]}, vec2(${arg}.tex_coord))`);
+        }
+      }
+      return source.call(this, shader, text);
+    };
+  }
+}
+
 async function main() {
+  filterEguiTexturesInHardware();
   let bytes;
   try {
     performance.mark("qp-fetch-start");

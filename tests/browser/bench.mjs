@@ -58,14 +58,12 @@ for (const [backend, query, what] of [
 }
 
 // Benchmark mode of the page: per-lesson CPU time per animated frame, and repaints while paused.
-// A 640x400 window (CSS pixels) drawn at half resolution (QP_BENCH_SCALE, default 0.5):
-// egui lays out and tessellates the same 640x400 points, so the CPU work measured is that
-// of a 640x400 window, while SwiftShader, which draws every pixel in software, has a
-// quarter of the pixels to fill. At scale 1 the eight lessons' 4 800 frames take over
-// 45 minutes here. It runs only when asked, with QP_BENCH_MODE=1.
-const scale = Number(process.env.QP_BENCH_SCALE || 0.5);
+// A 640x400 window at device scale 1 (egui lays out 640x400 points into 640x400 pixels). A
+// device scale below 1 does not shrink the canvas: eframe sizes it by the device-pixel box,
+// which stays 640x400 here, and egui would lay out more points into the same pixels. It runs
+// only when asked, with QP_BENCH_MODE=1.
 for (const backend of process.env.QP_BENCH_MODE === "1" ? ["webgl2"] : []) {
-  const browser = await launch(backend, { width: 640, height: 400 }, scale);
+  const browser = await launch(backend, { width: 640, height: 400 });
   const page = await browser.context.newPage();
   await page.goto(`${URL_BASE}?bench`);
   await waitForFrames(page, 1);
@@ -76,7 +74,7 @@ for (const backend of process.env.QP_BENCH_MODE === "1" ? ["webgl2"] : []) {
     const report = text ? JSON.parse(text) : { done: false, lessons: [] };
     for (const r of report.lessons.slice(printed)) {
       console.log(
-        `frame CPU (${backend}, 640x400 at scale ${scale}, ${r.lesson}): whole frame median ${r.median_ms.toFixed(2)} ms, p99 ${r.p99_ms.toFixed(2)} ms, max ${r.max_ms.toFixed(2)} ms over ${r.frames} frames; the app's pass median ${r.app_median_ms.toFixed(2)} ms, p99 ${r.app_p99_ms.toFixed(2)} ms; repaints in 3 s paused: ${r.paused_repaints} (rest began ${r.settle_ms} ms after the pause, after 1 s without a frame)`,
+        `frame CPU (${backend}, 640x400, ${r.lesson}): whole frame median ${r.median_ms.toFixed(2)} ms, p99 ${r.p99_ms.toFixed(2)} ms, max ${r.max_ms.toFixed(2)} ms over ${r.frames} frames; the app's pass median ${r.app_median_ms.toFixed(2)} ms, p99 ${r.app_p99_ms.toFixed(2)} ms; repaints in 3 s paused: ${r.paused_repaints} (rest began ${r.settle_ms} ms after the pause, after 1 s without a frame)`,
       );
     }
     printed = report.lessons.length;

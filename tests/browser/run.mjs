@@ -54,6 +54,13 @@ async function suite(backend, expectedName) {
       const b = await page.getAttribute("#qp-canvas", "data-backend");
       assert(b === expectedName, `data-backend is ${b}`);
     });
+    // The loader's rewrite of egui's shader (web/loader.js): if an egui update changes the
+    // text it matches, this fails instead of the interface silently drawing at half speed
+    // under software GPUs. The picture it draws is checked by the snapshot comparisons.
+    await check(`${backend}: egui's shader filters its textures in hardware only`, async () => {
+      const n = Number(await page.getAttribute("#qp-canvas", "data-egui-shader-rewrites"));
+      assert(n === 1, `egui shaders rewritten: ${n} (expected its one fragment shader)`);
+    });
     await check(`${backend}: title, favicon, loading screen gone`, async () => {
       assert((await page.title()).includes("Quaternion Playground"), "title");
       assert(favicon.includes(200), `favicon responses ${favicon}`);
