@@ -60,8 +60,9 @@ for (const [backend, query, what] of [
 // Benchmark mode of the page: per-lesson CPU time per animated frame, and repaints while paused.
 // A 640x400 window at device scale 1 (egui lays out 640x400 points into 640x400 pixels). A
 // device scale below 1 does not shrink the canvas: eframe sizes it by the device-pixel box,
-// which stays 640x400 here, and egui would lay out more points into the same pixels. It runs
-// only when asked, with QP_BENCH_MODE=1.
+// which stays 640x400 here, and egui would lay out more points into the same pixels. The page
+// first warms every lesson up unmeasured (crates/qp-web/src/bench.rs). It runs only when
+// asked, with QP_BENCH_MODE=1.
 for (const backend of process.env.QP_BENCH_MODE === "1" ? ["webgl2"] : []) {
   const browser = await launch(backend, { width: 640, height: 400 });
   const page = await browser.context.newPage();

@@ -1,6 +1,6 @@
 //! The page's benchmark mode (`?bench`): each animated lesson plays for 600 frames, then rests.
 //!
-//! For every lesson it records two CPU times per frame in wasm: the whole frame as eframe
+//! For every lesson it records two times per frame in wasm: the whole frame as eframe
 //! measures it (the app's pass, egui's tessellation and the wgpu calls that hand the frame
 //! to the browser), and the app's pass alone (lesson logic, scene building, layout). It
 //! reports their median and 99th percentile, then pauses the lesson, waits for a second
@@ -8,6 +8,11 @@
 //! should draw none). After each lesson the results so far go to the canvas's `data-bench`
 //! attribute as JSON, which `cargo xtask bench-web` prints as they come, so a run cut short
 //! still yields the lessons it finished.
+//!
+//! Before measuring, every lesson plays [`WARM_UP_FRAMES`] unmeasured frames: the page's
+//! first minutes are slower (the likely cause, not verified: V8 recompiling the wasm's hot
+//! functions with its optimising tier, in the background on the same two cores), and the
+//! lessons measured first paid for it.
 
 use std::time::Duration;
 
@@ -25,8 +30,17 @@ const WAKE_UP_SLACK_MS: f64 = 25.0;
 const SETTLE_MAX: Duration = Duration::from_secs(15);
 /// Rest window during which repaints are counted.
 const REST: Duration = Duration::from_secs(3);
+/// Frames each lesson plays, unmeasured, before the first is measured. Without a warm-up
+/// the first lesson measured had the worst p99 in every run (10.9–12.5 ms), and all six
+/// were faster once the page had run for a few minutes.
+const WARM_UP_FRAMES: usize = 300;
 
 enum Phase {
+    /// Unmeasured frames, `frames` of them so far in the `lesson`-th lesson.
+    WarmUp {
+        lesson: usize,
+        frames: usize,
+    },
     Animate,
     Settle {
         until: f64,
@@ -43,7 +57,9 @@ enum Phase {
 
 /// Benchmark state, advanced once per frame.
 pub struct Bench {
+    /// The animated lessons, in the side panel's order.
     ids: Vec<&'static str>,
+    /// The lesson being measured (an index into `ids`).
     lesson: usize,
     phase: Phase,
     frame_ms: Vec<f64>,
@@ -58,7 +74,7 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
 }
 
 impl Bench {
-    /// Starts with the first lesson playing.
+    /// Starts the warm-up with the first lesson playing.
     pub fn new(app: &mut PlaygroundApp) -> Self {
         let ids = app.animated_lesson_ids();
         app.select_lesson(ids[0]);
@@ -66,7 +82,10 @@ impl Bench {
         Self {
             ids,
             lesson: 0,
-            phase: Phase::Animate,
+            phase: Phase::WarmUp {
+                lesson: 0,
+                frames: 0,
+            },
             frame_ms: Vec::with_capacity(FRAMES),
             app_ms: Vec::with_capacity(FRAMES),
             results: Vec::new(),
@@ -88,6 +107,23 @@ impl Bench {
             return None;
         }
         match &mut self.phase {
+            Phase::WarmUp { lesson, frames } => {
+                *frames += 1;
+                if *frames >= WARM_UP_FRAMES {
+                    app.set_playing(false);
+                    *lesson += 1;
+                    *frames = 0;
+                    if let Some(&id) = self.ids.get(*lesson) {
+                        app.select_lesson(id);
+                        app.set_playing(true);
+                    } else {
+                        app.select_lesson(self.ids[0]);
+                        app.set_playing(true);
+                        self.phase = Phase::Animate;
+                    }
+                }
+                ctx.request_repaint();
+            }
             Phase::Animate => {
                 // The first frame's predecessor belongs to the previous lesson's rest.
                 if !self.app_ms.is_empty()

@@ -3,7 +3,7 @@
 
 use qp_core::interp::{self, Method};
 use qp_core::{EulerSequence, Mat3, Quat, Squad};
-use qp_render::{OrbitCamera, Scene};
+use qp_render::{DrawItem, OrbitCamera, Scene};
 
 use super::common::{self, AxisAngleInput};
 use super::{Command, Lesson, LessonContext};
@@ -103,6 +103,20 @@ fn presets(s: &'static Strings) -> [(&'static str, Turn, Turn); 4] {
     ]
 }
 
+/// Every method's curves: they depend on the endpoints and the path toggle, not on t, so
+/// they are computed when those change instead of at every frame of the animation.
+#[derive(Default)]
+struct Curves {
+    /// Start, end and `long_path` they were computed for (`None`: never computed).
+    key: Option<(Quat<f32>, Quat<f32>, bool)>,
+    /// The nose's path on the sphere as the viewport draws it (tube pieces), per method.
+    paths: [Vec<DrawItem>; 5],
+    /// Angle travelled from the start (°) against t, per method.
+    angles: [Vec<[f32; 2]>; 5],
+    /// Angular speed (° per unit of t) against t, per method.
+    speeds: [Vec<[f32; 2]>; 5],
+}
+
 /// State of the interpolation lesson.
 pub struct InterpolationLesson {
     start: AxisAngleInput,
@@ -114,6 +128,7 @@ pub struct InterpolationLesson {
     keys: Vec<AxisAngleInput>,
     timeline: Timeline,
     camera: OrbitCamera,
+    curves: Curves,
 }
 
 impl Default for InterpolationLesson {
@@ -133,6 +148,7 @@ impl Default for InterpolationLesson {
             ],
             timeline: Timeline::new(1.0, 0.25, 0.05),
             camera: OrbitCamera::default(),
+            curves: Curves::default(),
         }
     }
 }
@@ -172,6 +188,51 @@ impl InterpolationLesson {
         Squad::new(&keys).ok()
     }
 
+    /// Recomputes [`Curves`] if the endpoints or the path toggle changed since last time.
+    fn refresh_curves(&mut self) {
+        let key = Some((self.start.quat, self.end.quat, self.long_path));
+        if self.curves.key == key {
+            return;
+        }
+        let (q0, _) = self.endpoints();
+        let at = |i: usize| i as f64 / SAMPLES as f64;
+        let mut curves = Curves {
+            key,
+            ..Curves::default()
+        };
+        for m in Shown::ALL {
+            let nose: Vec<[f32; 3]> = (0..=SAMPLES)
+                .map(|i| common::nose(&common::world_from_matrix(&self.matrix_at(m, at(i)))))
+                .collect();
+            let mut path = Scene::default();
+            path.add_polyline(&nose, 0.014, common::rgba(m.color()));
+            curves.paths[m as usize] = path.items;
+            curves.angles[m as usize] = (0..=SAMPLES)
+                .map(|i| {
+                    let q = self.rotation_at(m, at(i));
+                    [
+                        at(i) as f32,
+                        interp::rotation_angle_between(q0, q).to_degrees() as f32,
+                    ]
+                })
+                .collect();
+            let (a, b) = self.endpoints();
+            let b = if self.long_path && m == Shown::Lerp {
+                -b
+            } else {
+                b
+            };
+            curves.speeds[m as usize] = m
+                .method(self.long_path)
+                .speed_profile(a, b, SAMPLES + 1)
+                .iter()
+                .enumerate()
+                .map(|(i, v)| [at(i) as f32, v.to_degrees() as f32])
+                .collect();
+        }
+        self.curves = curves;
+    }
+
     fn enabled(&self) -> Vec<Shown> {
         Shown::ALL
             .into_iter()
@@ -193,13 +254,9 @@ impl InterpolationLesson {
             .push(common::aeroplane(common::world_from_body(q1), 0.18));
         let solo = methods.len() == 1;
         for &m in methods {
-            let path: Vec<[f32; 3]> = (0..=SAMPLES)
-                .map(|i| {
-                    let u = i as f64 / SAMPLES as f64;
-                    common::nose(&common::world_from_matrix(&self.matrix_at(m, u)))
-                })
-                .collect();
-            scene.add_polyline(&path, 0.014, common::rgba(m.color()));
+            scene
+                .items
+                .extend_from_slice(&self.curves.paths[m as usize]);
             let now = common::world_from_matrix(&self.matrix_at(m, f64::from(t)));
             scene.items.push(if solo {
                 common::aeroplane(now, 1.0)
@@ -255,25 +312,18 @@ impl InterpolationLesson {
     }
 
     fn plots(&self, ui: &mut egui::Ui, s: &'static Strings) {
-        let (q0, _) = self.endpoints();
         let methods = self.enabled();
-        let angle_series: Vec<Series<'_>> = methods
-            .iter()
-            .map(|&m| Series {
-                name: m.name(s),
-                color: m.color(),
-                points: (0..=SAMPLES)
-                    .map(|i| {
-                        let t = i as f64 / SAMPLES as f64;
-                        let q = self.rotation_at(m, t);
-                        [
-                            t as f32,
-                            interp::rotation_angle_between(q0, q).to_degrees() as f32,
-                        ]
-                    })
-                    .collect(),
-            })
-            .collect();
+        let series = |curves: &[Vec<[f32; 2]>; 5]| -> Vec<Series<'_>> {
+            methods
+                .iter()
+                .map(|&m| Series {
+                    name: m.name(s),
+                    color: m.color(),
+                    points: curves[m as usize].clone(),
+                })
+                .collect()
+        };
+        let angle_series = series(&self.curves.angles);
         ui.label(s.plot_angle);
         plot::line_plot(
             ui,
@@ -284,27 +334,7 @@ impl InterpolationLesson {
             self.timeline.t,
             &angle_series,
         );
-        let speed_series: Vec<Series<'_>> = methods
-            .iter()
-            .map(|&m| {
-                let (a, b) = self.endpoints();
-                let b = if self.long_path && m == Shown::Lerp {
-                    -b
-                } else {
-                    b
-                };
-                let speeds = m.method(self.long_path).speed_profile(a, b, SAMPLES + 1);
-                Series {
-                    name: m.name(s),
-                    color: m.color(),
-                    points: speeds
-                        .iter()
-                        .enumerate()
-                        .map(|(i, v)| [i as f32 / SAMPLES as f32, v.to_degrees() as f32])
-                        .collect(),
-                }
-            })
-            .collect();
+        let speed_series = series(&self.curves.speeds);
         ui.label(s.plot_speed);
         plot::line_plot(
             ui,
@@ -356,6 +386,7 @@ impl Lesson for InterpolationLesson {
             viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
             return;
         }
+        self.refresh_curves();
         let methods = self.enabled();
         if self.overlay || methods.len() <= 1 {
             let scene = self.method_scene(&methods, t);
@@ -466,6 +497,7 @@ impl InterpolationLesson {
             ));
         }
         ui.separator();
+        self.refresh_curves();
         self.plots(ui, s);
     }
 
