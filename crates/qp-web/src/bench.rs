@@ -7,7 +7,10 @@
 //! without a frame, and counts the repaints over the next 3 s of rest (the reactive page
 //! should draw none). After each lesson the results so far go to the canvas's `data-bench`
 //! attribute as JSON, which `cargo xtask bench-web` prints as they come, so a run cut short
-//! still yields the lessons it finished.
+//! still yields the lessons it finished. It also sets the performance marks
+//! `qp-bench-start:<lesson>` and `qp-bench-end:<lesson>` around each lesson's measured frames,
+//! so that `bench-web` can read each frame's thread CPU time from a Chrome trace (the page can
+//! only read a wall clock, which also counts the time the OS gave its core to another thread).
 //!
 //! Before measuring, every lesson plays [`WARM_UP_FRAMES`] unmeasured frames: the page's
 //! first minutes are slower (the likely cause, not verified: V8 recompiling the wasm's hot
@@ -125,6 +128,11 @@ impl Bench {
                 ctx.request_repaint();
             }
             Phase::Animate => {
+                if self.app_ms.is_empty() {
+                    // Trace marks: `cargo xtask bench-web` reads the thread CPU time of the
+                    // animation frames between them from a Chrome trace.
+                    crate::web::mark(&format!("qp-bench-start:{}", self.ids[self.lesson]));
+                }
                 // The first frame's predecessor belongs to the previous lesson's rest.
                 if !self.app_ms.is_empty()
                     && let Some(ms) = previous_frame_ms
@@ -135,6 +143,7 @@ impl Bench {
                     self.app_ms.push(app_ms);
                 }
                 if self.frame_ms.len() >= FRAMES {
+                    crate::web::mark(&format!("qp-bench-end:{}", self.ids[self.lesson]));
                     app.set_playing(false);
                     self.phase = Phase::Settle {
                         until: now_ms + SETTLE.as_secs_f64() * 1e3,

@@ -87,7 +87,7 @@ struct WebApp {
 const PANIC_TEST_FRAME: u64 = 1;
 
 /// A `performance.mark`, so `cargo xtask bench-web` can show where the first frame's time goes.
-fn mark(name: &str) {
+pub(crate) fn mark(name: &str) {
     if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
         let _ = p.mark(name);
     }
