@@ -6,7 +6,9 @@
 // has settled: a Chromium just launched spends its first seconds starting its own UI. A trace
 // of a load at once showed the main thread of its "WebUI Top Renderer" process (the omnibox
 // popup's page) busy, never idle, for 0.92 s of the page's first 1.45 s on a machine with two
-// cores; with the page opened 2 s after launch, that process had no sample left in the load. A user's browser is
+// cores; with the page opened 2 s after launch, that process had no sample left in the load.
+// Sampled in /proc, that renderer (--top-chrome-webui) used 0.8 s of CPU in the first second
+// after the launch, and no Chromium process used any from 1.5 s on. A user's browser is
 // already running when they open a link. The loads at once are measured too, for comparison.
 import { launch, waitForFrames } from "./lib.mjs";
 
