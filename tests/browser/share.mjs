@@ -198,14 +198,16 @@ export async function shareSuite(URL_BASE, check) {
       assert(r.type === "qp:done" && r.link.includes("l=compose") && r.link.includes("t=2") && r.notes.length === 0, JSON.stringify(r));
       r = await ask(page, { type: "qp:seek", t: 0.5 });
       assert(r.link.includes("t=0.5"), JSON.stringify(r));
+      // A step is one phase of the composition: from 0.5, two steps reach the start of phase 2.
       r = await ask(page, { type: "qp:step", n: 2 });
-      assert(r.link.includes("t=1&") || r.link.endsWith("t=1"), JSON.stringify(r));
+      assert(r.link.includes("t=2&") || r.link.endsWith("t=2"), JSON.stringify(r));
       r = await ask(page, { type: "qp:play" });
       await page.waitForTimeout(600);
       r = await ask(page, { type: "qp:pause" });
-      assert(!/t=1(&|$)/.test(r.link), `play did not move t: ${r.link}`);
+      assert(!/t=2(&|$)/.test(r.link), `play did not move t: ${r.link}`);
       r = await ask(page, { type: "qp:reset" });
-      assert(r.link === "v=1&l=compose&lang=fr", JSON.stringify(r));
+      // Reset returns to the state the host set (the slide's), not to the lesson's defaults.
+      assert(r.link === "v=1&l=compose&lang=fr&t=2", JSON.stringify(r));
       r = await ask(page, { type: "qp:set", link: "#v=1&l=rotate&a=NaN" });
       assert(r.notes.length === 1, JSON.stringify(r));
       // Malformed messages: a warning in the console, no answer, no error.

@@ -48,10 +48,29 @@ pub fn lavapipe_render_state() -> egui_wgpu::RenderState {
     rs
 }
 
+/// A kittest harness of `app` at `size` points, drawing on `render_state`, set up as the page is (theme, fonts).
+#[must_use]
+pub fn app_harness(
+    app: qp_app::PlaygroundApp,
+    size: (f32, f32),
+    render_state: egui_wgpu::RenderState,
+) -> egui_kittest::Harness<'static, qp_app::PlaygroundApp> {
+    let h = egui_kittest::Harness::builder()
+        .with_size(egui::vec2(size.0, size.1))
+        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(
+            render_state,
+        ))
+        .build_ui_state(|ui, app: &mut qp_app::PlaygroundApp| app.ui(ui), app);
+    qp_app::setup_context(&h.ctx);
+    h
+}
+
 /// Renders `fragment` (a share link's state) at `size` pixels on lavapipe.
 ///
 /// Returns `frames` images taken `1/fps` s apart (the animation plays if the link says so),
-/// each with the notes the link produced (in the link's language).
+/// each with the notes the link produced (in the link's language). `to_file`: frames for a
+/// file, not the page: no link to click in them, and more than one frame of a paused link
+/// plays its animation from the link's instant (a note says so).
 ///
 /// # Errors
 /// When a frame cannot be rendered.
@@ -61,6 +80,7 @@ pub fn render_link(
     embed: bool,
     frames: u32,
     fps: u32,
+    to_file: bool,
 ) -> Result<Vec<(image::RgbaImage, Vec<String>)>, String> {
     use egui_kittest::{Harness, wgpu::WgpuTestRenderer};
     use qp_app::{PlaygroundApp, i18n::Lang};
@@ -75,6 +95,7 @@ pub fn render_link(
         .build_eframe(|cc| {
             let mut app: PlaygroundApp = qp_app::create(cc, Lang::En);
             app.set_embed(embed);
+            app.set_open_full_link(!to_file);
             let read = app.apply_link(fragment).to_vec();
             let s = app.lang().strings();
             notes = read.iter().map(|n| n.text(s)).collect();
@@ -83,6 +104,12 @@ pub fn render_link(
     // Two passes settle layout (egui sizes some widgets on the first pass), as the page does.
     h.step();
     h.step();
+    if to_file && frames > 1 && !h.state().is_playing() {
+        h.state_mut().set_playing(true);
+        let s = h.state().lang().strings();
+        notes.push(s.render_plays_paused_link.to_owned());
+        h.step();
+    }
     let mut out = Vec::new();
     for _ in 0..frames {
         out.push((h.render()?, notes.clone()));

@@ -8,6 +8,7 @@ pub mod gizmo;
 pub mod i18n;
 pub mod lessons;
 pub mod link;
+pub mod num;
 pub mod plot;
 pub mod snippets;
 pub mod timeline;
@@ -101,6 +102,10 @@ pub struct PlaygroundApp {
     central_rect: egui::Rect,
     /// When a recording started (seconds of egui time).
     recording_since: Option<f64>,
+    /// The lesson a link opened and that link's fragment: what Reset returns to.
+    opened: Option<(usize, String)>,
+    /// Whether the embed shows its "open in the full playground" link (not in rendered files).
+    open_full_link: bool,
 }
 
 impl PlaygroundApp {
@@ -136,12 +141,19 @@ impl PlaygroundApp {
             export: None,
             central_rect: egui::Rect::NOTHING,
             recording_since: None,
+            opened: None,
+            open_full_link: true,
         }
     }
 
     /// Embed mode: the lesson's view alone, with a link to the full page.
     pub fn set_embed(&mut self, embed: bool) {
         self.embed = embed;
+    }
+
+    /// Whether the embed shows its link to the full page (frames rendered to a file leave it out).
+    pub fn set_open_full_link(&mut self, shown: bool) {
+        self.open_full_link = shown;
     }
 
     /// Whether the app is in embed mode.
@@ -230,6 +242,7 @@ impl PlaygroundApp {
                 }
             };
             if let Some(i) = target {
+                self.opened = Some((i, fragment.to_owned()));
                 self.current = i;
                 let id = self.lessons[i].id();
                 if let Some(fresh) = lessons::registry().into_iter().find(|l| l.id() == id) {
@@ -254,9 +267,45 @@ impl PlaygroundApp {
         &self.link_notes
     }
 
+    /// Closes the notice of what the last link could not read (its OK button).
+    pub fn close_link_notes(&mut self) {
+        self.link_notes.clear();
+    }
+
     /// Obeys a command from the keyboard or the host page (play, pause, seek, step, reset).
+    ///
+    /// Reset returns to the link the current lesson was opened with (what a slide shows),
+    /// or to the lesson's defaults when no link opened it; see [`Self::reset_to_defaults`].
     pub fn command(&mut self, command: Command) {
-        self.lessons[self.current].command(command);
+        if command != Command::Reset {
+            self.lessons[self.current].command(command);
+            return;
+        }
+        match self.opened.clone() {
+            Some((i, fragment)) if i == self.current => {
+                // The notice of a bad link was read once; the language is the reader's.
+                let (notes, lang) = (std::mem::take(&mut self.link_notes), self.lang);
+                self.apply_link(&fragment);
+                (self.link_notes, self.lang) = (notes, lang);
+            }
+            _ => self.reset_to_defaults(),
+        }
+    }
+
+    /// Replaces the current lesson's state by its defaults (the full page's "Lesson defaults").
+    pub fn reset_to_defaults(&mut self) {
+        let id = self.lessons[self.current].id();
+        if let Some(fresh) = lessons::registry().into_iter().find(|l| l.id() == id) {
+            self.lessons[self.current] = fresh;
+        }
+    }
+
+    /// Whether Reset returns to an opened link rather than to the lesson's defaults.
+    #[must_use]
+    pub fn resets_to_link(&self) -> bool {
+        self.opened
+            .as_ref()
+            .is_some_and(|(i, _)| *i == self.current)
     }
 
     /// The GPU the app draws with.
@@ -396,16 +445,18 @@ impl PlaygroundApp {
                     ui.separator();
                     self.lessons[self.current].side_panel(ui, &cx);
                     ui.separator();
+                    self.reset_ui(ui, s);
+                    ui.separator();
                     self.share_ui(ui, s);
                     ui.separator();
                     match &self.gpu.backend {
                         Some(backend) => {
-                            ui.label(format!("{}: {backend}", s.backend));
+                            ui.label(format!("{} {backend}", s.tag(s.backend)));
                             // WebGPU does not name its adapter to pages.
                             if !self.gpu.adapter.is_empty() {
                                 ui.small(&self.gpu.adapter);
                             }
-                            ui.small(format!("{}: {}×", s.msaa, self.gpu.msaa));
+                            ui.small(format!("{} {}×", s.tag(s.msaa), self.gpu.msaa));
                         }
                         None => {
                             ui.colored_label(ui.visuals().error_fg_color, s.no_gpu);
@@ -455,15 +506,34 @@ impl PlaygroundApp {
             .show(ui, |ui| {
                 self.lessons[self.current].central(ui, cx);
             });
-        let full = self.share_url();
-        egui::Area::new(egui::Id::unique("embed_open_full"))
-            .anchor(egui::Align2::RIGHT_BOTTOM, [-8.0, -6.0])
-            .show(ui.ctx(), |ui| {
-                ui.add(
-                    egui::Hyperlink::from_label_and_url(cx.s.open_full, full).open_in_new_tab(true),
-                );
-            });
+        if self.open_full_link {
+            let full = self.share_url();
+            egui::Area::new(egui::Id::unique("embed_open_full"))
+                .anchor(egui::Align2::RIGHT_BOTTOM, [-8.0, -6.0])
+                .show(ui.ctx(), |ui| {
+                    ui.add(
+                        egui::Hyperlink::from_label_and_url(cx.s.open_full, full)
+                            .open_in_new_tab(true),
+                    );
+                });
+        }
         self.notes_ui(ui.ctx(), cx.s);
+    }
+
+    /// Reset (R: the opened link, else the defaults) and, for an opened link, the lesson's defaults.
+    fn reset_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
+        ui.horizontal_wrapped(|ui| {
+            let to_link = self.resets_to_link();
+            let reset = ui
+                .button(if to_link { s.reset_to_link } else { s.reset })
+                .on_hover_text(s.help_reset);
+            if reset.clicked() {
+                self.command(Command::Reset);
+            }
+            if to_link && ui.button(s.reset_defaults).clicked() {
+                self.reset_to_defaults();
+            }
+        });
     }
 
     /// Copy link, copy embed code.
@@ -559,9 +629,28 @@ impl PlaygroundApp {
                 }
             });
         if close {
-            self.link_notes.clear();
+            self.close_link_notes();
         }
     }
+}
+
+/// The theme and fonts every window of the app uses (eframe's page, the native window, the tests).
+pub fn setup_context(ctx: &egui::Context) {
+    // One theme everywhere: the viewport is dark, and links must look the same on every machine.
+    ctx.set_theme(egui::ThemePreference::Dark);
+    // egui's proportional font lacks → ⁻ ‖; its monospace font (Hack, already in the bundle)
+    // has them, so it is the proportional family's last fallback.
+    let mut fonts = egui::FontDefinitions::default();
+    if let Some(hack) = fonts
+        .families
+        .get(&egui::FontFamily::Monospace)
+        .and_then(|m| m.first())
+        .cloned()
+        && let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional)
+    {
+        family.push(hack);
+    }
+    ctx.set_fonts(fonts);
 }
 
 /// The part of a screenshot inside `rect` (points), clamped to the image.
@@ -613,8 +702,7 @@ impl eframe::App for PlaygroundApp {
 /// Builds the app from eframe's creation context (native and web).
 #[must_use]
 pub fn create(cc: &eframe::CreationContext<'_>, lang: Lang) -> PlaygroundApp {
-    // One theme everywhere: the viewport is dark, and links must look the same on every machine.
-    cc.egui_ctx.set_theme(egui::ThemePreference::Dark);
+    setup_context(&cc.egui_ctx);
     let gpu = cc
         .wgpu_render_state
         .as_ref()

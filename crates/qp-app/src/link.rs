@@ -69,13 +69,13 @@ impl Note {
         match self {
             Self::TooLong { bytes } => format!("{} ({bytes} {}).", s.note_too_long, s.bytes),
             Self::FutureVersion(v) => format!("{} (v={v}).", s.note_future_version),
-            Self::BadVersion(v) => format!("{}: {v}", s.note_bad_version),
-            Self::UnknownLesson(id) => format!("{}: {id}", s.note_unknown_lesson),
-            Self::UnknownKey(k) => format!("{}: {k}", s.note_unknown_key),
-            Self::Unreadable(k) => format!("{} \"{k}\"", s.note_unreadable),
+            Self::BadVersion(v) => format!("{} {v}", s.tag(s.note_bad_version)),
+            Self::UnknownLesson(id) => format!("{} {id}", s.tag(s.note_unknown_lesson)),
+            Self::UnknownKey(k) => format!("{} {k}", s.tag(s.note_unknown_key)),
+            Self::Unreadable(k) => format!("{} {}", s.note_unreadable, s.quote(k)),
             Self::OutOfRange(k) => format!("{} \"{k}\"", s.note_out_of_range),
             Self::Normalised(k) => format!("{} \"{k}\"", s.note_normalised),
-            Self::Repeated(k) => format!("{}: {k}", s.note_repeated),
+            Self::Repeated(k) => format!("{} {k}", s.tag(s.note_repeated)),
         }
     }
 }

@@ -51,7 +51,7 @@ impl Timeline {
                     self.t = t.clamp(0.0, self.end);
                 }
             }
-            Command::Step(n) => self.step_by(self.step * n as f32),
+            Command::Step(n) => self.step_marks(n),
             Command::Reset => {}
         }
     }
@@ -99,6 +99,23 @@ impl Timeline {
         self.t = (self.t + delta).clamp(0.0, self.end);
     }
 
+    /// Moves `n` steps to the next (or, for n < 0, previous) multiple of the step, and pauses:
+    /// from between two marks, one step reaches the nearer mark in that direction.
+    pub fn step_marks(&mut self, n: i32) {
+        self.playing = false;
+        if n == 0 || self.step.is_nan() || self.step <= 0.0 {
+            return;
+        }
+        // A tolerance of a thousandth of a step: t = 0.999 999 is at the mark 1.
+        let at = self.t / self.step;
+        let mark = if n > 0 {
+            (at + 1e-3).floor() + n as f32
+        } else {
+            (at - 1e-3).ceil() + n as f32
+        };
+        self.t = (mark * self.step).clamp(0.0, self.end);
+    }
+
     /// The play/pause, step, scrub, speed and loop controls.
     pub fn ui(&mut self, ui: &mut egui::Ui, s: &Strings, t_label: &str) {
         ui.horizontal(|ui| {
@@ -111,14 +128,14 @@ impl Timeline {
                 .on_hover_text(s.step_back_hint)
                 .clicked()
             {
-                self.step_by(-self.step);
+                self.step_marks(-1);
             }
             if ui
                 .button(s.step_forward)
                 .on_hover_text(s.step_forward_hint)
                 .clicked()
             {
-                self.step_by(self.step);
+                self.step_marks(1);
             }
             ui.checkbox(&mut self.looping, s.looping);
         });
@@ -151,6 +168,23 @@ mod tests {
         assert!((tl.t - 1.0).abs() < 1e-6 && !tl.playing);
         tl.toggle();
         assert!(tl.playing && tl.t == 0.0);
+    }
+
+    #[test]
+    fn steps_go_to_the_next_mark() {
+        let mut tl = Timeline::new(3.0, 1.0, 1.0);
+        tl.t = 0.4;
+        tl.command(Command::Step(1));
+        assert!((tl.t - 1.0).abs() < 1e-6);
+        tl.command(Command::Step(1));
+        assert!((tl.t - 2.0).abs() < 1e-6);
+        tl.t = 1.5;
+        tl.command(Command::Step(-1));
+        assert!((tl.t - 1.0).abs() < 1e-6);
+        tl.command(Command::Step(-1));
+        assert!(tl.t.abs() < 1e-6);
+        tl.command(Command::Step(5));
+        assert!((tl.t - 3.0).abs() < 1e-6);
     }
 
     #[test]

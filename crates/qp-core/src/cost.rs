@@ -35,6 +35,39 @@ pub struct CostRow {
     pub counts: OpCounts,
     /// The lecture's (mul, add, sin/cos) for this method, when the lecture tabulates it.
     pub lecture: Option<OpCounts>,
+    /// For a row the lecture does not have: the `function` of the lecture row it is another way to compute.
+    pub alternative_to: Option<&'static str>,
+}
+
+/// How a row stands against the lecture, from the counted operations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Standing {
+    /// A lecture row; `matches` when the counts equal the lecture's.
+    Lecture {
+        /// The measured counts equal the lecture's.
+        matches: bool,
+    },
+    /// Another way to compute a lecture row, with fewer operations in total.
+    Fewer {
+        /// The `function` of the lecture row.
+        than: &'static str,
+        /// Operations saved.
+        by: u64,
+    },
+    /// Another way to compute a lecture row, with more operations in total.
+    More {
+        /// The `function` of the lecture row.
+        than: &'static str,
+        /// Extra operations.
+        by: u64,
+    },
+    /// Another way to compute a lecture row, with as many operations in total.
+    AsMany {
+        /// The `function` of the lecture row.
+        than: &'static str,
+    },
+    /// Nothing in the lecture to compare with (a conversion the other rows are built from).
+    NoLectureRow,
 }
 
 impl CostRow {
@@ -42,6 +75,35 @@ impl CostRow {
     #[must_use]
     pub fn matches_lecture(&self) -> bool {
         self.lecture.is_some_and(|l| l == self.counts)
+    }
+
+    /// How this row compares with the lecture row it is an alternative to, found in `rows` by function name.
+    #[must_use]
+    pub fn standing(&self, rows: &[Self]) -> Standing {
+        if self.lecture.is_some() {
+            return Standing::Lecture {
+                matches: self.matches_lecture(),
+            };
+        }
+        let rival = self
+            .alternative_to
+            .and_then(|f| rows.iter().find(|r| r.function == f && r.lecture.is_some()));
+        let Some(rival) = rival else {
+            return Standing::NoLectureRow;
+        };
+        let (mine, theirs) = (self.counts.total(), rival.counts.total());
+        let than = rival.function;
+        match mine.cmp(&theirs) {
+            core::cmp::Ordering::Less => Standing::Fewer {
+                than,
+                by: theirs - mine,
+            },
+            core::cmp::Ordering::Greater => Standing::More {
+                than,
+                by: mine - theirs,
+            },
+            core::cmp::Ordering::Equal => Standing::AsMany { than },
+        }
     }
 }
 
@@ -82,7 +144,7 @@ pub fn rotate_many_cost(n: usize) -> OpCounts {
     measure(|| q.rotate_vectors(&mut vs))
 }
 
-/// Every cost row, measured now: the lecture's rows first in each group, then the better formulas.
+/// Every cost row, measured now: the lecture's rows first in each group, then other formulas (see [`CostRow::standing`]).
 #[must_use]
 pub fn cost_table() -> Vec<CostRow> {
     let mut rows = composition_rows();
@@ -106,14 +168,16 @@ fn composition_rows() -> Vec<CostRow> {
             function: "Mat3 * Mat3",
             counts: measure(|| m2 * m1),
             lecture: Some(lecture(27, 18, 0)),
+            alternative_to: None,
         },
         CostRow {
             group: CostGroup::Composition,
             name: "Quaternions",
-            formula: "Q₂Q₁, Hamilton product (components)",
+            formula: "Q₂Q₁ = (w₂w₁ − x₂x₁ − y₂y₁ − z₂z₁) + (w₂x₁ + x₂w₁ + y₂z₁ − z₂y₁)i + …",
             function: "Quat * Quat",
             counts: measure(|| q2 * q1),
             lecture: Some(lecture(16, 12, 0)),
+            alternative_to: None,
         },
         CostRow {
             group: CostGroup::Composition,
@@ -122,6 +186,7 @@ fn composition_rows() -> Vec<CostRow> {
             function: "Quat::mul_scalar_vector_form",
             counts: measure(|| q2.mul_scalar_vector_form(q1)),
             lecture: Some(lecture(16, 12, 0)),
+            alternative_to: None,
         },
     ]
 }
@@ -139,22 +204,25 @@ fn rotation_rows() -> Vec<CostRow> {
             function: "Mat3::mul_vec3",
             counts: measure(|| m1.mul_vec3(v)),
             lecture: Some(lecture(9, 6, 0)),
+            alternative_to: None,
         },
         CostRow {
             group: CostGroup::RotateVector,
             name: "Quaternion (via its matrix)",
-            formula: "R(Q) then R v",
+            formula: "R(Q), v′ = R(Q) v",
             function: "Quat::to_mat3 + Mat3::mul_vec3",
             counts: measure(|| q1.to_mat3().mul_vec3(v)),
             lecture: Some(lecture(21, 18, 0)),
+            alternative_to: None,
         },
         CostRow {
             group: CostGroup::RotateVector,
             name: "Axis and angle (via Rodrigues' matrix)",
-            formula: "R = cos θ I + sin θ [N]ₓ + (1 − cos θ) N Nᵀ, then R v",
+            formula: "R = cos θ I + sin θ [N]ₓ + (1 − cos θ) N Nᵀ, v′ = R v",
             function: "AxisAngle::rotate_textbook",
             counts: measure(|| aa.rotate_textbook(v)),
             lecture: Some(lecture(23, 16, 2)),
+            alternative_to: None,
         },
         CostRow {
             group: CostGroup::RotateVector,
@@ -163,6 +231,7 @@ fn rotation_rows() -> Vec<CostRow> {
             function: "Quat::rotate_direct",
             counts: measure(|| q1.rotate_direct(v)),
             lecture: None,
+            alternative_to: Some("Quat::to_mat3 + Mat3::mul_vec3"),
         },
         CostRow {
             group: CostGroup::RotateVector,
@@ -171,6 +240,7 @@ fn rotation_rows() -> Vec<CostRow> {
             function: "Quat::mul_vec3",
             counts: measure(|| q1.mul_vec3(v)),
             lecture: None,
+            alternative_to: Some("Quat::to_mat3 + Mat3::mul_vec3"),
         },
         CostRow {
             group: CostGroup::RotateVector,
@@ -179,14 +249,16 @@ fn rotation_rows() -> Vec<CostRow> {
             function: "Quat::rotate_sandwich",
             counts: measure(|| q1.rotate_sandwich(v)),
             lecture: None,
+            alternative_to: Some("Quat::to_mat3 + Mat3::mul_vec3"),
         },
         CostRow {
             group: CostGroup::RotateVector,
             name: "Axis and angle (matrix, shared products)",
-            formula: "as Rodrigues' matrix with t·x, t·y, t·z reused",
+            formula: "R = c I + s [N]ₓ + t N Nᵀ (t = 1 − c; tx, ty, tz once), v′ = R v",
             function: "AxisAngle::rotate_via_matrix",
             counts: measure(|| aa.rotate_via_matrix(v)),
             lecture: None,
+            alternative_to: Some("AxisAngle::rotate_textbook"),
         },
         CostRow {
             group: CostGroup::RotateVector,
@@ -195,6 +267,7 @@ fn rotation_rows() -> Vec<CostRow> {
             function: "AxisAngle::rotate_rodrigues",
             counts: measure(|| aa.rotate_rodrigues(v)),
             lecture: None,
+            alternative_to: Some("AxisAngle::rotate_textbook"),
         },
     ]
 }
@@ -211,6 +284,7 @@ fn conversion_rows() -> Vec<CostRow> {
             function: "Quat::to_mat3",
             counts: measure(|| q1.to_mat3()),
             lecture: None,
+            alternative_to: None,
         },
         CostRow {
             group: CostGroup::Conversion,
@@ -219,6 +293,7 @@ fn conversion_rows() -> Vec<CostRow> {
             function: "AxisAngle::to_mat3_textbook",
             counts: measure(|| aa.to_mat3_textbook()),
             lecture: None,
+            alternative_to: None,
         },
         CostRow {
             group: CostGroup::Conversion,
@@ -227,14 +302,16 @@ fn conversion_rows() -> Vec<CostRow> {
             function: "AxisAngle::to_mat3",
             counts: measure(|| aa.to_mat3()),
             lecture: None,
+            alternative_to: None,
         },
         CostRow {
             group: CostGroup::Conversion,
             name: "Rotation vector → axis and angle",
-            formula: "θ = ‖θN‖, N = θN/θ (the renormalisation the lecture warns about)",
+            formula: "θ = ‖θN‖, N = θN/θ",
             function: "RotationVector::to_axis_angle",
             counts: measure(|| RotationVector::new(v).to_axis_angle()),
             lecture: None,
+            alternative_to: None,
         },
     ]
 }

@@ -294,7 +294,13 @@ impl Method {
         }
     }
 
-    /// The quaternion the method produces at `t` (for matrix lerp: the quaternion of the lerped matrix, not unit).
+    /// The rotation the method produces at `t`, as a quaternion (lerp: not unit, the scale is ‖Q‖²).
+    ///
+    /// For matrix lerp it is the rotation part of the lerped matrix, its nearest rotation
+    /// ([`Mat3::nearest_rotation`]): the lerped matrix itself is not a rotation, and reading
+    /// a quaternion off it directly jumps wherever that formula changes branch. If the lerped
+    /// matrix is singular (endpoints half a turn apart, at t = ½) no rotation part is unique
+    /// and the quaternion is read off the matrix as it is.
     #[must_use]
     pub fn eval<S: Scalar>(&self, q0: Quat<S>, q1: Quat<S>, t: S) -> Quat<S> {
         match *self {
@@ -305,7 +311,10 @@ impl Method {
             Self::EulerLerp(seq) => {
                 euler_lerp(seq, q0.to_euler(seq).angles, q1.to_euler(seq).angles, t)
             }
-            Self::MatrixLerp => matrix_lerp(&q0.to_mat3(), &q1.to_mat3(), t).to_quat(),
+            Self::MatrixLerp => {
+                let m = matrix_lerp(&q0.to_mat3(), &q1.to_mat3(), t);
+                m.nearest_rotation().unwrap_or(m).to_quat()
+            }
         }
     }
 

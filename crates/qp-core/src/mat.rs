@@ -280,6 +280,61 @@ impl<S: Scalar> Mat3<S> {
         *self * k
     }
 
+    /// Inverse M⁻¹ from the adjugate: the transposed cofactors over the determinant.
+    ///
+    /// # Errors
+    /// [`RotationError::NonFinite`] for a non-finite matrix; [`RotationError::NotARotation`]
+    /// when |det M| ≤ ε‖M‖³ (singular to working precision).
+    pub fn inverse(&self) -> Result<Self, RotationError> {
+        if !self.is_finite() {
+            return Err(RotationError::NonFinite);
+        }
+        let (r0, r1, r2) = (self.row(0), self.row(1), self.row(2));
+        // The columns of the adjugate are the cross products of the rows.
+        let (c0, c1, c2) = (r1.cross(r2), r2.cross(r0), r0.cross(r1));
+        let det = r0.dot(c0);
+        let scale = self.frobenius_norm();
+        if det.abs() <= S::EPSILON * scale * scale * scale {
+            return Err(RotationError::NotARotation {
+                orthogonality_error: self.orthogonality_error().to_f64(),
+                determinant: det.to_f64(),
+            });
+        }
+        Ok(Self::from_cols(c0, c1, c2) * (S::ONE / det))
+    }
+
+    /// The rotation nearest to M in the Frobenius norm: the orthogonal factor of its polar decomposition M = R·P.
+    ///
+    /// For a drifted or interpolated matrix this is "the rotation part": R is what M does
+    /// after its stretch P (symmetric, positive) is taken out. Computed by Newton's
+    /// iteration X ← (γX + X⁻ᵀ/γ)/2 with Higham's scaling γ = √(‖X⁻¹‖/‖X‖), which converges
+    /// for every invertible M (quadratically once close), unlike [`Mat3::polar_step`].
+    ///
+    /// # Errors
+    /// [`RotationError::NonFinite`]; [`RotationError::NotARotation`] when M is singular
+    /// (the rotation part is not unique) or det M < 0 (the orthogonal factor is a reflection).
+    pub fn nearest_rotation(&self) -> Result<Self, RotationError> {
+        let refuse = |m: &Self| RotationError::NotARotation {
+            orthogonality_error: m.orthogonality_error().to_f64(),
+            determinant: m.determinant().to_f64(),
+        };
+        let mut x = *self;
+        for _ in 0..64 {
+            let inv = x.inverse()?;
+            let gamma = (inv.frobenius_norm() / x.frobenius_norm()).sqrt();
+            let next = (x * gamma + inv.transpose() * (S::ONE / gamma)) * S::HALF;
+            let step = next.max_abs_diff(&x);
+            x = next;
+            if step <= S::from_f64(16.0) * S::EPSILON {
+                break;
+            }
+        }
+        if !x.is_finite() || self.determinant() <= S::ZERO {
+            return Err(refuse(self));
+        }
+        Ok(x)
+    }
+
     /// Element-wise linear interpolation (1 − t)A + tB — not a rotation in between (the naive method).
     #[must_use]
     pub fn lerp(&self, other: &Self, t: S) -> Self {

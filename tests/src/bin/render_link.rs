@@ -5,7 +5,9 @@
 //! The frames are what the browser shows for the same link at the same size (the test
 //! `render_matches_the_browser` compares them). A link with `?embed`, or `--embed`, renders
 //! the view alone, as a slide shows it. Frame files are `frame-0000.png`, … — the naming
-//! LaTeX's `animate` package takes (`\animategraphics{25}{frame-}{0000}{0049}`).
+//! LaTeX's `animate` package takes (`\animategraphics{25}{frame-}{0000}{0049}`). More than
+//! one frame of a paused link plays its animation from the link's instant, and the frames
+//! leave out the embed's "open in the full playground" link, which cannot be clicked there.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -82,7 +84,7 @@ fn parse(args: &[String]) -> Result<Options, String> {
 }
 
 fn render(o: &Options) -> Result<(), String> {
-    let frames = qp_tests::render_link(&o.link, o.size, o.embed, o.frames, o.fps)?;
+    let frames = qp_tests::render_link(&o.link, o.size, o.embed, o.frames, o.fps, true)?;
     std::fs::create_dir_all(&o.out)
         .map_err(|e| format!("cannot create {}: {e}", o.out.display()))?;
     for (i, (image, notes)) in frames.iter().enumerate() {

@@ -1,7 +1,7 @@
 //! Lesson behaviour through kittest's AccessKit queries, and snapshots at meaningful states.
 
+use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use egui_kittest::{Harness, wgpu::WgpuTestRenderer};
 use qp_app::i18n::Lang;
 use qp_app::{GpuInfo, PlaygroundApp};
 use qp_core::{Quat, Vec3};
@@ -11,10 +11,7 @@ fn harness(lesson: &str) -> Harness<'static, PlaygroundApp> {
     let gpu = GpuInfo::install(&render_state);
     let mut app = PlaygroundApp::new(Lang::En, gpu);
     assert!(app.select_lesson(lesson), "no lesson {lesson}");
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1000.0, 640.0))
-        .renderer(WgpuTestRenderer::from_render_state(render_state))
-        .build_ui_state(|ui, app: &mut PlaygroundApp| app.ui(ui), app);
+    let mut h = qp_tests::app_harness(app, (1000.0, 640.0), render_state);
     h.run();
     h
 }
@@ -89,9 +86,9 @@ fn minus_q_draws_the_same_picture() {
 #[test]
 fn composition_at_the_end_of_r1() {
     let mut h = harness("compose");
-    // Steps are a quarter of a phase: four steps end R1.
-    step_right(&mut h, 4);
-    let _ = h.get_by_label("Now applying R2");
+    // A step is one phase: one step ends R1.
+    step_right(&mut h, 1);
+    let _ = h.get_by_label("Now applying: R2");
     h.snapshot_options("compose_end_of_r1", &qp_tests::snapshot_options());
 }
 
@@ -185,4 +182,83 @@ fn every_key_press_counts_even_when_one_slow_frame_holds_several() {
     let stepped = one_frame.state_mut().link();
     assert_eq!(stepped, three_frames.state_mut().link());
     assert_ne!(stepped, harness("compose").state_mut().link());
+}
+
+/// Every text the AccessKit tree exposes: labels and values of every node.
+fn all_texts(h: &Harness<'static, PlaygroundApp>) -> Vec<String> {
+    h.query_all(egui_kittest::kittest::by())
+        .flat_map(|n| {
+            let node = egui_kittest::kittest::NodeT::accesskit_node(&n);
+            [node.label(), node.value()]
+        })
+        .flatten()
+        .collect()
+}
+
+#[test]
+fn no_label_shows_a_negative_zero_nan_or_infinity_in_random_states() {
+    use qp_app::link::Randomizer;
+    let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
+    let mut bad = Vec::new();
+    for lang in Lang::ALL {
+        for (n, id) in ids.iter().enumerate() {
+            let mut h = harness(id);
+            for seed in 0..8 {
+                let link = {
+                    let app = h.state_mut();
+                    app.visit_current(&mut Randomizer::new(seed * 97 + n as u64));
+                    app.set_playing(false);
+                    let link = app
+                        .link()
+                        .replace("lang=en", &format!("lang={}", lang.code()));
+                    assert!(app.apply_link(&link).is_empty(), "{link}");
+                    link
+                };
+                h.run_steps(3);
+                for text in all_texts(&h) {
+                    let not_a_number = text
+                        .split(|c: char| !c.is_alphanumeric())
+                        .any(|w| w == "NaN" || w == "inf");
+                    if qp_app::num::has_negative_zero(&text) || not_a_number {
+                        bad.push(format!("{link}: {text:?}"));
+                    }
+                }
+            }
+        }
+    }
+    // The lesson's defaults too, where exact zeros are most common (axes, identities).
+    for id in &ids {
+        let h = harness(id);
+        for text in all_texts(&h) {
+            if qp_app::num::has_negative_zero(&text) {
+                bad.push(format!("{id} (defaults): {text:?}"));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}
+
+#[test]
+fn rendering_several_frames_of_a_paused_link_plays_it_without_the_page_link() {
+    let link = "v=1&l=compose&t=0.5";
+    let frames = qp_tests::render_link(link, (320, 200), true, 3, 10, true).expect("render");
+    assert!(
+        frames[0].1.iter().any(|n| n.contains("p=1")),
+        "{:?}",
+        frames[0].1
+    );
+    assert_ne!(
+        frames[0].0, frames[2].0,
+        "the frames of a paused link did not move"
+    );
+    // One frame is a still: no note, no animation.
+    let still = qp_tests::render_link(link, (320, 200), true, 1, 10, true).expect("render");
+    assert!(still[0].1.is_empty());
+    // The "open in the full playground" link is in the page's picture, not in a file's.
+    let page = qp_tests::render_link(link, (320, 200), true, 1, 10, false).expect("render");
+    let changed = viewport_pixels_changed(&page[0].0, &still[0].0, 0);
+    assert!(
+        changed > 50,
+        "only {changed} pixels differ without the page link"
+    );
 }

@@ -1,8 +1,8 @@
 //! The representations lesson through AccessKit: typing in one group updates the others;
 //! a bad entry is refused with a message, changes nothing, and offers its repair.
 
+use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use egui_kittest::{Harness, wgpu::WgpuTestRenderer};
 use qp_app::i18n::Lang;
 use qp_app::{GpuInfo, PlaygroundApp};
 
@@ -12,10 +12,7 @@ fn harness() -> Harness<'static, PlaygroundApp> {
     let mut app = PlaygroundApp::new(Lang::En, gpu);
     assert!(app.select_lesson("represent"));
     // Tall, so every group of the side panel is on screen.
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1000.0, 1400.0))
-        .renderer(WgpuTestRenderer::from_render_state(render_state))
-        .build_ui_state(|ui, app: &mut PlaygroundApp| app.ui(ui), app);
+    let mut h = qp_tests::app_harness(app, (1000.0, 1400.0), render_state);
     h.run();
     h
 }

@@ -1,8 +1,8 @@
 //! Share links in the app, rendered on lavapipe: a link restores the exact picture, and the
 //! share buttons give the link and the iframe code of what is shown.
 
+use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use egui_kittest::{Harness, wgpu::WgpuTestRenderer};
 use qp_app::i18n::Lang;
 use qp_app::link::Randomizer;
 use qp_app::{GpuInfo, PlaygroundApp};
@@ -12,10 +12,7 @@ fn harness(
     render_state: egui_wgpu::RenderState,
 ) -> Harness<'static, PlaygroundApp> {
     // Tall enough that the share buttons at the panel's foot are on screen.
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1000.0, 900.0))
-        .renderer(WgpuTestRenderer::from_render_state(render_state))
-        .build_ui_state(|ui, app: &mut PlaygroundApp| app.ui(ui), app);
+    let mut h = qp_tests::app_harness(app, (1000.0, 900.0), render_state);
     h.run();
     h
 }

@@ -2,8 +2,8 @@
 //!
 //! Update them with `cargo xtask update-snapshots` (threshold: see `qp_tests::SNAPSHOT_THRESHOLD`).
 
+use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use egui_kittest::{Harness, wgpu::WgpuTestRenderer};
 use qp_app::i18n::Lang;
 use qp_app::{GpuInfo, PlaygroundApp};
 
@@ -12,10 +12,7 @@ fn harness(lang: Lang) -> Harness<'static, PlaygroundApp> {
     let gpu = GpuInfo::install(&render_state);
     assert!(gpu.backend.as_deref() == Some("Vulkan"), "{gpu:?}");
     let app = PlaygroundApp::new(lang, gpu);
-    Harness::builder()
-        .with_size(egui::vec2(1000.0, 640.0))
-        .renderer(WgpuTestRenderer::from_render_state(render_state))
-        .build_ui_state(|ui, app: &mut PlaygroundApp| app.ui(ui), app)
+    qp_tests::app_harness(app, (1000.0, 640.0), render_state)
 }
 
 /// Fraction of pixels in the middle of the viewport that differ from the viewport background.
@@ -95,10 +92,7 @@ fn warming_the_pipelines_up_leaves_the_picture_unchanged() {
     let render_state = qp_tests::lavapipe_render_state();
     let gpu = GpuInfo::install(&render_state);
     let app = PlaygroundApp::new(Lang::En, gpu);
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1000.0, 640.0))
-        .renderer(WgpuTestRenderer::from_render_state(render_state.clone()))
-        .build_ui_state(|ui, app: &mut PlaygroundApp| app.ui(ui), app);
+    let mut h = qp_tests::app_harness(app, (1000.0, 640.0), render_state.clone());
     h.run();
     let before = h.render().expect("render");
     qp_app::viewport::warm_up(&render_state);

@@ -6,6 +6,7 @@ use qp_core::{Quat, UNIT_TABLE, Unit, Vec3};
 use super::{Command, Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
+use crate::num;
 
 /// State of the algebra lesson.
 pub struct AlgebraLesson {
@@ -29,11 +30,17 @@ fn quat(v: [f32; 4]) -> Quat<f32> {
 }
 
 fn fmt_q(q: Quat<f32>) -> String {
-    format!("{:+.3} {:+.3}i {:+.3}j {:+.3}k", q.w, q.x, q.y, q.z)
+    format!(
+        "{} {}i {}j {}k",
+        num::signed(q.w, 3),
+        num::signed(q.x, 3),
+        num::signed(q.y, 3),
+        num::signed(q.z, 3)
+    )
 }
 
 fn fmt_v(v: Vec3<f32>) -> String {
-    format!("({:+.3}, {:+.3}, {:+.3})", v.x, v.y, v.z)
+    num::signed_tuple(v.to_array().map(f64::from), 3)
 }
 
 fn signed(sign: i8, u: Unit) -> String {
@@ -50,17 +57,21 @@ fn why(s: &'static Strings, r: usize, c: usize) -> String {
         return format!("{}² = −1 ({})", ur.symbol(), s.why_square);
     }
     let (sign, u) = UNIT_TABLE[r][c];
-    let (back_sign, _) = UNIT_TABLE[c][r];
-    format!(
-        "{}{} = {} {} {}{} = {}",
-        ur.symbol(),
-        uc.symbol(),
-        signed(sign, u),
-        s.why_cyclic,
-        uc.symbol(),
-        ur.symbol(),
-        signed(back_sign, u)
-    )
+    let (a, b, w) = (ur.symbol(), uc.symbol(), u.symbol());
+    let template = if sign > 0 {
+        s.why_cyclic
+    } else {
+        s.why_anticyclic
+    };
+    // In the anticyclic case the cell is ba and {ab} its cyclic reverse.
+    let (first, second) = if sign > 0 { (a, b) } else { (b, a) };
+    template
+        .replace("{abc}", &format!("{a}{b}{w}"))
+        .replace("{ab}", &format!("{first}{second}"))
+        .replace("{ba}", &format!("{second}{first}"))
+        .replace("{a}", first)
+        .replace("{b}", second)
+        .replace("{c}", w)
 }
 
 /// One identity of the lecture, both sides, and whether they agree to 1e-4.
@@ -100,7 +111,7 @@ impl Lesson for AlgebraLesson {
         ui.label(s.algebra_intro);
         for (name, v) in [
             ("Q = a + bi + cj + dk", &mut self.q),
-            ("Q' = a' + b'i + c'j + d'k", &mut self.q2),
+            ("Q′ = a′ + b′i + c′j + d′k", &mut self.q2),
         ] {
             ui.strong(name);
             ui.horizontal(|ui| {
@@ -116,17 +127,19 @@ impl Lesson for AlgebraLesson {
                 }
             });
         }
-        if ui.button(s.reset).clicked() {
-            *self = Self::default();
-        }
         ui.separator();
         let q = quat(self.q);
         ui.monospace(format!("Q* = {}", fmt_q(q.conjugate())));
-        ui.monospace(format!("|Q|² = QQ* = a² + V² = {:.4}", q.norm_squared()));
-        ui.monospace(format!("|Q| = {:.4}", q.norm()));
+        ui.monospace(format!(
+            "‖Q‖² = QQ* = a² + V² = {}",
+            num::fixed(q.norm_squared(), 4)
+        ));
+        ui.monospace(format!("‖Q‖ = {}", num::fixed(q.norm(), 4)));
         match q.inverse() {
-            Ok(inv) => ui.monospace(format!("Q^-1 = Q*/|Q|² = {}", fmt_q(inv))),
-            Err(e) => ui.colored_label(ui.visuals().error_fg_color, format!("Q^-1: {e}")),
+            Ok(inv) => ui.monospace(format!("Q⁻¹ = Q*/‖Q‖² = {}", fmt_q(inv))),
+            Err(e) => {
+                ui.colored_label(ui.visuals().error_fg_color, format!("{} {e}", s.tag("Q⁻¹")))
+            }
         };
     }
 
@@ -193,10 +206,8 @@ impl Lesson for AlgebraLesson {
         false
     }
 
-    fn command(&mut self, command: Command) {
-        if command == Command::Reset {
-            *self = Self::default();
-        }
+    fn command(&mut self, _command: Command) {
+        // Nothing plays here; Reset is the app's (see `Command::Reset`).
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {
@@ -223,20 +234,28 @@ impl AlgebraLesson {
         let (v, v2) = (q.vector(), q2.vector());
         ui.heading(s.product_title);
         ui.label(s.product_hint);
-        ui.monospace(format!("Q  = a + V   = {a:+.3} + {}", fmt_v(v)));
-        ui.monospace(format!("Q' = a' + V' = {a2:+.3} + {}", fmt_v(v2)));
         ui.monospace(format!(
-            "{}: aa' − V·V' = {:+.3} − ({:+.3}) = {:+.3}",
-            s.scalar_part,
-            a * a2,
-            v.dot(v2),
-            a * a2 - v.dot(v2)
+            "Q  = a + V   = {} + {}",
+            num::signed(a, 3),
+            fmt_v(v)
         ));
-        ui.monospace(format!("{}: aV' + a'V + V×V'", s.vector_part));
-        ui.monospace(format!("    aV'  = {}", fmt_v(v2 * a)));
-        ui.monospace(format!("    a'V  = {}", fmt_v(v * a2)));
+        ui.monospace(format!(
+            "Q′ = a′ + V′ = {} + {}",
+            num::signed(a2, 3),
+            fmt_v(v2)
+        ));
+        ui.monospace(format!(
+            "{} aa′ − V·V′ = {} − ({}) = {}",
+            s.tag(s.scalar_part),
+            num::signed(a * a2, 3),
+            num::signed(v.dot(v2), 3),
+            num::signed(a * a2 - v.dot(v2), 3)
+        ));
+        ui.monospace(format!("{} aV′ + a′V + V×V′", s.tag(s.vector_part)));
+        ui.monospace(format!("    aV′  = {}", fmt_v(v2 * a)));
+        ui.monospace(format!("    a′V  = {}", fmt_v(v * a2)));
         let cross = egui::RichText::new(format!(
-            "    V×V' = {}   <- {}",
+            "    V×V′ = {}   ← {}",
             fmt_v(v.cross(v2)),
             s.cross_note
         ))
@@ -245,12 +264,12 @@ impl AlgebraLesson {
         ui.label(cross);
         let p = q * q2;
         let p_vs = q.mul_scalar_vector_form(q2);
-        ui.monospace(format!("Q·Q' = {}", fmt_q(p)));
+        ui.monospace(format!("Q·Q′ = {}", fmt_q(p)));
         ui.monospace(format!("({}) = {}", s.scalar_vector_form, fmt_q(p_vs)));
-        ui.monospace(format!("Q'·Q = {}", fmt_q(q2 * q)));
+        ui.monospace(format!("Q′·Q = {}", fmt_q(q2 * q)));
         let diff = p - q2 * q;
         ui.monospace(format!(
-            "Q·Q' − Q'·Q = {}  = 2 V×V' = {}",
+            "Q·Q′ − Q′·Q = {}  = 2 V×V′ = {}",
             fmt_q(diff),
             fmt_v(v.cross(v2) * 2.0)
         ));
@@ -269,28 +288,28 @@ impl AlgebraLesson {
             identity_row(
                 ui,
                 s,
-                "(Q+Q')* = Q*+Q'*",
+                "(Q+Q′)* = Q*+Q′*",
                 (q + q2).conjugate(),
                 q.conjugate() + q2.conjugate(),
             );
             identity_row(
                 ui,
                 s,
-                "(Q·Q')* = Q'*·Q*",
+                "(Q·Q′)* = Q′*·Q*",
                 (q * q2).conjugate(),
                 q2.conjugate() * q.conjugate(),
             );
             if let (Ok(l), Ok(qi), Ok(q2i)) = ((q * q2).inverse(), q.inverse(), q2.inverse()) {
-                identity_row(ui, s, "(Q·Q')^-1 = Q'^-1·Q^-1", l, q2i * qi);
+                identity_row(ui, s, "(Q·Q′)⁻¹ = Q′⁻¹·Q⁻¹", l, q2i * qi);
             } else {
-                ui.monospace("(Q·Q')^-1 = Q'^-1·Q^-1");
+                ui.monospace("(Q·Q′)⁻¹ = Q′⁻¹·Q⁻¹");
                 ui.colored_label(ui.visuals().error_fg_color, s.no_inverse);
                 ui.end_row();
             }
             identity_row(
                 ui,
                 s,
-                "Q·Q* = |Q|²",
+                "Q·Q* = ‖Q‖²",
                 q * q.conjugate(),
                 Quat::new(q.norm_squared(), 0.0, 0.0, 0.0),
             );
@@ -305,7 +324,49 @@ mod tests {
 
     #[test]
     fn the_table_explanations_follow_the_table() {
-        assert_eq!(why(&EN, 1, 2), format!("ij = k {} ji = −k", EN.why_cyclic));
-        assert!(why(&EN, 3, 3).starts_with("k² = −1"));
+        use crate::i18n::FR;
+        let cyclic = [(1, 2), (2, 3), (3, 1)];
+        for s in [&EN, &FR] {
+            for (r, row) in UNIT_TABLE.iter().enumerate().skip(1) {
+                for c in (1..4).filter(|&c| c != r) {
+                    let text = why(s, r, c);
+                    let (sign, u) = row[c];
+                    let (a, b, w) = (Unit::ALL[r].symbol(), Unit::ALL[c].symbol(), u.symbol());
+                    assert!(!text.contains('{'), "{text}");
+                    if cyclic.contains(&(r, c)) {
+                        assert!(sign > 0);
+                        assert!(
+                            text.starts_with(s.why_cyclic.split(" (").next().unwrap()),
+                            "{text}"
+                        );
+                        assert!(text.contains(&format!("{a}{b}{w} = −1")), "{text}");
+                        assert!(text.ends_with(&format!("{a}{b} = {w}.")), "{text}");
+                    } else {
+                        assert!(sign < 0);
+                        assert!(
+                            text.starts_with(s.why_anticyclic.split(" (").next().unwrap()),
+                            "{text}"
+                        );
+                        // ba·ab = b·a²·b, so ba = (ab)⁻¹ = −c.
+                        assert!(
+                            text.contains(&format!("{a}{b}·{b}{a} = {a}·{b}²·{a}")),
+                            "{text}"
+                        );
+                        assert!(
+                            text.ends_with(&format!("{a}{b} = ({b}{a})⁻¹ = {w}⁻¹ = −{w}.")),
+                            "{text}"
+                        );
+                    }
+                }
+            }
+            assert_eq!(why(s, 0, 2), s.why_one);
+            assert_eq!(why(s, 2, 0), s.why_one);
+            for d in 1..4 {
+                assert!(why(s, d, d).starts_with(&format!("{}² = −1", Unit::ALL[d].symbol())));
+            }
+        }
+        assert!(why(&EN, 2, 1).starts_with("anticyclic order"));
+        assert!(why(&FR, 2, 1).starts_with("ordre anticyclique"));
+        assert!(why(&EN, 1, 2).starts_with("cyclic order"));
     }
 }

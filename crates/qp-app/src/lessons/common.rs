@@ -119,7 +119,7 @@ impl AxisAngleInput {
 /// `(w, x, y, z)` with four decimals, the format every lesson prints quaternions in.
 #[must_use]
 pub fn format_quat(q: Quat<f32>) -> String {
-    format!("({:+.4}, {:+.4}, {:+.4}, {:+.4})", q.w, q.x, q.y, q.z)
+    crate::num::signed_tuple(q.to_wxyz().map(f64::from), 4)
 }
 
 /// The transform of a unit quaternion's rotation as a GPU matrix.

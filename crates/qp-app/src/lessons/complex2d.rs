@@ -6,6 +6,7 @@ use qp_core::{Complex, Vec2};
 use super::{Command, Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
+use crate::num;
 use crate::timeline::Timeline;
 
 /// An "F": asymmetric, so a turn is never mistaken for a mirror image. Polygon in unit coordinates.
@@ -63,7 +64,7 @@ impl ComplexLesson {
 }
 
 fn fmt_c(z: Complex<f32>) -> String {
-    format!("{:+.3} {:+.3} i", z.re, z.im)
+    format!("{} {} i", num::signed(z.re, 3), num::signed(z.im, 3))
 }
 
 impl Lesson for ComplexLesson {
@@ -109,17 +110,21 @@ impl Lesson for ComplexLesson {
         let name = if self.swapped { "z2·z1" } else { "z1·z2" };
         ui.monospace(format!("{name} = {}", fmt_c(p)));
         ui.label(format!(
-            "arg({name}) = {:.1}° = {:.1}° + {:.1}°",
-            p.angle().to_degrees(),
-            z1.angle().to_degrees(),
-            z2.angle().to_degrees()
+            "arg({name}) = {}° = {}° + {}°",
+            num::fixed(p.angle().to_degrees(), 1),
+            num::fixed(z1.angle().to_degrees(), 1),
+            num::fixed(z2.angle().to_degrees(), 1)
         ));
-        ui.monospace(format!("|z1| = {:.4}, |z2| = {:.4}", z1.norm(), z2.norm()));
+        ui.monospace(format!(
+            "|z1| = {}, |z2| = {}",
+            num::fixed(z1.norm(), 4),
+            num::fixed(z2.norm(), 4)
+        ));
         let other = if self.swapped { z1 * z2 } else { z2 * z1 };
         let diff = ((p.re - other.re).powi(2) + (p.im - other.im).powi(2)).sqrt();
         ui.label(format!(
-            "|z1·z2 − z2·z1| = {diff:.1e}: {}",
-            s.complex_commutes
+            "|z1·z2 − z2·z1| = {diff:.1e}{} {}",
+            s.colon, s.complex_commutes
         ));
         ui.separator();
         ui.label(s.complex_to_3d);
@@ -255,9 +260,6 @@ impl Lesson for ComplexLesson {
     }
 
     fn command(&mut self, command: Command) {
-        if command == Command::Reset {
-            *self = Self::default();
-        }
         self.timeline.command(command);
     }
 

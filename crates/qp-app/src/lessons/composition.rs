@@ -45,7 +45,10 @@ fn presets(s: &'static Strings) -> [(&'static str, Vec<Turn>); 4] {
 pub struct CompositionLesson {
     chain: Vec<AxisAngleInput>,
     timeline: Timeline,
+    /// The first view's camera, shared by both views unless `unlinked`.
     cameras: [OrbitCamera; 2],
+    /// Each view has its own camera (off by default: side-by-side views compare best from one viewpoint).
+    unlinked: bool,
 }
 
 impl Default for CompositionLesson {
@@ -57,8 +60,10 @@ impl Default for CompositionLesson {
         let end = chain.len() as f32 + 1.0;
         Self {
             chain,
-            timeline: Timeline::new(end, 0.6, 0.25),
+            // A step is one phase: from one rotation's start to the next.
+            timeline: Timeline::new(end, 0.6, 1.0),
             cameras: [OrbitCamera::default(); 2],
+            unlinked: false,
         }
     }
 }
@@ -141,6 +146,31 @@ impl CompositionLesson {
         self.timeline.t = self.timeline.t.min(self.timeline.end);
     }
 
+    /// The phases of the timeline by name (R1, R2, …, then the single rotation), the current one
+    /// highlighted; a click goes to the start of a phase.
+    fn phases_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
+        let n = self.chain.len();
+        let phase = (self.timeline.t.floor() as usize).min(n);
+        ui.horizontal_wrapped(|ui| {
+            ui.label(s.tag(s.phases));
+            for k in 0..=n {
+                let name = if k < n {
+                    format!("R{}", k + 1)
+                } else {
+                    format!("{} {}", s.single_rotation, Self::names(n))
+                };
+                if ui.selectable_label(k == phase, name).clicked() {
+                    self.timeline.command(Command::Seek(k as f32));
+                }
+            }
+        });
+        if phase < n {
+            ui.label(format!("{} R{}", s.tag(s.now_applying), phase + 1));
+        } else {
+            ui.label(s.now_single);
+        }
+    }
+
     fn names(n: usize) -> String {
         (1..=n)
             .rev()
@@ -207,11 +237,16 @@ impl Lesson for CompositionLesson {
         self.rebuild_timeline();
         ui.separator();
         self.timeline.ui(ui, s, s.phase);
-        let phase = (self.timeline.t.floor() as usize).min(self.chain.len());
-        if phase < self.chain.len() {
-            ui.label(format!("{} R{}", s.now_applying, phase + 1));
-        } else {
-            ui.label(s.now_single);
+        self.phases_ui(ui, s);
+        let mut linked = !self.unlinked;
+        if ui.checkbox(&mut linked, s.link_cameras).changed() {
+            self.unlinked = !linked;
+            // Unlinking starts the second view where the first one is; linking forgets it.
+            self.cameras[1] = if linked {
+                OrbitCamera::default()
+            } else {
+                self.cameras[0]
+            };
         }
         ui.separator();
         let qs = self.quats();
@@ -241,17 +276,28 @@ impl Lesson for CompositionLesson {
         ui.small(s.from_matrices);
         let aa = forward.to_axis_angle();
         ui.label(format!(
-            "{}: {:.1}° {} ({:+.3}, {:+.3}, {:+.3})",
-            s.single_rotation,
-            aa.angle.to_degrees(),
+            "{} {}° {} {}",
+            s.tag(s.single_rotation),
+            crate::num::fixed(aa.angle.to_degrees(), 1),
             s.about,
-            aa.axis.x,
-            aa.axis.y,
-            aa.axis.z
+            crate::num::signed_tuple(aa.axis.to_array().map(f64::from), 3)
         ));
         let same = forward.same_rotation(backward, 1e-4);
         ui.label(if same { s.order_same } else { s.order_differs });
-        ui.small(s.matrix_sign_note);
+        ui.label(s.matrix_sign_note);
+        egui::CollapsingHeader::new(s.legend)
+            .default_open(true)
+            .show(ui, |ui| {
+                for line in [
+                    s.legend_axes,
+                    s.compose_legend_axis,
+                    s.compose_legend_ghost,
+                    s.compose_legend_path,
+                    s.legend_plane,
+                ] {
+                    ui.label(line);
+                }
+            });
     }
 
     fn central(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
@@ -291,8 +337,9 @@ impl Lesson for CompositionLesson {
                 .enumerate()
             {
                 let scene = self.scene(&order, t);
+                let camera = if self.unlinked { k } else { 0 };
                 let response =
-                    viewport::show(ui, cx.s, k as u64, half, &mut self.cameras[k], scene);
+                    viewport::show(ui, cx.s, k as u64, half, &mut self.cameras[camera], scene);
                 ui.painter().text(
                     response.rect.left_top() + egui::vec2(10.0, 8.0),
                     egui::Align2::LEFT_TOP,
@@ -313,9 +360,6 @@ impl Lesson for CompositionLesson {
     }
 
     fn command(&mut self, command: Command) {
-        if command == Command::Reset {
-            *self = Self::default();
-        }
         self.timeline.command(command);
     }
 
@@ -325,9 +369,14 @@ impl Lesson for CompositionLesson {
         self.timeline.end = self.chain.len() as f32 + 1.0;
         self.timeline.t = self.timeline.t.min(self.timeline.end);
         self.timeline.visit_link(v);
+        v.flag("uc", &mut self.unlinked);
         let [c1, c2] = &mut self.cameras;
         super::visit_camera(v, "c", c1);
         super::visit_camera(v, "c2", c2);
+        // Links from before the cameras were linked carry c2: they keep their two viewpoints.
+        if self.cameras[1] != OrbitCamera::default() {
+            self.unlinked = true;
+        }
     }
 }
 

@@ -3,7 +3,7 @@
 
 use std::hint::black_box;
 
-use qp_core::cost::{self, CostGroup, CostRow};
+use qp_core::cost::{self, CostGroup, CostRow, Standing};
 use qp_core::{Mat3, Quat, Vec3};
 
 use super::{Command, Lesson, LessonContext};
@@ -198,9 +198,7 @@ impl Lesson for CostLesson {
                                     ui.monospace(c.add.to_string());
                                     ui.monospace(c.trig.to_string());
                                     ui.monospace((c.div + c.sqrt).to_string());
-                                    ui.monospace(
-                                        (c.mul + c.add + c.trig + c.div + c.sqrt).to_string(),
-                                    );
+                                    ui.monospace(c.total().to_string());
                                     match r.lecture {
                                         Some(l) if r.matches_lecture() => {
                                             ui.colored_label(
@@ -222,9 +220,7 @@ impl Lesson for CostLesson {
                                                 ),
                                             );
                                         }
-                                        None => {
-                                            ui.label(s.better_formula);
-                                        }
+                                        None => standing_label(ui, s, r, rows),
                                     }
                                     ui.monospace(plain_math(r.formula));
                                     ui.end_row();
@@ -234,8 +230,12 @@ impl Lesson for CostLesson {
                     }
                     let many = cost::rotate_many_cost(1000);
                     ui.label(format!(
-                        "{}: 1000 ×: {} ×, {} + −  ({})",
-                        s.many_vectors, many.mul, many.add, s.many_vectors_formula
+                        "{} 1000 ×{} {} ×, {} + −  ({})",
+                        s.tag(s.many_vectors),
+                        s.colon,
+                        many.mul,
+                        many.add,
+                        s.many_vectors_formula
                     ));
                     ui.separator();
                     timings_ui(&self.timings, ui, s);
@@ -264,6 +264,29 @@ impl Lesson for CostLesson {
     }
 }
 
+/// What an extra row is against the lecture: fewer, more or as many operations, or no lecture row.
+fn standing_label(ui: &mut egui::Ui, s: &'static Strings, row: &CostRow, rows: &[CostRow]) {
+    let total = |f: &str| {
+        rows.iter()
+            .find(|r| r.function == f)
+            .map_or(0, |r| r.counts.total())
+    };
+    let n = row.counts.total().to_string();
+    let (text, than) = match row.standing(rows) {
+        Standing::Fewer { than, .. } => (s.standing_fewer, Some(than)),
+        Standing::More { than, .. } => (s.standing_more, Some(than)),
+        Standing::AsMany { than } => (s.standing_as_many, Some(than)),
+        Standing::Lecture { .. } | Standing::NoLectureRow => (s.standing_none, None),
+    };
+    let text = text
+        .replace("{n}", &n)
+        .replace("{lecture}", &than.map_or(0, total).to_string());
+    let label = ui.label(text);
+    if let Some(than) = than {
+        label.on_hover_text(s.standing_against.replace("{row}", than));
+    }
+}
+
 fn timings_ui(timings: &[Timing], ui: &mut egui::Ui, s: &'static Strings) {
     {
         ui.heading(s.benchmark_title);
@@ -285,15 +308,15 @@ fn timings_ui(timings: &[Timing], ui: &mut egui::Ui, s: &'static Strings) {
         }
         let ratio = |a: usize, b: usize| timings[a].ns / timings[b].ns.max(1e-12);
         ui.label(format!(
-            "{}: {:.2} ({} 45 / 28 = {:.2})",
-            s.ratio_compose,
+            "{} {:.2} ({} 45 / 28 = {:.2})",
+            s.tag(s.ratio_compose),
             ratio(0, 1),
             s.op_ratio,
             45.0 / 28.0
         ));
         ui.label(format!(
-            "{}: {:.2} ({} 30 / 15 = {:.2})",
-            s.ratio_rotate,
+            "{} {:.2} ({} 30 / 15 = {:.2})",
+            s.tag(s.ratio_rotate),
             ratio(3, 2),
             s.op_ratio,
             2.0

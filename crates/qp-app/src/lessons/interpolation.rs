@@ -430,9 +430,6 @@ impl Lesson for InterpolationLesson {
     }
 
     fn command(&mut self, command: Command) {
-        if command == Command::Reset {
-            *self = Self::default();
-        }
         self.timeline.command(command);
     }
 
@@ -473,7 +470,8 @@ impl InterpolationLesson {
         ui.checkbox(&mut self.long_path, s.long_path);
         let dot = self.start.quat.dot(self.end.quat);
         ui.small(format!(
-            "q0·q1 = {dot:+.3}  {}",
+            "q0·q1 = {}  {}",
+            crate::num::signed(dot, 3),
             if dot < 0.0 { s.dot_negative } else { "" }
         ));
         ui.separator();
@@ -490,10 +488,10 @@ impl InterpolationLesson {
         for m in self.enabled() {
             let mat = self.matrix_at(m, t);
             ui.small(format!(
-                "{}: det = {:.3}, |R^T R − I| = {:.3}",
-                m.name(s),
-                mat.determinant(),
-                mat.orthogonality_error()
+                "{} det = {}, ‖RᵀR − I‖ = {}",
+                s.tag(m.name(s)),
+                crate::num::fixed(mat.determinant(), 3),
+                crate::num::fixed(mat.orthogonality_error(), 3)
             ));
         }
         ui.separator();

@@ -55,7 +55,8 @@ pub enum Command {
     Seek(f32),
     /// Move by this many steps (negative: back) and pause.
     Step(i32),
-    /// Back to the lesson's starting state.
+    /// Back to the state the lesson was opened with: the app obeys it (the link it was opened
+    /// from, else the lesson's defaults) and never passes it to a lesson.
     Reset,
 }
 

@@ -117,9 +117,9 @@ fn parse<const N: usize>(texts: &[String], s: &Strings) -> Result<[f64; N], Stri
             Ok(_) => return Err(s.err_not_finite.to_owned()),
             Err(_) => {
                 return Err(format!(
-                    "{}: \"{}\"",
-                    s.err_not_a_number,
-                    crate::link::printable(t.trim())
+                    "{} {}",
+                    s.tag(s.err_not_a_number),
+                    s.quote(&crate::link::printable(t.trim()))
                 ));
             }
         }
@@ -500,7 +500,7 @@ impl Lesson for RepresentLesson {
         for (k, ordinal) in [s.first, s.second, s.third].into_iter().enumerate() {
             ui.horizontal(|ui| {
                 let label = ui.label(format!(
-                    "{ordinal}: {} {}",
+                    "{ordinal} {} {}",
                     seq.axes[k].letter(seq.intrinsic),
                     frame
                 ));
@@ -595,9 +595,6 @@ impl Lesson for RepresentLesson {
     }
 
     fn command(&mut self, command: Command) {
-        if command == Command::Reset {
-            *self = Self::default();
-        }
         self.timeline.command(command);
     }
 

@@ -184,7 +184,11 @@ impl Lesson for RotationLesson {
                 .suffix("°")
                 .text(s.angle),
         );
-        ui.label(format!("{} = {:.1}°", s.half_angle, 0.5 * self.degrees));
+        ui.label(format!(
+            "{} = {}°",
+            s.half_angle,
+            crate::num::fixed(0.5 * self.degrees, 1)
+        ));
         ui.checkbox(&mut self.negate, s.show_minus_q);
         let turns = self.degrees;
         if (turns - 360.0).abs() < 0.5 {
@@ -204,16 +208,18 @@ impl Lesson for RotationLesson {
                     .text(s.speed),
             );
         });
-        if ui.button(s.reset).clicked() {
-            *self = Self::default();
-        }
         ui.add_space(6.0);
         let v = self.u_image();
         ui.label(format!(
-            "U = ({:+.2}, {:+.2}, {:+.2}), U' = Q(0+U)Q* = ({:+.3}, {:+.3}, {:+.3})",
-            self.u[0], self.u[1], self.u[2], v.x, v.y, v.z
+            "U = {}, U′ = Q(0+U)Q* = {}",
+            crate::num::signed_tuple(self.u.map(f64::from), 2),
+            crate::num::signed_tuple(v.to_array().map(f64::from), 3)
         ));
-        ui.strong(s.quaternion);
+        ui.strong(if self.negate {
+            s.quaternion_negated
+        } else {
+            s.quaternion
+        });
         let q = self.quat();
         egui::Grid::new("rotation_quat")
             .num_columns(4)
@@ -223,7 +229,7 @@ impl Lesson for RotationLesson {
                 }
                 ui.end_row();
                 for v in [q.w, q.x, q.y, q.z] {
-                    ui.monospace(format!("{v:+.4}"));
+                    ui.monospace(crate::num::signed(v, 4));
                 }
                 ui.end_row();
             });
@@ -272,7 +278,7 @@ impl Lesson for RotationLesson {
                 self.playing = false;
                 self.degrees = (self.degrees + 15.0 * n as f32).clamp(0.0, 720.0);
             }
-            Command::Reset => *self = Self::default(),
+            Command::Reset => {}
         }
     }
 

@@ -210,9 +210,6 @@ impl Lesson for Sphere3Lesson {
     }
 
     fn command(&mut self, command: Command) {
-        if command == Command::Reset {
-            *self = Self::default();
-        }
         self.timeline.command(command);
     }
 

@@ -177,10 +177,8 @@ impl Lesson for StabilityLesson {
         false
     }
 
-    fn command(&mut self, command: Command) {
-        if command == Command::Reset {
-            *self = Self::default();
-        }
+    fn command(&mut self, _command: Command) {
+        // Nothing plays here; Reset is the app's (see `Command::Reset`).
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {

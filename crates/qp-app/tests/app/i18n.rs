@@ -115,7 +115,7 @@ fn allowed(text: &str, before: &str) -> bool {
 }
 
 /// Function names of the lecture's formulas, the same in both languages.
-const NOTATION: [&str; 7] = ["arg", "det", "sin", "cos", "sqrt", "ZYX", "rad"];
+const NOTATION: [&str; 8] = ["arg", "det", "sin", "cos", "sqrt", "ZYX", "rad", "RᵀR"];
 
 #[test]
 fn no_lesson_file_holds_a_literal_ui_string() {
@@ -201,4 +201,115 @@ fn every_key_has_a_text_in_both_languages() {
         "{same} of {} texts are identical in both languages",
         en.len()
     );
+}
+
+/// `(field, text)` pairs of a language with `\u{…}` escapes decoded (the Debug form writes some).
+fn decoded_fields(debug: &str) -> Vec<(String, String)> {
+    fields(debug)
+        .into_iter()
+        .map(|(k, v)| {
+            let mut out = String::new();
+            let mut rest = v.as_str();
+            // `fields` dropped the backslash of `\u{a0}`: what is left is `u{a0}`.
+            while let Some(i) = rest.find("u{") {
+                let (head, tail) = rest.split_at(i);
+                out.push_str(head);
+                let decoded = tail[2..].split_once('}').and_then(|(hex, after)| {
+                    u32::from_str_radix(hex, 16)
+                        .ok()
+                        .and_then(char::from_u32)
+                        .map(|c| (c, after))
+                });
+                if let Some((c, after)) = decoded {
+                    out.push(c);
+                    rest = after;
+                } else {
+                    out.push_str("u{");
+                    rest = &tail[2..];
+                }
+            }
+            out.push_str(rest);
+            (k, out)
+        })
+        .collect()
+}
+
+/// French typography: a no-break space before `:` `;` `?` `!`, and « » instead of ASCII quotes.
+fn french_typography_errors(text: &str) -> Vec<String> {
+    let chars: Vec<char> = text.chars().collect();
+    let mut errors = Vec::new();
+    for (i, &c) in chars.iter().enumerate() {
+        if matches!(c, ':' | ';' | '?' | '!') {
+            let before = i.checked_sub(1).map(|j| chars[j]);
+            if !matches!(before, Some('\u{a0}' | '\u{202f}')) {
+                errors.push(format!("no no-break space before {c:?} in {text:?}"));
+            }
+        }
+        if c == '"' {
+            errors.push(format!("ASCII quote in {text:?}"));
+        }
+    }
+    errors
+}
+
+#[test]
+fn french_texts_follow_french_typography() {
+    let fr = decoded_fields(&format!("{:?}", qp_app::i18n::FR));
+    assert!(fr.len() > 100);
+    let errors: Vec<String> = fr
+        .iter()
+        .flat_map(|(key, text)| {
+            french_typography_errors(text)
+                .into_iter()
+                .map(move |e| format!("{key}: {e}"))
+        })
+        .collect();
+    assert!(errors.is_empty(), "{}", errors.join("\n"));
+    // The checker itself.
+    assert_eq!(french_typography_errors("Moteur graphique: x").len(), 1);
+    assert_eq!(french_typography_errors("Moteur graphique : x").len(), 1);
+    assert!(french_typography_errors("Moteur graphique\u{a0}: x ; y").len() == 1);
+    assert!(french_typography_errors("« a »\u{a0}!").is_empty());
+    assert_eq!(french_typography_errors("\"a\"").len(), 2);
+}
+
+/// A colon written after a placeholder (`"{}: …"`) in code: in French it needs its space,
+/// so labels go through `Strings::tag` or `Strings::colon` instead.
+fn colon_after_placeholder(text: &str) -> bool {
+    let mut depth = 0_i32;
+    let mut prev = ' ';
+    for c in text.chars() {
+        match c {
+            '{' => depth += 1,
+            '}' => depth -= 1,
+            ':' if depth == 0 && prev == '}' => return true,
+            _ => {}
+        }
+        prev = c;
+    }
+    false
+}
+
+#[test]
+fn no_code_glues_a_colon_to_a_translated_label() {
+    let src_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files: Vec<_> = std::fs::read_dir(src_dir.join("lessons"))
+        .expect("lessons folder")
+        .map(|e| e.expect("entry").path())
+        .collect();
+    files.extend(["lib.rs", "link.rs", "plot.rs"].map(|f| src_dir.join(f)));
+    let mut found = Vec::new();
+    for path in files {
+        let src = std::fs::read_to_string(&path).expect("source");
+        let src = src.split("#[cfg(test)]").next().unwrap_or_default();
+        for (line, text, _) in literals(src) {
+            if colon_after_placeholder(&text) {
+                found.push(format!("{}:{line}: {text:?}", path.display()));
+            }
+        }
+    }
+    assert!(found.is_empty(), "use Strings::tag:\n{}", found.join("\n"));
+    assert!(colon_after_placeholder("{}: {v}"));
+    assert!(colon_after_placeholder("{diff:.1e}: {}"));
+    assert!(!colon_after_placeholder("{} {:.2} ({} 45 / 28 = {:.2})"));
 }

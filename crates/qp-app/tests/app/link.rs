@@ -202,3 +202,39 @@ fn garbled_links_never_panic_and_leave_a_valid_state() {
         assert!(app().apply_link(&again).is_empty(), "{link:?} → {again}");
     }
 }
+
+#[test]
+fn reset_returns_to_the_opened_link_and_the_defaults_stay_reachable() {
+    use qp_app::lessons::Command;
+    let opened = "v=1&l=compose&lang=fr&r=0,0,1,90;1,0,0,45&t=1.5";
+    for embed in [true, false] {
+        let mut a = app();
+        a.set_embed(embed);
+        assert!(a.apply_link(opened).is_empty());
+        a.command(Command::Seek(0.25));
+        a.command(Command::Step(1));
+        assert_ne!(a.link(), opened);
+        assert!(a.resets_to_link());
+        a.command(Command::Reset);
+        assert_eq!(a.link(), opened, "embed {embed}");
+        // The full page's "Lesson defaults": the lesson's own start, not the slide's.
+        a.reset_to_defaults();
+        assert_eq!(a.link(), "v=1&l=compose&lang=fr");
+        // A lesson no link opened resets to its defaults.
+        assert!(a.select_lesson("interpolate"));
+        assert!(!a.resets_to_link());
+        a.command(Command::Seek(0.5));
+        a.command(Command::Reset);
+        assert_eq!(a.link(), "v=1&l=interpolate&lang=fr");
+        // Back on the opened lesson, R finds the link again.
+        assert!(a.select_lesson("compose"));
+        a.command(Command::Reset);
+        assert_eq!(a.link(), opened);
+    }
+    // A bad link's notice is not raised again by Reset once the reader closed it.
+    let mut b = app();
+    assert_eq!(b.apply_link("v=1&l=compose&r=1,0,0,abc;0,1,0,90").len(), 1);
+    b.close_link_notes();
+    b.command(Command::Reset);
+    assert!(b.link_notes().is_empty());
+}

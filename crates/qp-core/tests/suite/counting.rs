@@ -99,3 +99,47 @@ fn memory_table() {
     assert!(t.contains("= 41") && t.contains("= 28"));
     println!("{t}");
 }
+
+#[test]
+fn every_extra_row_is_labelled_by_its_counts() {
+    use qp_core::cost::{Standing, cost_table};
+    let rows = cost_table();
+    let standing = |f: &str| {
+        let row = rows.iter().find(|r| r.function == f).unwrap();
+        row.standing(&rows)
+    };
+    let via_matrix = rows
+        .iter()
+        .find(|r| r.function == "Quat::to_mat3 + Mat3::mul_vec3")
+        .unwrap()
+        .counts
+        .total();
+    // The sandwich Q(0 + U)Q* costs more than the lecture's quaternion row, the direct formula less.
+    let sandwich = rows
+        .iter()
+        .find(|r| r.function == "Quat::rotate_sandwich")
+        .unwrap();
+    assert_eq!(
+        standing("Quat::rotate_sandwich"),
+        Standing::More {
+            than: "Quat::to_mat3 + Mat3::mul_vec3",
+            by: sandwich.counts.total() - via_matrix
+        }
+    );
+    assert!(matches!(standing("Quat::mul_vec3"), Standing::Fewer { .. }));
+    assert!(matches!(
+        standing("Quat::rotate_direct"),
+        Standing::Fewer { .. }
+    ));
+    assert_eq!(standing("Quat::to_mat3"), Standing::NoLectureRow);
+    assert_eq!(standing("Mat3 * Mat3"), Standing::Lecture { matches: true });
+    for r in &rows {
+        // Every extra row names a lecture row that exists, or none at all.
+        if let Some(f) = r.alternative_to {
+            assert!(
+                rows.iter().any(|l| l.function == f && l.lecture.is_some()),
+                "{f}"
+            );
+        }
+    }
+}

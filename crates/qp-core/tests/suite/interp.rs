@@ -4,7 +4,7 @@ use std::f64::consts::PI;
 
 use proptest::prelude::*;
 use qp_core::interp::{self, Method, Path, Squad, slerp};
-use qp_core::{Quat, RotationError, Vec3};
+use qp_core::{Mat3, Quat, RotationError, Vec3};
 
 use crate::common::{cases, qclose, unit_quat};
 
@@ -163,4 +163,78 @@ fn squad_passes_through_keys_and_is_c1() {
     assert!(Squad::<f64>::new(&[Quat::IDENTITY, Quat::ZERO]).is_err());
     assert!(s.eval(-1.0).same_rotation(keys[0], 1e-13));
     assert!(s.eval(99.0).same_rotation(keys[4], 1e-13));
+}
+
+/// The rotation part of (1 − t)R₀ + tR₁ in closed form: R₀ turned about the axis of `R₀ᵀR₁`
+/// by atan2(t sin θ, 1 − t + t cos θ), since the lerp acts on that axis's plane as a scaled turn.
+fn matrix_lerp_rotation_part(q0: Quat<f64>, q1: Quat<f64>, t: f64) -> (Quat<f64>, f64) {
+    let delta = q0.conjugate() * q1;
+    let theta = delta.angle();
+    let axis = if delta.w < 0.0 { -delta } else { delta }.vector();
+    let phi = (t * theta.sin()).atan2(1.0 - t + t * theta.cos());
+    let turn = Quat::from_axis_angle(axis, phi).unwrap_or(Quat::IDENTITY);
+    (q0 * turn, phi)
+}
+
+proptest! {
+    #![proptest_config(cases(1000))]
+
+    #[test]
+    fn matrix_lerp_angle_curve_is_continuous(a in unit_quat(), b in unit_quat()) {
+        let theta = a.angle_to(b);
+        prop_assume!(theta < PI - 1e-6);
+        let mut last = 0.0;
+        for i in 0..=200 {
+            let t = f64::from(i) / 200.0;
+            let q = Method::MatrixLerp.eval(a, b, t);
+            let (expected, phi) = matrix_lerp_rotation_part(a, b, t);
+            prop_assert!(q.same_rotation(expected, 1e-9), "t = {t}: {q:?} vs {expected:?}");
+            let angle = interp::rotation_angle_between(a, q);
+            prop_assert!((angle - phi).abs() < 1e-8, "t = {t}: {angle} vs {phi}");
+            // The angle travelled never falls back, and never leaps.
+            prop_assert!(angle >= last - 1e-12, "t = {t}: {angle} after {last}");
+            last = angle;
+        }
+        prop_assert!((last - theta).abs() < 1e-9);
+    }
+
+    #[test]
+    fn nearest_rotation_undoes_a_stretch(r in unit_quat(), d in (0.2f64..5.0, 0.2f64..5.0, 0.2f64..5.0), s in unit_quat()) {
+        // M = R·P with P = S diag(d) Sᵀ symmetric positive: the polar factor is R.
+        let (sm, rm) = (s.to_mat3(), r.to_mat3());
+        let diag = Mat3::from_rows([[d.0, 0.0, 0.0], [0.0, d.1, 0.0], [0.0, 0.0, d.2]]);
+        let m = rm * (sm * diag * sm.transpose());
+        let found = m.nearest_rotation().unwrap();
+        prop_assert!(found.max_abs_diff(&rm) < 1e-10, "{found:?} vs {rm:?}");
+        prop_assert!((m.inverse().unwrap() * m).max_abs_diff(&Mat3::IDENTITY) < 1e-10);
+    }
+}
+
+#[test]
+fn nearest_rotation_refuses_what_has_no_rotation_part() {
+    let flat = Mat3::<f64>::from_rows([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]]);
+    assert!(matches!(
+        flat.nearest_rotation(),
+        Err(RotationError::NotARotation { .. })
+    ));
+    let mirror = Mat3::<f64>::from_rows([[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    assert!(matches!(
+        mirror.nearest_rotation(),
+        Err(RotationError::NotARotation { .. })
+    ));
+    let mut nan = Mat3::<f64>::IDENTITY;
+    nan.m[1][2] = f64::NAN;
+    assert_eq!(nan.nearest_rotation(), Err(RotationError::NonFinite));
+    assert_eq!(Mat3::<f64>::IDENTITY.nearest_rotation(), Ok(Mat3::IDENTITY));
+    // The lecture's f32: a lerped matrix's rotation part is a rotation to f32 rounding.
+    let (a, b) = (
+        Quat::<f32>::IDENTITY,
+        Quat::from_axis_angle(Vec3::Z, 2.5).unwrap(),
+    );
+    let r = a
+        .to_mat3()
+        .lerp(&b.to_mat3(), 0.59)
+        .nearest_rotation()
+        .unwrap();
+    assert!(r.orthogonality_error() < 1e-6 && (r.determinant() - 1.0).abs() < 1e-6);
 }
