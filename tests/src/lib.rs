@@ -55,14 +55,13 @@ pub fn app_harness(
     size: (f32, f32),
     render_state: egui_wgpu::RenderState,
 ) -> egui_kittest::Harness<'static, qp_app::PlaygroundApp> {
-    let h = egui_kittest::Harness::builder()
+    egui_kittest::Harness::builder()
         .with_size(egui::vec2(size.0, size.1))
+        .with_context_setup(qp_app::setup_context)
         .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(
             render_state,
         ))
-        .build_ui_state(|ui, app: &mut qp_app::PlaygroundApp| app.ui(ui), app);
-    qp_app::setup_context(&h.ctx);
-    h
+        .build_ui_state(|ui, app: &mut qp_app::PlaygroundApp| app.ui(ui), app)
 }
 
 /// Renders `fragment` (a share link's state) at `size` pixels on lavapipe.

@@ -417,8 +417,8 @@ impl PlaygroundApp {
 
         egui::Panel::left("side_panel")
             .frame(egui::Frame::side_top_panel(ui.style()).fill(egui::Color32::TRANSPARENT))
-            .default_size(320.0)
-            .resizable(true)
+            .exact_size(side_panel_width(ui.max_rect().width()))
+            .resizable(false)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.heading(s.app_title);
@@ -520,17 +520,16 @@ impl PlaygroundApp {
         self.notes_ui(ui.ctx(), cx.s);
     }
 
-    /// Reset (R: the opened link, else the defaults) and, for an opened link, the lesson's defaults.
+    /// Reset (R: the opened link, else the defaults) and the lesson's defaults.
+    ///
+    /// The same two buttons whether or not a link opened the lesson, so a link's reader sees
+    /// the author's picture.
     fn reset_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
         ui.horizontal_wrapped(|ui| {
-            let to_link = self.resets_to_link();
-            let reset = ui
-                .button(if to_link { s.reset_to_link } else { s.reset })
-                .on_hover_text(s.help_reset);
-            if reset.clicked() {
+            if ui.button(s.reset).on_hover_text(s.help_reset).clicked() {
                 self.command(Command::Reset);
             }
-            if to_link && ui.button(s.reset_defaults).clicked() {
+            if ui.button(s.reset_defaults).clicked() {
                 self.reset_to_defaults();
             }
         });
@@ -632,6 +631,14 @@ impl PlaygroundApp {
             self.close_link_notes();
         }
     }
+}
+
+/// The side panel's width (points) in a window `window` points wide: a function of the window
+/// alone, so a share link opened anywhere at the same size shows the same picture, whatever
+/// lessons were visited before (a panel that grows with its content would not).
+#[must_use]
+pub fn side_panel_width(window: f32) -> f32 {
+    (window * 0.32).clamp(320.0, 440.0).min(window * 0.5)
 }
 
 /// The theme and fonts every window of the app uses (eframe's page, the native window, the tests).

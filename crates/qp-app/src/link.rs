@@ -128,8 +128,9 @@ pub trait Visitor {
 }
 
 fn encode_float(v: f32) -> String {
-    // Display is the shortest text that parses back to the same f32; "-0" keeps the sign.
-    format!("{v}")
+    // Display is the shortest text that parses back to the same f32. Adding +0 turns −0 into
+    // 0: a negative zero means nothing in any lesson and must never come back on screen.
+    format!("{}", v + 0.0)
 }
 
 fn encode_floats(values: &[f32]) -> String {
@@ -272,7 +273,8 @@ impl Reader {
         match text.trim().parse::<f32>() {
             Ok(v) if v.is_finite() => {
                 if range.contains(&v) {
-                    Some(v)
+                    // "-0" reads as 0 (see `encode_float`).
+                    Some(v + 0.0)
                 } else {
                     self.notes.push(Note::OutOfRange(key.to_owned()));
                     None
@@ -473,7 +475,8 @@ impl Randomizer {
         } else {
             v
         };
-        v.clamp(*range.start(), *range.end())
+        // Rounding a small negative value gives −0, which links never carry.
+        v.clamp(*range.start(), *range.end()) + 0.0
     }
 }
 
@@ -550,6 +553,7 @@ mod tests {
         assert_eq!(encode_float(40.0), "40");
         assert_eq!(encode_float(-0.25), "-0.25");
         assert_eq!(encode_float(0.1), "0.1");
+        assert_eq!(encode_float(-0.0), "0");
         let mut r = Randomizer::new(7);
         for _ in 0..10_000 {
             let v = r.in_range(&(-1e3..=1e3));

@@ -42,6 +42,18 @@ fn format_number(x: f64, decimals: usize, plus: bool) -> String {
     }
 }
 
+/// A drag value that writes its number as egui does, but never as a negative zero (`-0.00`).
+pub fn drag_value<Num: egui::emath::Numeric>(value: &mut Num) -> egui::DragValue<'_> {
+    egui::DragValue::new(value).custom_formatter(|v, decimals| {
+        let text = egui::emath::format_with_decimals_in_range(v, decimals);
+        if has_negative_zero(&text) {
+            text.trim_start_matches('-').to_owned()
+        } else {
+            text
+        }
+    })
+}
+
 /// Whether `text` holds a negative zero such as `-0`, `−0.000` or `-0.0e0`.
 #[must_use]
 pub fn has_negative_zero(text: &str) -> bool {

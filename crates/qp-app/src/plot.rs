@@ -10,59 +10,186 @@ pub struct Series<'a> {
     pub points: Vec<[f32; 2]>,
 }
 
-/// Draws `series` in a plot of the given height, x over `[x0, x1]`, with a vertical cursor at `cursor`.
-///
-/// The y range covers every finite point and 0. `label` names the plot for screen readers.
-pub fn line_plot(
-    ui: &mut egui::Ui,
-    label: &str,
-    y_unit: &str,
-    height: f32,
-    (x0, x1): (f32, f32),
-    cursor: f32,
-    series: &[Series<'_>],
-) {
-    let width = ui.available_width().max(120.0);
-    let (rect, response) = ui.allocate_exact_size(egui::vec2(width, height), egui::Sense::hover());
-    let label_owned = label.to_owned();
+/// How an axis writes its values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Scale<'a> {
+    /// Values as they are, with this unit after each tick label (`°`, or nothing).
+    Linear(&'a str),
+    /// The data are log₁₀ of the values: ticks at whole powers of ten, written `10⁻³`.
+    Log10,
+}
+
+/// One axis: its title (what is plotted, with its unit) and its scale.
+#[derive(Clone, Copy, Debug)]
+pub struct Axis<'a> {
+    /// The axis title, drawn beside the axis.
+    pub title: &'a str,
+    /// How tick labels are written.
+    pub scale: Scale<'a>,
+}
+
+/// A plot: the two axes, the height (points), the x range, a vertical cursor and an optional
+/// ceiling for y (curves that go higher leave through the top edge).
+pub struct Plot<'a> {
+    /// Names the plot for screen readers.
+    pub label: &'a str,
+    /// The horizontal axis.
+    pub x: Axis<'a>,
+    /// The vertical axis.
+    pub y: Axis<'a>,
+    /// Height in points, titles and tick labels included.
+    pub height: f32,
+    /// The x range shown.
+    pub x_range: (f32, f32),
+    /// Where the vertical cursor is drawn (x units), if anywhere.
+    pub cursor: Option<f32>,
+    /// Largest y shown; `None` fits every finite point.
+    pub y_ceiling: Option<f32>,
+}
+
+/// Up to about five round tick values covering `[lo, hi]` (steps of 1, 2 or 5 × 10ᵏ; whole numbers on a log scale).
+#[must_use]
+pub fn ticks(lo: f32, hi: f32, scale: Scale<'_>) -> Vec<f32> {
+    if !(lo.is_finite() && hi.is_finite()) || hi <= lo {
+        return Vec::new();
+    }
+    let raw = (hi - lo) / 4.0;
+    let magnitude = 10_f32.powf(raw.log10().floor());
+    let mut step = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * magnitude)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * magnitude);
+    if matches!(scale, Scale::Log10) {
+        step = step.max(1.0).round();
+    }
+    let first = (lo / step).ceil() as i64;
+    let last = (hi / step).floor() as i64;
+    (first..=last).map(|k| k as f32 * step).collect()
+}
+
+/// A tick value as its label: `10⁻³` on a log scale, else the number with its unit.
+#[must_use]
+pub fn tick_label(value: f32, scale: Scale<'_>) -> String {
+    match scale {
+        Scale::Linear(unit) => {
+            let decimals = usize::from(value.fract().abs() >= 1e-4);
+            format!("{}{unit}", crate::num::fixed(value, decimals))
+        }
+        Scale::Log10 => {
+            let exponent = value.round() as i32;
+            let digits: String = exponent
+                .abs()
+                .to_string()
+                .chars()
+                .map(|d| match d {
+                    '0' => '⁰',
+                    '1' => '¹',
+                    '2' => '²',
+                    '3' => '³',
+                    '4' => '⁴',
+                    '5' => '⁵',
+                    '6' => '⁶',
+                    '7' => '⁷',
+                    '8' => '⁸',
+                    _ => '⁹',
+                })
+                .collect();
+            format!("10{}{digits}", if exponent < 0 { "⁻" } else { "" })
+        }
+    }
+}
+
+/// Draws `series` in `plot`, with tick labels and titles on both axes.
+pub fn line_plot(ui: &mut egui::Ui, plot: &Plot<'_>, series: &[Series<'_>]) {
+    let width = ui.available_width().max(160.0);
+    let (rect, response) =
+        ui.allocate_exact_size(egui::vec2(width, plot.height), egui::Sense::hover());
+    let label_owned = plot.label.to_owned();
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &label_owned));
     let painter = ui.painter_at(rect);
     let visuals = ui.visuals();
+    let text_color = visuals.text_color();
+    let font = egui::TextStyle::Body.resolve(ui.style());
     painter.rect_filled(rect, 4.0, visuals.extreme_bg_color);
-    let mut lo = 0.0_f32;
-    let mut hi = 0.0_f32;
+    let (x0, x1) = plot.x_range;
+    let (mut lo, mut hi) = (0.0_f32, 0.0_f32);
+    let mut first = true;
     for p in series.iter().flat_map(|s| s.points.iter()) {
         if p[1].is_finite() {
+            if first && matches!(plot.y.scale, Scale::Log10) {
+                (lo, hi) = (p[1], p[1]);
+            }
+            first = false;
             lo = lo.min(p[1]);
             hi = hi.max(p[1]);
         }
+    }
+    if let Some(ceiling) = plot.y_ceiling {
+        hi = hi.min(ceiling);
     }
     if hi - lo < 1e-6 {
         hi = lo + 1.0;
     }
     let pad = (hi - lo) * 0.08;
     let (lo, hi) = (lo - pad, hi + pad);
-    let inner = rect
-        .shrink2(egui::vec2(34.0, 8.0))
-        .translate(egui::vec2(14.0, 0.0));
+    let row = font.size * 1.35;
+    // Room for the y tick labels on the left, the y title on top, x ticks and title below.
+    let inner = egui::Rect::from_min_max(
+        rect.min + egui::vec2(font.size * 4.2, row + 4.0),
+        rect.max - egui::vec2(10.0, 2.0 * row + 2.0),
+    );
     let to_screen = |x: f32, y: f32| {
         egui::pos2(
             inner.left() + (x - x0) / (x1 - x0) * inner.width(),
             inner.bottom() - (y - lo) / (hi - lo) * inner.height(),
         )
     };
-    let axis_color = visuals.weak_text_color();
-    painter.line_segment([to_screen(x0, 0.0), to_screen(x1, 0.0)], (1.0, axis_color));
-    let font = egui::FontId::monospace(10.0);
-    for y in [lo + pad, hi - pad] {
+    let grid = visuals.weak_text_color().gamma_multiply(0.35);
+    for y in ticks(lo, hi, plot.y.scale) {
+        let at = to_screen(x0, y);
+        painter.line_segment([at, egui::pos2(inner.right(), at.y)], (1.0, grid));
         painter.text(
-            egui::pos2(rect.left() + 2.0, to_screen(x0, y).y),
-            egui::Align2::LEFT_CENTER,
-            format!("{y:.0}{y_unit}"),
+            egui::pos2(inner.left() - 4.0, at.y),
+            egui::Align2::RIGHT_CENTER,
+            tick_label(y, plot.y.scale),
             font.clone(),
-            axis_color,
+            text_color,
         );
     }
+    for x in ticks(x0, x1, plot.x.scale) {
+        let at = to_screen(x, lo);
+        painter.line_segment([egui::pos2(at.x, inner.top()), at], (1.0, grid));
+        painter.text(
+            egui::pos2(at.x, inner.bottom() + 2.0),
+            egui::Align2::CENTER_TOP,
+            tick_label(x, plot.x.scale),
+            font.clone(),
+            text_color,
+        );
+    }
+    painter.text(
+        egui::pos2(inner.center().x, rect.bottom() - 2.0),
+        egui::Align2::CENTER_BOTTOM,
+        plot.x.title,
+        font.clone(),
+        text_color,
+    );
+    painter.text(
+        egui::pos2(rect.left() + 6.0, rect.top() + 2.0),
+        egui::Align2::LEFT_TOP,
+        plot.y.title,
+        font,
+        text_color,
+    );
+    painter.rect_stroke(
+        inner,
+        0.0,
+        (1.0, visuals.weak_text_color()),
+        egui::StrokeKind::Inside,
+    );
+    // Curves are clipped to the plotting area: above a ceiling they leave through the top.
+    let curves = painter.with_clip_rect(inner);
     for s in series {
         let pts: Vec<egui::Pos2> = s
             .points
@@ -70,11 +197,43 @@ pub fn line_plot(
             .filter(|p| p[0].is_finite() && p[1].is_finite())
             .map(|p| to_screen(p[0], p[1]))
             .collect();
-        painter.add(egui::Shape::line(pts, egui::Stroke::new(1.8, s.color)));
+        curves.add(egui::Shape::line(pts, egui::Stroke::new(1.8, s.color)));
     }
-    let cx = to_screen(cursor.clamp(x0, x1), 0.0).x;
-    painter.line_segment(
-        [egui::pos2(cx, inner.top()), egui::pos2(cx, inner.bottom())],
-        (1.0, visuals.strong_text_color()),
-    );
+    if let Some(cursor) = plot.cursor {
+        let cx = to_screen(cursor.clamp(x0, x1), 0.0).x;
+        curves.line_segment(
+            [egui::pos2(cx, inner.top()), egui::pos2(cx, inner.bottom())],
+            (1.0, visuals.strong_text_color()),
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_round_and_inside_the_range() {
+        assert_eq!(
+            ticks(0.0, 1.0, Scale::Linear("")),
+            [0.0, 0.2, 0.4, 0.6, 0.8, 1.0]
+        );
+        assert_eq!(
+            ticks(-5.0, 170.0, Scale::Linear("°")),
+            [0.0, 50.0, 100.0, 150.0]
+        );
+        assert_eq!(ticks(-7.3, -1.2, Scale::Log10), [-7.0, -5.0, -3.0]);
+        assert_eq!(ticks(0.0, 3.0, Scale::Log10), [0.0, 1.0, 2.0, 3.0]);
+        assert!(ticks(1.0, 1.0, Scale::Log10).is_empty());
+        assert!(ticks(f32::NAN, 1.0, Scale::Log10).is_empty());
+    }
+
+    #[test]
+    fn tick_labels_write_powers_of_ten() {
+        assert_eq!(tick_label(-7.0, Scale::Log10), "10⁻⁷");
+        assert_eq!(tick_label(3.0, Scale::Log10), "10³");
+        assert_eq!(tick_label(0.0, Scale::Log10), "10⁰");
+        assert_eq!(tick_label(-0.0, Scale::Linear("°")), "0°");
+        assert_eq!(tick_label(0.4, Scale::Linear("")), "0.4");
+    }
 }

@@ -254,7 +254,7 @@ fn rotation_rows() -> Vec<CostRow> {
         CostRow {
             group: CostGroup::RotateVector,
             name: "Axis and angle (matrix, shared products)",
-            formula: "R = c I + s [N]ₓ + t N Nᵀ (t = 1 − c; tx, ty, tz once), v′ = R v",
+            formula: "R = c I + s [N]ₓ + (tN) Nᵀ, t = 1 − c, v′ = R v",
             function: "AxisAngle::rotate_via_matrix",
             counts: measure(|| aa.rotate_via_matrix(v)),
             lecture: None,

@@ -18,7 +18,7 @@ fn harness(lesson: &str) -> Harness<'static, PlaygroundApp> {
 
 /// The lessons print quaternions as `(w, x, y, z)` with four decimals.
 fn printed(q: Quat<f32>) -> String {
-    format!("({:+.4}, {:+.4}, {:+.4}, {:+.4})", q.w, q.x, q.y, q.z)
+    qp_app::num::signed_tuple(q.to_wxyz().map(f64::from), 4)
 }
 
 fn step_right(h: &mut Harness<'static, PlaygroundApp>, n: usize) {
@@ -76,7 +76,7 @@ fn minus_q_draws_the_same_picture() {
     h.get_by_label("Show −Q (the same rotation)").click();
     h.run();
     // The numbers changed sign…
-    assert!(q_text(&h, "-0.9397"));
+    assert!(q_text(&h, "−0.9397"));
     let after = h.render().expect("render");
     // …but the viewport (right of the side panel) is pixel-identical.
     let changed = viewport_pixels_changed(&before, &after, 340);

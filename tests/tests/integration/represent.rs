@@ -50,7 +50,7 @@ fn an_axis_and_an_angle_move_the_quaternion_the_matrix_and_the_euler_angles() {
     assert_eq!(value(&h, "row 1", 1), "-1");
     assert_eq!(value(&h, "z", 2), "90");
     // ZYX: a quarter turn of yaw.
-    assert_eq!(value(&h, "1st, about: Z (moving axis)", 0), "90");
+    assert_eq!(value(&h, "1st, about Z (moving axis)", 0), "90");
 }
 
 #[test]
@@ -91,5 +91,5 @@ fn gimbal_lock_is_announced_when_the_middle_angle_reaches_its_limit() {
     h.get_by_label("Show gimbal lock").click();
     h.run_steps(3);
     assert!(h.query_by_label_contains("Gimbal lock:").is_some());
-    assert_eq!(value(&h, "2nd, about: Y (moving axis)", 0), "90");
+    assert_eq!(value(&h, "2nd, about Y (moving axis)", 0), "90");
 }

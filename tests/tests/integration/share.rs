@@ -17,6 +17,11 @@ fn harness(
     h
 }
 
+/// How many pixels of two pictures of one size differ at all.
+fn pixels_differ(a: &image::RgbaImage, b: &image::RgbaImage) -> usize {
+    a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count()
+}
+
 fn app(render_state: &egui_wgpu::RenderState) -> PlaygroundApp {
     PlaygroundApp::new(Lang::En, GpuInfo::install(render_state))
 }
@@ -40,11 +45,7 @@ fn a_link_restores_a_pixel_identical_picture_for_random_states_of_every_lesson()
         assert!(b.apply_link(&link).is_empty(), "{id}: {link}");
         let mut hb = harness(b, rs);
         let picture_b = hb.render().expect("render");
-        let differ = picture_a
-            .pixels()
-            .zip(picture_b.pixels())
-            .filter(|(p, q)| p != q)
-            .count();
+        let differ = pixels_differ(&picture_a, &picture_b);
         assert_eq!(differ, 0, "{id}: {differ} pixels differ for {link}");
     }
 }
@@ -89,5 +90,33 @@ fn copy_link_and_copy_embed_code_give_the_current_state() {
             "<iframe src=\"https://example.org/qp/?embed#v=1&l=rotate&lang=en&n=0,0,1&a=90\""
         ),
         "{code}"
+    );
+}
+
+#[test]
+fn a_reopened_link_looks_the_same_whatever_lessons_were_visited_before() {
+    // The composition lesson in French, then the widest panel (representations), then again.
+    let link = "v=1&l=compose&lang=fr&r=0,0,1,90;1,0,0,45&t=1.5";
+    let rs = qp_tests::lavapipe_render_state();
+    let mut a = app(&rs);
+    assert!(a.apply_link(link).is_empty());
+    let mut h = qp_tests::app_harness(a, (1280.0, 800.0), rs);
+    h.run_steps(3);
+    let first = h.render().expect("render");
+    for other in ["represent", "cost", "algebra"] {
+        assert!(
+            h.state_mut()
+                .apply_link(&format!("v=1&l={other}&lang=fr"))
+                .is_empty()
+        );
+        h.run_steps(3);
+    }
+    assert!(h.state_mut().apply_link(link).is_empty());
+    h.run_steps(3);
+    let again = h.render().expect("render");
+    let differ = pixels_differ(&first, &again);
+    assert_eq!(
+        differ, 0,
+        "{differ} pixels differ after visiting other lessons"
     );
 }

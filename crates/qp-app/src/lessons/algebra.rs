@@ -118,7 +118,7 @@ impl Lesson for AlgebraLesson {
                 for (x, label) in v.iter_mut().zip(["1", "i", "j", "k"]) {
                     let l = ui.label(label);
                     ui.add(
-                        egui::DragValue::new(x)
+                        crate::num::drag_value(x)
                             .speed(0.05)
                             .range(-10.0..=10.0)
                             .max_decimals(3),

@@ -89,7 +89,7 @@ impl AxisAngleInput {
                     let label = ui.label(name);
                     changed |= ui
                         .add(
-                            egui::DragValue::new(value)
+                            crate::num::drag_value(value)
                                 .speed(0.01)
                                 .range(-1.0..=1.0)
                                 .max_decimals(3),
@@ -170,14 +170,33 @@ pub fn rgba(color: egui::Color32) -> [f32; 4] {
 }
 
 /// A rotation axis through the origin, drawn as a long arrow.
+///
+/// A third thicker than the world axes: when N lies along one of them, the two coincide and
+/// would z-fight in stripes; the thicker one covers the other instead.
 pub fn add_axis(scene: &mut Scene, axis: [f32; 3], color: egui::Color32) {
     let n = axis;
-    scene.items.push(DrawItem::arrow(
-        [-n[0] * 1.6, -n[1] * 1.6, -n[2] * 1.6],
-        n,
-        3.2,
-        rgba(color),
-    ));
+    let mut item = DrawItem::arrow([-n[0] * 1.6, -n[1] * 1.6, -n[2] * 1.6], n, 3.2, rgba(color));
+    for col in 0..2 {
+        for row in 0..3 {
+            item.world_from_body.cols[col][row] *= 1.35;
+        }
+    }
+    scene.items.push(item);
+}
+
+/// Points of the arc swept by `u` turning by `angle` radians about the unit `axis`, one every 5°.
+///
+/// Sampled by angle, not by a fixed count: two full turns stay as smooth as a quarter turn.
+#[must_use]
+pub fn swept_arc(axis: Vec3<f32>, angle: f32, u: Vec3<f32>) -> Vec<[f32; 3]> {
+    let steps = ((angle.abs() / 5_f32.to_radians()).ceil() as usize).max(8);
+    (0..=steps)
+        .map(|i| {
+            let f = i as f32 / steps as f32;
+            let q = Quat::from_axis_angle(axis, f * angle).unwrap_or_else(|_| Quat::identity());
+            q.mul_vec3(u).to_array()
+        })
+        .collect()
 }
 
 /// The faint unit-sphere shell (radius of the nose) that traces are drawn on.
@@ -220,5 +239,29 @@ pub fn visit_turn(v: &mut dyn crate::link::Visitor, key: &'static str, input: &m
     visit_turns(v, key, &mut list, 1..=1);
     if let Some(one) = list.pop() {
         *input = one;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_swept_arc_is_as_smooth_at_720_degrees_as_at_90() {
+        let u = Vec3::new(1.0, 0.2, 0.0);
+        for degrees in [90.0_f32, 360.0, 720.0] {
+            let arc = swept_arc(Vec3::Z, degrees.to_radians(), u);
+            let widest = arc
+                .windows(2)
+                .map(|w| {
+                    let v = |p: [f32; 3]| Vec3::new(p[0], p[1], p[2]);
+                    let (a, b) = (v(w[0]), v(w[1]));
+                    (a.dot(b) / (a.length() * b.length()))
+                        .clamp(-1.0, 1.0)
+                        .acos()
+                })
+                .fold(0.0_f32, f32::max);
+            assert!(widest <= 5.01_f32.to_radians(), "{degrees}°: {widest}");
+        }
     }
 }

@@ -106,10 +106,6 @@ fn plain_math(formula: &str) -> String {
             'ₖ' => out.push('k'),
             'ₓ' => out.push('x'),
             'ᵀ' => out.push_str("^T"),
-            '′' => out.push('\''),
-            '‖' => out.push('|'),
-            '…' => out.push_str("..."),
-            '⁻' => out.push('-'),
             _ => out.push(c),
         }
     }
@@ -168,7 +164,7 @@ impl Lesson for CostLesson {
         egui::Frame::central_panel(ui.style())
             .fill(egui::Color32::TRANSPARENT)
             .show(ui, |ui| {
-                egui::ScrollArea::both().show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
                     for group in [
                         CostGroup::Composition,
                         CostGroup::RotateVector,
@@ -186,7 +182,6 @@ impl Lesson for CostLesson {
                                     "÷ sqrt",
                                     s.col_total,
                                     s.lecture,
-                                    s.col_formula,
                                 ] {
                                     ui.strong(h);
                                 }
@@ -222,10 +217,18 @@ impl Lesson for CostLesson {
                                         }
                                         None => standing_label(ui, s, r, rows),
                                     }
-                                    ui.monospace(plain_math(r.formula));
                                     ui.end_row();
                                 }
                             });
+                        // Formulas under the table, one a line, wrapping at the panel's edge:
+                        // as a grid column they ran past it.
+                        ui.strong(s.col_formula);
+                        for r in rows.iter().filter(|r| r.group == group) {
+                            ui.horizontal_wrapped(|ui| {
+                                ui.monospace(s.tag(r.function));
+                                ui.label(plain_math(r.formula));
+                            });
+                        }
                         ui.add_space(8.0);
                     }
                     let many = cost::rotate_many_cost(1000);
@@ -335,7 +338,7 @@ mod tests {
             plain_math("(R₂R₁)ᵢⱼ = Σₖ R₂ᵢₖ R₁ₖⱼ"),
             "(R2R1)ij = Σk R2ik R1kj"
         );
-        assert_eq!(plain_math("N Nᵀ, aa′"), "N N^T, aa'");
+        assert_eq!(plain_math("N Nᵀ, aa′"), "N N^T, aa′");
     }
 
     #[test]

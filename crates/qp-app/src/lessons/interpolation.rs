@@ -323,28 +323,65 @@ impl InterpolationLesson {
                 })
                 .collect()
         };
+        let t_axis = plot::Axis {
+            title: "t",
+            scale: plot::Scale::Linear(""),
+        };
         let angle_series = series(&self.curves.angles);
         ui.label(s.plot_angle);
         plot::line_plot(
             ui,
-            s.plot_angle,
-            "°",
-            90.0,
-            (0.0, 1.0),
-            self.timeline.t,
+            &plot::Plot {
+                label: s.plot_angle,
+                x: t_axis,
+                y: plot::Axis {
+                    title: s.plot_angle_y,
+                    scale: plot::Scale::Linear("°"),
+                },
+                height: 130.0,
+                x_range: (0.0, 1.0),
+                cursor: Some(self.timeline.t),
+                y_ceiling: None,
+            },
             &angle_series,
         );
         let speed_series = series(&self.curves.speeds);
         ui.label(s.plot_speed);
+        // Matrix lerp's rotation part can spin many times faster than slerp mid-way: the plot
+        // stops at three times slerp's speed so the other curves stay readable.
+        let (q0, q1) = self.endpoints();
+        let path = if self.long_path {
+            qp_core::Path::Long
+        } else {
+            qp_core::Path::Shortest
+        };
+        let ceiling = (3.0 * interp::slerp_speed(q0, q1, path).to_degrees() as f32).max(30.0);
         plot::line_plot(
             ui,
-            s.plot_speed,
-            "°",
-            90.0,
-            (0.0, 1.0),
-            self.timeline.t,
+            &plot::Plot {
+                label: s.plot_speed,
+                x: t_axis,
+                y: plot::Axis {
+                    title: s.plot_speed_y,
+                    scale: plot::Scale::Linear("°"),
+                },
+                height: 130.0,
+                x_range: (0.0, 1.0),
+                cursor: Some(self.timeline.t),
+                y_ceiling: Some(ceiling),
+            },
             &speed_series,
         );
+        for curve in &speed_series {
+            let top = curve.points.iter().map(|p| p[1]).fold(0.0_f32, f32::max);
+            if top > ceiling {
+                ui.label(
+                    s.plot_above
+                        .replace("{name}", curve.name)
+                        .replace("{max}", &crate::num::fixed(top, 0)),
+                );
+            }
+        }
     }
 }
 
@@ -488,7 +525,7 @@ impl InterpolationLesson {
         for m in self.enabled() {
             let mat = self.matrix_at(m, t);
             ui.small(format!(
-                "{} det = {}, ‖RᵀR − I‖ = {}",
+                "{} det = {}, ‖R^T R − I‖ = {}",
                 s.tag(m.name(s)),
                 crate::num::fixed(mat.determinant(), 3),
                 crate::num::fixed(mat.orthogonality_error(), 3)

@@ -3,6 +3,7 @@
 use qp_core::{Quat, Vec3};
 use qp_render::{DrawItem, Mat4, OrbitCamera, Scene, Shape};
 
+use super::common;
 use super::{Command, Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
@@ -75,13 +76,11 @@ impl RotationLesson {
             tint: [1.0; 4],
             lit: true,
         });
-        let n = [self.axis.x, self.axis.y, self.axis.z];
-        scene.items.push(DrawItem::arrow(
-            [-n[0] * 1.6, -n[1] * 1.6, -n[2] * 1.6],
-            n,
-            3.2,
-            qp_render::mesh::srgb_hex(0xFFD23F),
-        ));
+        common::add_axis(
+            &mut scene,
+            self.axis.to_array(),
+            egui::Color32::from_rgb(0xFF, 0xD2, 0x3F),
+        );
         // U (white) and its image U' (cyan), with the arc U' sweeps about N.
         let u = Vec3::new(self.u[0], self.u[1], self.u[2]);
         let u_len = u.length();
@@ -99,16 +98,7 @@ impl RotationLesson {
                 u_len,
                 qp_render::mesh::srgb_hex(0x35D0E0),
             ));
-            let steps = 48;
-            let arc: Vec<[f32; 3]> = (0..=steps)
-                .map(|i| {
-                    let f = i as f32 / steps as f32;
-                    let q = Quat::from_axis_angle(self.axis, f * self.angle())
-                        .unwrap_or_else(|_| Quat::identity());
-                    let p = q.mul_vec3(u);
-                    [p.x, p.y, p.z]
-                })
-                .collect();
+            let arc = common::swept_arc(self.axis, self.angle(), u);
             scene.add_polyline(&arc, 0.012, qp_render::mesh::srgb_hex(0x35D0E0));
         }
         scene
@@ -164,7 +154,7 @@ impl Lesson for RotationLesson {
                 let label = ui.label(name);
                 changed |= ui
                     .add(
-                        egui::DragValue::new(value)
+                        crate::num::drag_value(value)
                             .speed(0.01)
                             .range(-1.0..=1.0)
                             .max_decimals(3),

@@ -49,6 +49,18 @@ impl StabilityLesson {
     }
 }
 
+/// The lecture's "plus stables numériquement", said plainly against this run's last step.
+fn claim(s: &'static Strings, last: &StabilityStep) -> String {
+    let ratio = last.quat_angle_error / last.matrix_angle_error.max(f64::MIN_POSITIVE);
+    let text = if ratio > 1.0 {
+        s.stab_claim_contradicted
+    } else {
+        s.stab_claim_holds
+    };
+    text.replace("{n}", &last.step.to_string())
+        .replace("{ratio}", &crate::num::fixed(ratio, 2))
+}
+
 fn series<'a>(
     run: &[StabilityStep],
     name: &'a str,
@@ -99,16 +111,16 @@ impl Lesson for StabilityLesson {
         }
         // The repair: a matrix re-orthonormalised (one polar step) and a quaternion renormalised
         // after every composition; the table and the plots add their errors.
-        ui.toggle_value(&mut self.repair, s.stab_repair)
+        ui.checkbox(&mut self.repair, s.stab_repair)
             .on_hover_text(s.stab_repair_hint);
         if let Some(last) = self.run.as_ref().and_then(|r| r.last()) {
             ui.separator();
             ui.strong(format!("{} N = {}", s.stab_after, last.step));
             egui::Grid::new("stab_last").striped(true).show(ui, |ui| {
                 let rows = [
-                    ("|R^T R − I|", last.matrix_orthogonality, false),
+                    ("‖R^T R − I‖", last.matrix_orthogonality, false),
                     (s.stab_m_reortho, last.matrix_reortho_orthogonality, true),
-                    ("| |q| − 1 |", last.quat_norm_error, false),
+                    ("|‖q‖ − 1|", last.quat_norm_error, false),
                     (s.stab_q_renorm, last.quat_renorm_norm_error, true),
                     (s.stab_m_angle, last.matrix_angle_error.to_degrees(), false),
                     (s.stab_q_angle, last.quat_angle_error.to_degrees(), false),
@@ -122,7 +134,7 @@ impl Lesson for StabilityLesson {
                     ui.end_row();
                 }
             });
-            ui.small(s.stab_conclusion);
+            ui.label(s.stab_conclusion);
         }
     }
 
@@ -143,8 +155,8 @@ impl Lesson for StabilityLesson {
                     series(run, "quat", blue, |s| s.quat_norm_error),
                 ];
                 let mut angle = vec![
-                    series(run, "matrix", red, |s| s.matrix_angle_error),
-                    series(run, "quat", blue, |s| s.quat_angle_error),
+                    series(run, "matrix", red, |s| s.matrix_angle_error.to_degrees()),
+                    series(run, "quat", blue, |s| s.quat_angle_error.to_degrees()),
                 ];
                 if self.repair {
                     constraint.push(series(run, "matrix+polar", light_red, |s| {
@@ -154,22 +166,37 @@ impl Lesson for StabilityLesson {
                         s.quat_renorm_norm_error
                     }));
                     angle.push(series(run, "quat+renorm", light_blue, |s| {
-                        s.quat_renorm_angle_error
+                        s.quat_renorm_angle_error.to_degrees()
                     }));
                 }
+                let n_axis = plot::Axis {
+                    title: s.stab_steps,
+                    scale: plot::Scale::Log10,
+                };
+                let plot_of = |label, y_title| plot::Plot {
+                    label,
+                    x: n_axis,
+                    y: plot::Axis {
+                        title: y_title,
+                        scale: plot::Scale::Log10,
+                    },
+                    height: h,
+                    x_range: (0.0, x1),
+                    cursor: None,
+                    y_ceiling: None,
+                };
                 ui.strong(s.stab_plot_constraint);
                 plot::line_plot(
                     ui,
-                    s.stab_plot_constraint,
-                    "",
-                    h,
-                    (0.0, x1),
-                    x1,
+                    &plot_of(s.stab_plot_constraint, s.stab_axis_constraint),
                     &constraint,
                 );
                 ui.strong(s.stab_plot_angle);
-                plot::line_plot(ui, s.stab_plot_angle, "", h, (0.0, x1), x1, &angle);
-                ui.small(s.stab_legend);
+                plot::line_plot(ui, &plot_of(s.stab_plot_angle, s.stab_axis_angle), &angle);
+                ui.label(s.stab_legend);
+                if let Some(last) = run.last() {
+                    ui.label(claim(s, last));
+                }
             });
     }
 

@@ -1,0 +1,84 @@
+//! Text that a reader cannot read whole: labels cut at the edge of their panel or window, in
+//! every lesson, both languages, at the page's common sizes (a laptop and the slide embed).
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use qp_app::i18n::Lang;
+use qp_app::{GpuInfo, PlaygroundApp};
+
+/// Labels (and buttons) whose text runs past the right edge of the side panel or the window.
+fn clipped_texts(
+    h: &Harness<'static, PlaygroundApp>,
+    window: egui::Vec2,
+    embed: bool,
+) -> Vec<String> {
+    let panel = if embed {
+        0.0
+    } else {
+        qp_app::side_panel_width(window.x)
+    };
+    let mut out = Vec::new();
+    for node in h.query_all(egui_kittest::kittest::by()) {
+        let n = node.accesskit_node();
+        let role = n.role();
+        if !matches!(
+            role,
+            egui::Role::Label | egui::Role::Button | egui::Role::CheckBox
+        ) {
+            continue;
+        }
+        let Some(bounds) = n.bounding_box() else {
+            continue;
+        };
+        let text = n.value().or_else(|| n.label()).unwrap_or_default();
+        if text.trim().is_empty() {
+            continue;
+        }
+        // Which container holds it: the side panel or the central area (the window's right).
+        let right = if (bounds.x0 as f32) < panel - 1.0 {
+            panel
+        } else {
+            window.x
+        };
+        // A label scrolled out of view vertically is fine; one cut sideways is not.
+        if bounds.x1 as f32 > right + 1.0 && (bounds.y0 as f32) < window.y {
+            out.push(format!(
+                "{text:?} ends at x = {:.0}, past {right:.0}",
+                bounds.x1
+            ));
+        }
+    }
+    out
+}
+
+#[test]
+fn no_text_is_cut_at_the_edge_of_its_panel_in_any_lesson_or_language() {
+    let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
+    let mut found = Vec::new();
+    for (size, embed) in [((1280.0, 800.0), false), ((960.0, 540.0), true)] {
+        for lang in Lang::ALL {
+            for id in &ids {
+                let rs = qp_tests::lavapipe_render_state();
+                let mut app = PlaygroundApp::new(lang, GpuInfo::install(&rs));
+                app.set_embed(embed);
+                assert!(app.select_lesson(id));
+                let mut h = qp_tests::app_harness(app, size, rs);
+                h.run_steps(3);
+                for text in clipped_texts(&h, egui::vec2(size.0, size.1), embed) {
+                    found.push(format!(
+                        "{id} {} {}×{}: {text}",
+                        lang.code(),
+                        size.0,
+                        size.1
+                    ));
+                }
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "{} cut texts:\n{}",
+        found.len(),
+        found.join("\n")
+    );
+}
