@@ -93,7 +93,7 @@ pub fn direction_gizmo(
             project(w),
             egui::Align2::CENTER_CENTER,
             name,
-            egui::FontId::proportional(11.0),
+            egui::FontId::proportional(crate::style::BODY_SIZE),
             c,
         );
     }

@@ -65,6 +65,10 @@ impl Lang {
 #[allow(missing_docs, reason = "each field is the UI string its name says")]
 #[derive(Debug)]
 pub struct Strings {
+    /// Numbers are written 0,5 (French) rather than 0.5.
+    pub decimal_comma: bool,
+    /// Between numbers of a tuple: ", " in English; " ; " in French, where the comma is the decimal separator.
+    pub list_separator: &'static str,
     /// What follows a label before its value: ":" in English, a no-break space and ":" in French.
     pub colon: &'static str,
     /// Opening quotation mark (“ in English, « and a no-break space in French).
@@ -222,6 +226,9 @@ pub struct Strings {
     pub looping: &'static str,
     pub help_arrows: &'static str,
     pub help_reset: &'static str,
+    /// The checkbox that enlarges every text, and its hover text.
+    pub large_text: &'static str,
+    pub large_text_hint: &'static str,
     /// `render-link` with several frames of a paused link.
     pub render_plays_paused_link: &'static str,
     /// The lesson's own starting state, whatever link opened it.
@@ -327,6 +334,8 @@ pub struct Strings {
     pub gimbal_demo: &'static str,
     pub gimbal_moving_first: &'static str,
     pub gimbal_moving_third: &'static str,
+    /// Before the angles and quaternion drawn during the gimbal-lock demonstration.
+    pub gimbal_drawn: &'static str,
     pub copy_as_code: &'static str,
     pub library: &'static str,
     pub copy_code: &'static str,
@@ -366,6 +375,8 @@ impl Strings {
 
 /// English.
 pub const EN: Strings = Strings {
+    decimal_comma: false,
+    list_separator: ", ",
     colon: ":",
     quote_open: "“",
     quote_close: "”",
@@ -508,6 +519,8 @@ pub const EN: Strings = Strings {
     help_reset: "R: reset — back to the link the lesson was opened with, or to the lesson's defaults",
     render_plays_paused_link: "the link is paused (no p=1): the frames play its animation from the link's instant",
     reset_defaults: "Lesson defaults",
+    large_text: "Large text",
+    large_text_hint: "Every text about a third larger, for a projector; share links keep it (big=1)",
     composition_title: "Composition Q2·Q1",
     composition_intro: "Applying R1 (quaternion Q1) then R2 (Q2) gives the rotation Q2·Q1. Left: the chain as set, then the single rotation Q2·Q1 (magenta axis) reaching the same place. Right: the reverse order.",
     presets: "Presets",
@@ -607,6 +620,7 @@ pub const EN: Strings = Strings {
     gimbal_demo: "Show gimbal lock",
     gimbal_moving_first: "Moving the 1st angle…",
     gimbal_moving_third: "…and now the 3rd: the same motion about the same axis.",
+    gimbal_drawn: "Drawn now (the fields above keep the starting rotation)",
     copy_as_code: "Copy as code",
     library: "Library",
     copy_code: "Copy code",
@@ -632,6 +646,8 @@ pub const EN: Strings = Strings {
 
 /// French.
 pub const FR: Strings = Strings {
+    decimal_comma: true,
+    list_separator: "\u{a0}; ",
     colon: "\u{a0}:",
     quote_open: "«\u{a0}",
     quote_close: "\u{a0}»",
@@ -774,6 +790,8 @@ pub const FR: Strings = Strings {
     help_reset: "R\u{a0}: réinitialiser — revenir au lien qui a ouvert la leçon, ou à ses valeurs par défaut",
     render_plays_paused_link: "le lien est en pause (pas de p=1)\u{a0}: les images jouent son animation à partir de l'instant du lien",
     reset_defaults: "Valeurs par défaut de la leçon",
+    large_text: "Grand texte",
+    large_text_hint: "Tous les textes plus grands d’environ un tiers, pour un projecteur\u{a0}; les liens partagés le gardent (big=1)",
     composition_title: "Composition Q2·Q1",
     composition_intro: "Appliquer R1 (quaternion Q1) puis R2 (Q2) donne la rotation Q2·Q1. À gauche\u{a0}: la chaîne telle que réglée, puis la rotation unique Q2·Q1 (axe magenta) qui arrive au même endroit. À droite\u{a0}: l'ordre inverse.",
     presets: "Préréglages",
@@ -873,6 +891,7 @@ pub const FR: Strings = Strings {
     gimbal_demo: "Montrer le blocage",
     gimbal_moving_first: "Le 1er angle bouge…",
     gimbal_moving_third: "…puis le 3e\u{a0}: le même mouvement autour du même axe.",
+    gimbal_drawn: "Dessiné maintenant (les champs ci-dessus gardent la rotation de départ)",
     copy_as_code: "Copier en code",
     library: "Bibliothèque",
     copy_code: "Copier le code",

@@ -11,8 +11,11 @@ pub mod link;
 pub mod num;
 pub mod plot;
 pub mod snippets;
+pub mod style;
 pub mod timeline;
 pub mod viewport;
+
+pub use style::setup_context;
 
 use i18n::{Lang, Strings};
 use lessons::{Command, Lesson, LessonContext, Shortcuts};
@@ -106,6 +109,10 @@ pub struct PlaygroundApp {
     opened: Option<(usize, String)>,
     /// Whether the embed shows its "open in the full playground" link (not in rendered files).
     open_full_link: bool,
+    /// Every text larger, for projection (link flag `big=1`).
+    large_text: bool,
+    /// The text size last given to egui's style (`None`: not yet).
+    text_style_applied: Option<bool>,
 }
 
 impl PlaygroundApp {
@@ -143,6 +150,8 @@ impl PlaygroundApp {
             recording_since: None,
             opened: None,
             open_full_link: true,
+            large_text: false,
+            text_style_applied: None,
         }
     }
 
@@ -180,10 +189,11 @@ impl PlaygroundApp {
         let mut state = link::Collector::default();
         lesson.visit_link(&mut state);
         format!(
-            "v={}&l={}&lang={}{}",
+            "v={}&l={}&lang={}{}{}",
             link::VERSION,
             lesson.id(),
             self.lang.code(),
+            if self.large_text { "&big=1" } else { "" },
             link::encode_changes(&self.defaults[self.current], &state)
         )
     }
@@ -223,6 +233,14 @@ impl PlaygroundApp {
                         .push(link::Note::BadVersion(link::printable(&v))),
                 }
             }
+            self.large_text = match reader.take("big").as_deref() {
+                None | Some("0") => false,
+                Some("1") => true,
+                Some(_) => {
+                    reader.notes.push(link::Note::Unreadable("big".to_owned()));
+                    self.large_text
+                }
+            };
             if let Some(code) = reader.take("lang") {
                 match Lang::from_code(&code) {
                     Some(lang) => self.lang = lang,
@@ -283,10 +301,14 @@ impl PlaygroundApp {
         }
         match self.opened.clone() {
             Some((i, fragment)) if i == self.current => {
-                // The notice of a bad link was read once; the language is the reader's.
-                let (notes, lang) = (std::mem::take(&mut self.link_notes), self.lang);
+                // The notice of a bad link was read once; language and text size are the reader's.
+                let (notes, lang, large) = (
+                    std::mem::take(&mut self.link_notes),
+                    self.lang,
+                    self.large_text,
+                );
                 self.apply_link(&fragment);
-                (self.link_notes, self.lang) = (notes, lang);
+                (self.link_notes, self.lang, self.large_text) = (notes, lang, large);
             }
             _ => self.reset_to_defaults(),
         }
@@ -382,6 +404,11 @@ impl PlaygroundApp {
                 self.command(command);
             }
         }
+        if self.text_style_applied != Some(self.large_text) {
+            style::set_text_style(ui.ctx(), self.large_text);
+            self.text_style_applied = Some(self.large_text);
+            ui.ctx().request_repaint();
+        }
         // Clamp dt: after a background tab or a breakpoint, jump at most one frame's worth.
         let dt = ui.input(|i| i.stable_dt).min(0.1);
         let cx = LessonContext {
@@ -422,7 +449,7 @@ impl PlaygroundApp {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.heading(s.app_title);
-                    ui.horizontal(|ui| {
+                    ui.horizontal_wrapped(|ui| {
                         let label = ui.label(s.language);
                         egui::ComboBox::from_id_salt("language")
                             .selected_text(self.lang.native_name())
@@ -436,6 +463,8 @@ impl PlaygroundApp {
                         if ui.button(s.help).clicked() {
                             self.help_open = !self.help_open;
                         }
+                        ui.checkbox(&mut self.large_text, s.large_text)
+                            .on_hover_text(s.large_text_hint);
                     });
                     ui.separator();
                     ui.strong(s.lessons);
@@ -639,25 +668,6 @@ impl PlaygroundApp {
 #[must_use]
 pub fn side_panel_width(window: f32) -> f32 {
     (window * 0.32).clamp(320.0, 440.0).min(window * 0.5)
-}
-
-/// The theme and fonts every window of the app uses (eframe's page, the native window, the tests).
-pub fn setup_context(ctx: &egui::Context) {
-    // One theme everywhere: the viewport is dark, and links must look the same on every machine.
-    ctx.set_theme(egui::ThemePreference::Dark);
-    // egui's proportional font lacks → ⁻ ‖; its monospace font (Hack, already in the bundle)
-    // has them, so it is the proportional family's last fallback.
-    let mut fonts = egui::FontDefinitions::default();
-    if let Some(hack) = fonts
-        .families
-        .get(&egui::FontFamily::Monospace)
-        .and_then(|m| m.first())
-        .cloned()
-        && let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional)
-    {
-        family.push(hack);
-    }
-    ctx.set_fonts(fonts);
 }
 
 /// The part of a screenshot inside `rect` (points), clamped to the image.

@@ -47,13 +47,13 @@ pub struct Plot<'a> {
     pub y_ceiling: Option<f32>,
 }
 
-/// Up to about five round tick values covering `[lo, hi]` (steps of 1, 2 or 5 × 10ᵏ; whole numbers on a log scale).
+/// About five or six round tick values covering `[lo, hi]` (steps of 1, 2 or 5 × 10ᵏ; whole numbers on a log scale).
 #[must_use]
 pub fn ticks(lo: f32, hi: f32, scale: Scale<'_>) -> Vec<f32> {
     if !(lo.is_finite() && hi.is_finite()) || hi <= lo {
         return Vec::new();
     }
-    let raw = (hi - lo) / 4.0;
+    let raw = (hi - lo) / 5.0;
     let magnitude = 10_f32.powf(raw.log10().floor());
     let mut step = [1.0, 2.0, 5.0, 10.0]
         .into_iter()
@@ -70,11 +70,11 @@ pub fn ticks(lo: f32, hi: f32, scale: Scale<'_>) -> Vec<f32> {
 
 /// A tick value as its label: `10⁻³` on a log scale, else the number with its unit.
 #[must_use]
-pub fn tick_label(value: f32, scale: Scale<'_>) -> String {
+pub fn tick_label(s: &crate::i18n::Strings, value: f32, scale: Scale<'_>) -> String {
     match scale {
         Scale::Linear(unit) => {
             let decimals = usize::from(value.fract().abs() >= 1e-4);
-            format!("{}{unit}", crate::num::fixed(value, decimals))
+            format!("{}{unit}", crate::num::fixed(s, value, decimals))
         }
         Scale::Log10 => {
             let exponent = value.round() as i32;
@@ -101,7 +101,12 @@ pub fn tick_label(value: f32, scale: Scale<'_>) -> String {
 }
 
 /// Draws `series` in `plot`, with tick labels and titles on both axes.
-pub fn line_plot(ui: &mut egui::Ui, plot: &Plot<'_>, series: &[Series<'_>]) {
+pub fn line_plot(
+    ui: &mut egui::Ui,
+    s: &crate::i18n::Strings,
+    plot: &Plot<'_>,
+    series: &[Series<'_>],
+) {
     let width = ui.available_width().max(160.0);
     let (rect, response) =
         ui.allocate_exact_size(egui::vec2(width, plot.height), egui::Sense::hover());
@@ -152,7 +157,7 @@ pub fn line_plot(ui: &mut egui::Ui, plot: &Plot<'_>, series: &[Series<'_>]) {
         painter.text(
             egui::pos2(inner.left() - 4.0, at.y),
             egui::Align2::RIGHT_CENTER,
-            tick_label(y, plot.y.scale),
+            tick_label(s, y, plot.y.scale),
             font.clone(),
             text_color,
         );
@@ -163,7 +168,7 @@ pub fn line_plot(ui: &mut egui::Ui, plot: &Plot<'_>, series: &[Series<'_>]) {
         painter.text(
             egui::pos2(at.x, inner.bottom() + 2.0),
             egui::Align2::CENTER_TOP,
-            tick_label(x, plot.x.scale),
+            tick_label(s, x, plot.x.scale),
             font.clone(),
             text_color,
         );
@@ -214,15 +219,18 @@ mod tests {
 
     #[test]
     fn ticks_are_round_and_inside_the_range() {
-        assert_eq!(
+        let close = |a: Vec<f32>, b: &[f32]| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-5)
+        };
+        assert!(close(
             ticks(0.0, 1.0, Scale::Linear("")),
-            [0.0, 0.2, 0.4, 0.6, 0.8, 1.0]
-        );
-        assert_eq!(
+            &[0.0, 0.2, 0.4, 0.6, 0.8, 1.0]
+        ));
+        assert!(close(
             ticks(-5.0, 170.0, Scale::Linear("°")),
-            [0.0, 50.0, 100.0, 150.0]
-        );
-        assert_eq!(ticks(-7.3, -1.2, Scale::Log10), [-7.0, -5.0, -3.0]);
+            &[0.0, 50.0, 100.0, 150.0]
+        ));
+        assert_eq!(ticks(-7.3, -1.2, Scale::Log10), [-6.0, -4.0, -2.0]);
         assert_eq!(ticks(0.0, 3.0, Scale::Log10), [0.0, 1.0, 2.0, 3.0]);
         assert!(ticks(1.0, 1.0, Scale::Log10).is_empty());
         assert!(ticks(f32::NAN, 1.0, Scale::Log10).is_empty());
@@ -230,10 +238,12 @@ mod tests {
 
     #[test]
     fn tick_labels_write_powers_of_ten() {
-        assert_eq!(tick_label(-7.0, Scale::Log10), "10⁻⁷");
-        assert_eq!(tick_label(3.0, Scale::Log10), "10³");
-        assert_eq!(tick_label(0.0, Scale::Log10), "10⁰");
-        assert_eq!(tick_label(-0.0, Scale::Linear("°")), "0°");
-        assert_eq!(tick_label(0.4, Scale::Linear("")), "0.4");
+        use crate::i18n::{EN, FR};
+        assert_eq!(tick_label(&FR, 0.4, Scale::Linear("")), "0,4");
+        assert_eq!(tick_label(&EN, -7.0, Scale::Log10), "10⁻⁷");
+        assert_eq!(tick_label(&EN, 3.0, Scale::Log10), "10³");
+        assert_eq!(tick_label(&EN, 0.0, Scale::Log10), "10⁰");
+        assert_eq!(tick_label(&EN, -0.0, Scale::Linear("°")), "0°");
+        assert_eq!(tick_label(&EN, 0.4, Scale::Linear("")), "0.4");
     }
 }

@@ -140,12 +140,12 @@ impl Timeline {
             ui.checkbox(&mut self.looping, s.looping);
         });
         ui.add(
-            egui::Slider::new(&mut self.t, 0.0..=self.end)
+            crate::num::slider(s, &mut self.t, 0.0..=self.end)
                 .text(t_label)
                 .max_decimals(3),
         );
         ui.add(
-            egui::Slider::new(&mut self.speed, 0.05..=2.0)
+            crate::num::slider(s, &mut self.speed, 0.05..=2.0)
                 .logarithmic(true)
                 .text(s.speed)
                 .max_decimals(2),

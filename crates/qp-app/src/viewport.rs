@@ -126,6 +126,7 @@ pub fn show(
         *camera = OrbitCamera::default();
     }
     scene.camera = *camera;
+    let labels = std::mem::take(&mut scene.labels);
     let ppp = ui.ctx().pixels_per_point();
     let size_px = [
         (rect.width() * ppp).round().max(1.0) as u32,
@@ -135,5 +136,34 @@ pub fn show(
         rect,
         ViewportCallback::Scene { id, size_px, scene },
     ));
+    paint_labels(ui, rect, camera, &labels);
     response.on_hover_text(s.viewport_hint)
+}
+
+/// The scene's labels over the picture, each at its point's projection (in front of the camera only).
+fn paint_labels(
+    ui: &egui::Ui,
+    rect: egui::Rect,
+    camera: &OrbitCamera,
+    labels: &[qp_render::Label],
+) {
+    let painter = ui.painter_at(rect);
+    let font = egui::FontId::proportional(crate::style::BODY_SIZE + 3.0);
+    for label in labels {
+        let Some([x, y]) = camera.project(label.position, rect.aspect_ratio()) else {
+            continue;
+        };
+        let at = rect.center() + egui::vec2(x * rect.width(), -y * rect.height()) * 0.5;
+        let [r, g, b, _] = label.tint;
+        // Lighter than the arrow, so the letter reads on the dark background.
+        let color = egui::Color32::from(egui::Rgba::from_rgb(r, g, b))
+            .lerp_to_gamma(egui::Color32::WHITE, 0.35);
+        painter.text(
+            at,
+            egui::Align2::CENTER_CENTER,
+            label.text,
+            font.clone(),
+            color,
+        );
+    }
 }

@@ -75,6 +75,13 @@ impl Mat4 {
         ]
     }
 
+    /// Transforms a point (w = 1) and returns all four homogeneous components.
+    #[must_use]
+    pub fn transform_point4(&self, p: [f32; 3]) -> [f32; 4] {
+        let c = &self.cols;
+        core::array::from_fn(|r| c[0][r] * p[0] + c[1][r] * p[1] + c[2][r] * p[2] + c[3][r])
+    }
+
     /// True when every entry is finite: the renderer refuses to send NaN to the GPU.
     #[must_use]
     pub fn is_finite(&self) -> bool {

@@ -155,6 +155,25 @@ impl OrbitCamera {
         let far = self.distance.max(0.1) * 4.0 + 10.0;
         Mat4::perspective(fov, aspect, 0.05, far).mul(&view)
     }
+
+    /// Where a world point lands in a viewport of this aspect, in normalised device coordinates
+    /// (x right and y up, both in [−1, 1] when visible); `None` behind the camera.
+    #[must_use]
+    pub fn project(&self, world: [f32; 3], aspect: f32) -> Option<[f32; 2]> {
+        let [x, y, _, w] = self.clip_from_world(aspect).transform_point4(world);
+        (w > 1e-4 && x.is_finite() && y.is_finite()).then(|| [x / w, y / w])
+    }
+}
+
+/// A short text pinned to a point of the scene (an axis name), drawn over the picture by the UI.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    /// Where the text is centred, world coordinates.
+    pub position: [f32; 3],
+    /// The text.
+    pub text: &'static str,
+    /// Linear RGBA colour.
+    pub tint: [f32; 4],
 }
 
 /// Everything one viewport draws in one frame.
@@ -166,6 +185,8 @@ pub struct Scene {
     pub background: [f32; 4],
     /// Shapes to draw.
     pub items: Vec<DrawItem>,
+    /// Texts over the picture (the renderer does not draw them; the UI does, at their projection).
+    pub labels: Vec<Label>,
 }
 
 impl Default for Scene {
@@ -174,6 +195,7 @@ impl Default for Scene {
             camera: OrbitCamera::default(),
             background: crate::mesh::srgb_hex(0x1B1F27),
             items: Vec::new(),
+            labels: Vec::new(),
         }
     }
 }
@@ -212,14 +234,21 @@ impl Scene {
         }
     }
 
-    /// Adds the three world axes as arrows: x red, y green, z blue.
+    /// Adds the three world axes as arrows, x red, y green, z blue, each named at its tip.
     pub fn add_world_axes(&mut self, length: f32) {
         let colours = [0xE5484D, 0x46A758, 0x3E7BFA].map(crate::mesh::srgb_hex);
-        for (i, tint) in colours.into_iter().enumerate() {
+        for (i, (tint, text)) in colours.into_iter().zip(["x", "y", "z"]).enumerate() {
             let mut dir = [0.0; 3];
             dir[i] = 1.0;
             self.items
                 .push(DrawItem::arrow([0.0; 3], dir, length, tint));
+            let mut position = [0.0; 3];
+            position[i] = length * 1.1;
+            self.labels.push(Label {
+                position,
+                text,
+                tint,
+            });
         }
     }
 }

@@ -21,19 +21,30 @@ fn clipped_texts(
     for node in h.query_all(egui_kittest::kittest::by()) {
         let n = node.accesskit_node();
         let role = n.role();
-        if !matches!(
+        let field = matches!(
             role,
-            egui::Role::Label | egui::Role::Button | egui::Role::CheckBox
-        ) {
+            egui::Role::TextInput
+                | egui::Role::ComboBox
+                | egui::Role::SpinButton
+                | egui::Role::Slider
+                | egui::Role::RadioButton
+        );
+        if !field
+            && !matches!(
+                role,
+                egui::Role::Label | egui::Role::Button | egui::Role::CheckBox
+            )
+        {
             continue;
         }
         let Some(bounds) = n.bounding_box() else {
             continue;
         };
         let text = n.value().or_else(|| n.label()).unwrap_or_default();
-        if text.trim().is_empty() {
+        if text.trim().is_empty() && !field {
             continue;
         }
+        let text = format!("{role:?} {text}");
         // Which container holds it: the side panel or the central area (the window's right).
         let right = if (bounds.x0 as f32) < panel - 1.0 {
             panel

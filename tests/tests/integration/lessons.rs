@@ -18,7 +18,7 @@ fn harness(lesson: &str) -> Harness<'static, PlaygroundApp> {
 
 /// The lessons print quaternions as `(w, x, y, z)` with four decimals.
 fn printed(q: Quat<f32>) -> String {
-    qp_app::num::signed_tuple(q.to_wxyz().map(f64::from), 4)
+    qp_app::num::signed_tuple(&qp_app::i18n::EN, q.to_wxyz().map(f64::from), 4)
 }
 
 fn step_right(h: &mut Harness<'static, PlaygroundApp>, n: usize) {
@@ -184,19 +184,32 @@ fn every_key_press_counts_even_when_one_slow_frame_holds_several() {
     assert_ne!(stepped, harness("compose").state_mut().link());
 }
 
-/// Every text the AccessKit tree exposes: labels and values of every node.
-fn all_texts(h: &Harness<'static, PlaygroundApp>) -> Vec<String> {
+/// Every text the AccessKit tree exposes: labels and values of every node, with its role.
+fn all_texts(h: &Harness<'static, PlaygroundApp>) -> Vec<(egui::Role, String)> {
     h.query_all(egui_kittest::kittest::by())
         .flat_map(|n| {
             let node = egui_kittest::kittest::NodeT::accesskit_node(&n);
+            let role = node.role();
             [node.label(), node.value()]
+                .into_iter()
+                .flatten()
+                .map(move |t| (role, t))
         })
-        .flatten()
         .collect()
 }
 
+/// A French text that writes a number with a decimal point; code, links and tables of code are not prose.
+fn french_decimal_point(role: egui::Role, text: &str) -> bool {
+    let code = role == egui::Role::MultilineTextInput
+        || ["v=1", "http", "::", "from_", "<iframe", "LLVM"]
+            .iter()
+            .any(|c| text.contains(c))
+        || text.trim_end().ends_with(");");
+    !code && qp_app::num::has_decimal_point(text)
+}
+
 #[test]
-fn no_label_shows_a_negative_zero_nan_or_infinity_in_random_states() {
+fn no_label_shows_a_negative_zero_nan_infinity_or_a_french_decimal_point_in_random_states() {
     use qp_app::link::Randomizer;
     let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
     let mut bad = Vec::new();
@@ -215,11 +228,12 @@ fn no_label_shows_a_negative_zero_nan_or_infinity_in_random_states() {
                     link
                 };
                 h.run_steps(3);
-                for text in all_texts(&h) {
+                for (role, text) in all_texts(&h) {
                     let not_a_number = text
                         .split(|c: char| !c.is_alphanumeric())
                         .any(|w| w == "NaN" || w == "inf");
-                    if qp_app::num::has_negative_zero(&text) || not_a_number {
+                    let point = lang == Lang::Fr && french_decimal_point(role, &text);
+                    if qp_app::num::has_negative_zero(&text) || not_a_number || point {
                         bad.push(format!("{link}: {text:?}"));
                     }
                 }
@@ -229,7 +243,7 @@ fn no_label_shows_a_negative_zero_nan_or_infinity_in_random_states() {
     // The lesson's defaults too, where exact zeros are most common (axes, identities).
     for id in &ids {
         let h = harness(id);
-        for text in all_texts(&h) {
+        for (_, text) in all_texts(&h) {
             if qp_app::num::has_negative_zero(&text) {
                 bad.push(format!("{id} (defaults): {text:?}"));
             }

@@ -29,18 +29,18 @@ fn quat(v: [f32; 4]) -> Quat<f32> {
     Quat::from_wxyz(v)
 }
 
-fn fmt_q(q: Quat<f32>) -> String {
+fn fmt_q(s: &Strings, q: Quat<f32>) -> String {
     format!(
         "{} {}i {}j {}k",
-        num::signed(q.w, 3),
-        num::signed(q.x, 3),
-        num::signed(q.y, 3),
-        num::signed(q.z, 3)
+        num::signed(s, q.w, 3),
+        num::signed(s, q.x, 3),
+        num::signed(s, q.y, 3),
+        num::signed(s, q.z, 3)
     )
 }
 
-fn fmt_v(v: Vec3<f32>) -> String {
-    num::signed_tuple(v.to_array().map(f64::from), 3)
+fn fmt_v(s: &Strings, v: Vec3<f32>) -> String {
+    num::signed_tuple(s, v.to_array().map(f64::from), 3)
 }
 
 fn signed(sign: i8, u: Unit) -> String {
@@ -84,14 +84,14 @@ fn identity_row(
 ) {
     let d = (left - right).max_abs();
     ui.monospace(name);
-    ui.monospace(fmt_q(left));
-    ui.monospace(fmt_q(right));
+    ui.monospace(fmt_q(s, left));
+    ui.monospace(fmt_q(s, right));
     if d <= 1e-4 * left.max_abs().max(1.0) {
         ui.colored_label(egui::Color32::from_rgb(90, 200, 110), s.holds);
     } else {
         ui.colored_label(
             ui.visuals().error_fg_color,
-            format!("{} ({d:.1e})", s.fails),
+            format!("{} ({})", s.fails, num::scientific(s, d, 1)),
         );
     }
     ui.end_row();
@@ -118,7 +118,7 @@ impl Lesson for AlgebraLesson {
                 for (x, label) in v.iter_mut().zip(["1", "i", "j", "k"]) {
                     let l = ui.label(label);
                     ui.add(
-                        crate::num::drag_value(x)
+                        crate::num::drag_value(s, x)
                             .speed(0.05)
                             .range(-10.0..=10.0)
                             .max_decimals(3),
@@ -129,14 +129,14 @@ impl Lesson for AlgebraLesson {
         }
         ui.separator();
         let q = quat(self.q);
-        ui.monospace(format!("Q* = {}", fmt_q(q.conjugate())));
+        ui.monospace(format!("Q* = {}", fmt_q(s, q.conjugate())));
         ui.monospace(format!(
             "‖Q‖² = QQ* = a² + V² = {}",
-            num::fixed(q.norm_squared(), 4)
+            num::fixed(s, q.norm_squared(), 4)
         ));
-        ui.monospace(format!("‖Q‖ = {}", num::fixed(q.norm(), 4)));
+        ui.monospace(format!("‖Q‖ = {}", num::fixed(s, q.norm(), 4)));
         match q.inverse() {
-            Ok(inv) => ui.monospace(format!("Q⁻¹ = Q*/‖Q‖² = {}", fmt_q(inv))),
+            Ok(inv) => ui.monospace(format!("Q⁻¹ = Q*/‖Q‖² = {}", fmt_q(s, inv))),
             Err(e) => {
                 ui.colored_label(ui.visuals().error_fg_color, format!("{} {e}", s.tag("Q⁻¹")))
             }
@@ -236,27 +236,27 @@ impl AlgebraLesson {
         ui.label(s.product_hint);
         ui.monospace(format!(
             "Q  = a + V   = {} + {}",
-            num::signed(a, 3),
-            fmt_v(v)
+            num::signed(s, a, 3),
+            fmt_v(s, v)
         ));
         ui.monospace(format!(
             "Q′ = a′ + V′ = {} + {}",
-            num::signed(a2, 3),
-            fmt_v(v2)
+            num::signed(s, a2, 3),
+            fmt_v(s, v2)
         ));
         ui.monospace(format!(
             "{} aa′ − V·V′ = {} − ({}) = {}",
             s.tag(s.scalar_part),
-            num::signed(a * a2, 3),
-            num::signed(v.dot(v2), 3),
-            num::signed(a * a2 - v.dot(v2), 3)
+            num::signed(s, a * a2, 3),
+            num::signed(s, v.dot(v2), 3),
+            num::signed(s, a * a2 - v.dot(v2), 3)
         ));
         ui.monospace(format!("{} aV′ + a′V + V×V′", s.tag(s.vector_part)));
-        ui.monospace(format!("    aV′  = {}", fmt_v(v2 * a)));
-        ui.monospace(format!("    a′V  = {}", fmt_v(v * a2)));
+        ui.monospace(format!("    aV′  = {}", fmt_v(s, v2 * a)));
+        ui.monospace(format!("    a′V  = {}", fmt_v(s, v * a2)));
         let cross = egui::RichText::new(format!(
             "    V×V′ = {}   ← {}",
-            fmt_v(v.cross(v2)),
+            fmt_v(s, v.cross(v2)),
             s.cross_note
         ))
         .monospace()
@@ -264,14 +264,14 @@ impl AlgebraLesson {
         ui.label(cross);
         let p = q * q2;
         let p_vs = q.mul_scalar_vector_form(q2);
-        ui.monospace(format!("Q·Q′ = {}", fmt_q(p)));
-        ui.monospace(format!("({}) = {}", s.scalar_vector_form, fmt_q(p_vs)));
-        ui.monospace(format!("Q′·Q = {}", fmt_q(q2 * q)));
+        ui.monospace(format!("Q·Q′ = {}", fmt_q(s, p)));
+        ui.monospace(format!("({}) = {}", s.scalar_vector_form, fmt_q(s, p_vs)));
+        ui.monospace(format!("Q′·Q = {}", fmt_q(s, q2 * q)));
         let diff = p - q2 * q;
         ui.monospace(format!(
             "Q·Q′ − Q′·Q = {}  = 2 V×V′ = {}",
-            fmt_q(diff),
-            fmt_v(v.cross(v2) * 2.0)
+            fmt_q(s, diff),
+            fmt_v(s, v.cross(v2) * 2.0)
         ));
     }
 

@@ -89,7 +89,7 @@ impl AxisAngleInput {
                     let label = ui.label(name);
                     changed |= ui
                         .add(
-                            crate::num::drag_value(value)
+                            crate::num::drag_value(s, value)
                                 .speed(0.01)
                                 .range(-1.0..=1.0)
                                 .max_decimals(3),
@@ -100,7 +100,7 @@ impl AxisAngleInput {
             });
             changed |= ui
                 .add(
-                    egui::Slider::new(&mut self.degrees, -360.0..=360.0)
+                    crate::num::slider(s, &mut self.degrees, -360.0..=360.0)
                         .suffix("°")
                         .text(s.angle_short),
                 )
@@ -118,8 +118,8 @@ impl AxisAngleInput {
 
 /// `(w, x, y, z)` with four decimals, the format every lesson prints quaternions in.
 #[must_use]
-pub fn format_quat(q: Quat<f32>) -> String {
-    crate::num::signed_tuple(q.to_wxyz().map(f64::from), 4)
+pub fn format_quat(s: &Strings, q: Quat<f32>) -> String {
+    crate::num::signed_tuple(s, q.to_wxyz().map(f64::from), 4)
 }
 
 /// The transform of a unit quaternion's rotation as a GPU matrix.

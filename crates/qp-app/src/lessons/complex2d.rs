@@ -63,8 +63,8 @@ impl ComplexLesson {
     }
 }
 
-fn fmt_c(z: Complex<f32>) -> String {
-    format!("{} {} i", num::signed(z.re, 3), num::signed(z.im, 3))
+fn fmt_c(s: &Strings, z: Complex<f32>) -> String {
+    format!("{} {} i", num::signed(s, z.re, 3), num::signed(s, z.im, 3))
 }
 
 impl Lesson for ComplexLesson {
@@ -83,7 +83,7 @@ impl Lesson for ComplexLesson {
         let mut d1 = self.theta1.to_degrees();
         if ui
             .add(
-                egui::Slider::new(&mut d1, -180.0..=180.0)
+                crate::num::slider(s, &mut d1, -180.0..=180.0)
                     .suffix("°")
                     .text("arg z1"),
             )
@@ -94,7 +94,7 @@ impl Lesson for ComplexLesson {
         let mut d2 = self.theta2.to_degrees();
         if ui
             .add(
-                egui::Slider::new(&mut d2, -180.0..=180.0)
+                crate::num::slider(s, &mut d2, -180.0..=180.0)
                     .suffix("°")
                     .text("arg z2"),
             )
@@ -105,26 +105,28 @@ impl Lesson for ComplexLesson {
         ui.checkbox(&mut self.swapped, s.complex_swap);
         ui.separator();
         let (z1, z2, p) = (self.z1(), self.z2(), self.product());
-        ui.monospace(format!("z1 = {}", fmt_c(z1)));
-        ui.monospace(format!("z2 = {}", fmt_c(z2)));
+        ui.monospace(format!("z1 = {}", fmt_c(s, z1)));
+        ui.monospace(format!("z2 = {}", fmt_c(s, z2)));
         let name = if self.swapped { "z2·z1" } else { "z1·z2" };
-        ui.monospace(format!("{name} = {}", fmt_c(p)));
+        ui.monospace(format!("{name} = {}", fmt_c(s, p)));
         ui.label(format!(
             "arg({name}) = {}° = {}° + {}°",
-            num::fixed(p.angle().to_degrees(), 1),
-            num::fixed(z1.angle().to_degrees(), 1),
-            num::fixed(z2.angle().to_degrees(), 1)
+            num::fixed(s, p.angle().to_degrees(), 1),
+            num::fixed(s, z1.angle().to_degrees(), 1),
+            num::fixed(s, z2.angle().to_degrees(), 1)
         ));
         ui.monospace(format!(
             "|z1| = {}, |z2| = {}",
-            num::fixed(z1.norm(), 4),
-            num::fixed(z2.norm(), 4)
+            num::fixed(s, z1.norm(), 4),
+            num::fixed(s, z2.norm(), 4)
         ));
         let other = if self.swapped { z1 * z2 } else { z2 * z1 };
         let diff = ((p.re - other.re).powi(2) + (p.im - other.im).powi(2)).sqrt();
         ui.label(format!(
-            "|z1·z2 − z2·z1| = {diff:.1e}{} {}",
-            s.colon, s.complex_commutes
+            "|z1·z2 − z2·z1| = {}{} {}",
+            num::scientific(s, diff, 1),
+            s.colon,
+            s.complex_commutes
         ));
         ui.separator();
         ui.label(s.complex_to_3d);

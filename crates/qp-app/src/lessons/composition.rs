@@ -262,8 +262,8 @@ impl Lesson for CompositionLesson {
             .map(|i| format!("Q{i}"))
             .collect::<Vec<_>>()
             .join("·");
-        ui.monospace(format!("{} = {}", Self::names(n), format_quat(forward)));
-        ui.monospace(format!("{reversed_name} = {}", format_quat(backward)));
+        ui.monospace(format!("{} = {}", Self::names(n), format_quat(s, forward)));
+        ui.monospace(format!("{reversed_name} = {}", format_quat(s, backward)));
         let matrix_name: String = (1..=n)
             .rev()
             .map(|i| format!("M{i}"))
@@ -271,16 +271,16 @@ impl Lesson for CompositionLesson {
             .join("·");
         ui.monospace(format!(
             "{matrix_name} = ±{}",
-            format_quat(matrix.to_quat().canonical())
+            format_quat(s, matrix.to_quat().canonical())
         ));
         ui.small(s.from_matrices);
         let aa = forward.to_axis_angle();
         ui.label(format!(
             "{} {}° {} {}",
             s.tag(s.single_rotation),
-            crate::num::fixed(aa.angle.to_degrees(), 1),
+            crate::num::fixed(s, aa.angle.to_degrees(), 1),
             s.about,
-            crate::num::signed_tuple(aa.axis.to_array().map(f64::from), 3)
+            crate::num::signed_tuple(s, aa.axis.to_array().map(f64::from), 3)
         ));
         let same = forward.same_rotation(backward, 1e-4);
         ui.label(if same { s.order_same } else { s.order_differs });

@@ -306,23 +306,23 @@ fn timings_ui(timings: &[Timing], ui: &mut egui::Ui, s: &'static Strings) {
                     ui.allocate_exact_size(egui::vec2(w.max(1.0), 14.0), egui::Sense::hover());
                 ui.painter()
                     .rect_filled(rect, 2.0, egui::Color32::from_rgb(80, 160, 255));
-                ui.monospace(format!("{:.2} ns", t.ns));
+                ui.monospace(format!("{} ns", crate::num::fixed(s, t.ns, 2)));
             });
         }
         let ratio = |a: usize, b: usize| timings[a].ns / timings[b].ns.max(1e-12);
         ui.label(format!(
-            "{} {:.2} ({} 45 / 28 = {:.2})",
+            "{} {} ({} 45 / 28 = {})",
             s.tag(s.ratio_compose),
-            ratio(0, 1),
+            crate::num::fixed(s, ratio(0, 1), 2),
             s.op_ratio,
-            45.0 / 28.0
+            crate::num::fixed(s, 45.0 / 28.0, 2)
         ));
         ui.label(format!(
-            "{} {:.2} ({} 30 / 15 = {:.2})",
+            "{} {} ({} 30 / 15 = {})",
             s.tag(s.ratio_rotate),
-            ratio(3, 2),
+            crate::num::fixed(s, ratio(3, 2), 2),
             s.op_ratio,
-            2.0
+            crate::num::fixed(s, 2.0, 2)
         ));
         ui.label(s.why_times_differ);
     }

@@ -331,6 +331,7 @@ impl InterpolationLesson {
         ui.label(s.plot_angle);
         plot::line_plot(
             ui,
+            s,
             &plot::Plot {
                 label: s.plot_angle,
                 x: t_axis,
@@ -358,6 +359,7 @@ impl InterpolationLesson {
         let ceiling = (3.0 * interp::slerp_speed(q0, q1, path).to_degrees() as f32).max(30.0);
         plot::line_plot(
             ui,
+            s,
             &plot::Plot {
                 label: s.plot_speed,
                 x: t_axis,
@@ -378,7 +380,7 @@ impl InterpolationLesson {
                 ui.label(
                     s.plot_above
                         .replace("{name}", curve.name)
-                        .replace("{max}", &crate::num::fixed(top, 0)),
+                        .replace("{max}", &crate::num::fixed(s, top, 0)),
                 );
             }
         }
@@ -508,7 +510,7 @@ impl InterpolationLesson {
         let dot = self.start.quat.dot(self.end.quat);
         ui.small(format!(
             "q0·q1 = {}  {}",
-            crate::num::signed(dot, 3),
+            crate::num::signed(s, dot, 3),
             if dot < 0.0 { s.dot_negative } else { "" }
         ));
         ui.separator();
@@ -527,8 +529,8 @@ impl InterpolationLesson {
             ui.small(format!(
                 "{} det = {}, ‖R^T R − I‖ = {}",
                 s.tag(m.name(s)),
-                crate::num::fixed(mat.determinant(), 3),
-                crate::num::fixed(mat.orthogonality_error(), 3)
+                crate::num::fixed(s, mat.determinant(), 3),
+                crate::num::fixed(s, mat.orthogonality_error(), 3)
             ));
         }
         ui.separator();

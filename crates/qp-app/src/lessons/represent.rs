@@ -64,6 +64,8 @@ pub struct RepresentLesson {
     camera: OrbitCamera,
     /// The values the fields were last written from (to refresh them only on a change).
     shown: ([f64; 4], u64, bool, bool),
+    /// The fields write numbers with a decimal comma (the page is in French).
+    decimal_comma: bool,
 }
 
 impl Default for RepresentLesson {
@@ -92,6 +94,7 @@ impl Default for RepresentLesson {
             timeline: Timeline::new(2.0, 0.4, 0.1),
             camera: OrbitCamera::default(),
             shown: ([0.0; 4], u64::MAX, false, false),
+            decimal_comma: false,
         };
         lesson.refresh(None);
         lesson
@@ -103,19 +106,20 @@ fn sequence(i: u64) -> EulerSequence {
     all[(i as usize).min(all.len() - 1)]
 }
 
-/// A number as the fields show it: six decimals, no trailing zeros, never "-0".
-fn show(v: f64) -> String {
-    snippets::trimmed(v, 6)
+/// A number as the fields show it: six decimals, no trailing zeros, never "-0"; `comma`: 0,5.
+fn show(comma: bool, v: f64) -> String {
+    let text = snippets::trimmed(v, 6);
+    if comma { text.replace('.', ",") } else { text }
 }
 
 /// Reads typed numbers; the message says which one and why.
 fn parse<const N: usize>(texts: &[String], s: &Strings) -> Result<[f64; N], String> {
     let mut out = [0.0; N];
     for (i, t) in texts.iter().take(N).enumerate() {
-        match t.trim().parse::<f64>() {
-            Ok(v) if v.is_finite() => out[i] = v,
-            Ok(_) => return Err(s.err_not_finite.to_owned()),
-            Err(_) => {
+        match crate::num::parse(t) {
+            Some(v) if v.is_finite() => out[i] = v,
+            Some(_) => return Err(s.err_not_finite.to_owned()),
+            None => {
                 return Err(format!(
                     "{} {}",
                     s.tag(s.err_not_a_number),
@@ -135,8 +139,10 @@ fn error_text(e: &RotationError, s: &Strings) -> String {
             orthogonality_error,
             determinant,
         } => format!(
-            "{} (|R^T R - I| = {orthogonality_error:.2e}, det = {determinant:.4})",
-            s.err_not_rotation
+            "{} (‖R^T R − I‖ = {}, det = {})",
+            s.err_not_rotation,
+            crate::num::scientific(s, *orthogonality_error, 2),
+            crate::num::fixed(s, *determinant, 4)
         ),
         other => other.to_string(),
     }
@@ -163,6 +169,8 @@ impl RepresentLesson {
 
     /// Rewrites every group's fields from the rotation, except `keep` (the one being typed in).
     fn refresh(&mut self, keep: Option<Group>) {
+        let comma = self.decimal_comma;
+        let show = |v: f64| show(comma, v);
         let q = self.quat();
         let u = self.unit();
         let f = &mut self.fields;
@@ -227,7 +235,14 @@ impl RepresentLesson {
                 let norm = q.norm();
                 if (norm - 1.0).abs() > 1e-4 {
                     let repair = q.normalize().ok();
-                    return Err((format!("{} (|Q| = {norm:.6})", s.err_not_unit), repair));
+                    return Err((
+                        format!(
+                            "{} (‖Q‖ = {})",
+                            s.err_not_unit,
+                            crate::num::fixed(s, norm, 6)
+                        ),
+                        repair,
+                    ));
                 }
                 Ok(q)
             }
@@ -384,6 +399,10 @@ impl Lesson for RepresentLesson {
 
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
+        if self.decimal_comma != s.decimal_comma {
+            self.decimal_comma = s.decimal_comma;
+            self.refresh(None);
+        }
         ui.label(s.represent_intro);
         ui.horizontal(|ui| {
             let mut changed = ui
@@ -479,8 +498,9 @@ impl Lesson for RepresentLesson {
         };
         ui.horizontal(|ui| {
             let label = ui.label(s.convention);
+            // The box shows the sequence alone; what it means is written below, wrapping.
             egui::ComboBox::from_id_salt("represent_sequence")
-                .selected_text(describe(seq))
+                .selected_text(seq.to_string())
                 .show_ui(ui, |ui| {
                     for (i, q) in EulerSequence::all().into_iter().enumerate() {
                         ui.selectable_value(&mut self.seq, i as u64, describe(q));
@@ -488,6 +508,11 @@ impl Lesson for RepresentLesson {
                 })
                 .response
                 .labelled_by(label.id);
+        });
+        ui.label(if seq.intrinsic {
+            s.intrinsic
+        } else {
+            s.extrinsic
         });
         if self.seq != self.shown.1 {
             self.refresh(None);
@@ -526,7 +551,7 @@ impl Lesson for RepresentLesson {
                 // Put the middle angle at its singular value, then swing angle 1, then angle 3.
                 let middle = if seq.is_tait_bryan() { 90.0_f64 } else { 0.0 };
                 let u = self.unit();
-                self.fields.euler[1] = show(middle.to_radians() / u);
+                self.fields.euler[1] = show(self.decimal_comma, middle.to_radians() / u);
                 self.edited(Group::Euler, s);
                 self.timeline.t = 0.0;
                 self.timeline.playing = true;
@@ -538,11 +563,23 @@ impl Lesson for RepresentLesson {
             }
         });
         if self.timeline.playing {
-            ui.small(if self.timeline.t < 1.0 {
+            ui.label(if self.timeline.t < 1.0 {
                 s.gimbal_moving_first
             } else {
                 s.gimbal_moving_third
             });
+            // The fields keep the starting rotation; the numbers of what is drawn follow here.
+            let drawn = self.drawn_angles(s);
+            let u = self.unit();
+            let q = Quat::from_euler(seq, drawn);
+            ui.label(format!(
+                "{} {}, {}, {} · Q = {}",
+                s.tag(s.gimbal_drawn),
+                show(self.decimal_comma, drawn[0] / u),
+                show(self.decimal_comma, drawn[1] / u),
+                show(self.decimal_comma, drawn[2] / u),
+                crate::num::signed_tuple(s, q.to_wxyz(), 4)
+            ));
         }
         if let Some(group) = edited {
             self.edited(group, s);
@@ -699,7 +736,7 @@ mod tests {
         l.edited(Group::Matrix, &EN);
         // A reflection is refused (det −1); Gram–Schmidt keeps its first two columns.
         let r = l.refusal.clone().expect("a reflection");
-        assert!(r.message.contains("det = -1"), "{}", r.message);
+        assert!(r.message.contains("det = −1.0000"), "{}", r.message);
         assert!(
             r.repair
                 .is_some_and(|q| q.same_rotation(Quat::identity(), 1e-12))
@@ -745,7 +782,7 @@ mod tests {
             l.refresh(None);
             let seq = sequence(i);
             let middle = if seq.is_tait_bryan() { 90_f64 } else { 0.0 };
-            l.fields.euler[1] = show(middle);
+            l.fields.euler[1] = show(false, middle);
             l.edited(Group::Euler, &EN);
             let a = l.euler_angles(&EN).angles;
             assert!(RepresentLesson::lock_closeness(seq, a[1]) > 0.999, "{seq}");

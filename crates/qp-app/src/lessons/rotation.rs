@@ -154,7 +154,7 @@ impl Lesson for RotationLesson {
                 let label = ui.label(name);
                 changed |= ui
                     .add(
-                        crate::num::drag_value(value)
+                        crate::num::drag_value(s, value)
                             .speed(0.01)
                             .range(-1.0..=1.0)
                             .max_decimals(3),
@@ -170,14 +170,14 @@ impl Lesson for RotationLesson {
             ui.colored_label(ui.visuals().error_fg_color, err);
         }
         ui.add(
-            egui::Slider::new(&mut self.degrees, 0.0..=720.0)
+            crate::num::slider(s, &mut self.degrees, 0.0..=720.0)
                 .suffix("°")
                 .text(s.angle),
         );
         ui.label(format!(
             "{} = {}°",
             s.half_angle,
-            crate::num::fixed(0.5 * self.degrees, 1)
+            crate::num::fixed(s, 0.5 * self.degrees, 1)
         ));
         ui.checkbox(&mut self.negate, s.show_minus_q);
         let turns = self.degrees;
@@ -193,7 +193,7 @@ impl Lesson for RotationLesson {
                 self.playing = !self.playing;
             }
             ui.add(
-                egui::Slider::new(&mut self.speed, 5.0..=360.0)
+                crate::num::slider(s, &mut self.speed, 5.0..=360.0)
                     .suffix(s.speed_unit)
                     .text(s.speed),
             );
@@ -202,8 +202,8 @@ impl Lesson for RotationLesson {
         let v = self.u_image();
         ui.label(format!(
             "U = {}, U′ = Q(0+U)Q* = {}",
-            crate::num::signed_tuple(self.u.map(f64::from), 2),
-            crate::num::signed_tuple(v.to_array().map(f64::from), 3)
+            crate::num::signed_tuple(s, self.u.map(f64::from), 2),
+            crate::num::signed_tuple(s, v.to_array().map(f64::from), 3)
         ));
         ui.strong(if self.negate {
             s.quaternion_negated
@@ -219,7 +219,7 @@ impl Lesson for RotationLesson {
                 }
                 ui.end_row();
                 for v in [q.w, q.x, q.y, q.z] {
-                    ui.monospace(crate::num::signed(v, 4));
+                    ui.monospace(crate::num::signed(s, v, 4));
                 }
                 ui.end_row();
             });

@@ -177,8 +177,8 @@ impl Lesson for Sphere3Lesson {
         self.end.ui(ui, s, "s3_end", &self.camera);
         self.timeline.ui(ui, s, "t");
         let q = self.current();
-        ui.monospace(format!("q(t) = {}", format_quat(q)));
-        ui.monospace(format!("-q(t) = {}", format_quat(-q)));
+        ui.monospace(format!("q(t) = {}", format_quat(s, q)));
+        ui.monospace(format!("-q(t) = {}", format_quat(s, -q)));
         ui.separator();
         for line in [
             s.sphere3_legend_points,

@@ -58,7 +58,7 @@ fn claim(s: &'static Strings, last: &StabilityStep) -> String {
         s.stab_claim_holds
     };
     text.replace("{n}", &last.step.to_string())
-        .replace("{ratio}", &crate::num::fixed(ratio, 2))
+        .replace("{ratio}", &crate::num::fixed(s, ratio, 2))
 }
 
 fn series<'a>(
@@ -92,12 +92,12 @@ impl Lesson for StabilityLesson {
         let s = cx.s;
         ui.label(s.stability_intro);
         ui.add(
-            egui::Slider::new(&mut self.steps, 100..=200_000)
+            crate::num::slider(s, &mut self.steps, 100..=200_000)
                 .logarithmic(true)
                 .text(s.stab_steps),
         );
         ui.add(
-            egui::Slider::new(&mut self.max_angle_deg, 0.1..=30.0)
+            crate::num::slider(s, &mut self.max_angle_deg, 0.1..=30.0)
                 .suffix("°")
                 .text(s.stab_angle),
         );
@@ -130,7 +130,7 @@ impl Lesson for StabilityLesson {
                         continue;
                     }
                     ui.label(name);
-                    ui.monospace(format!("{v:.2e}"));
+                    ui.monospace(crate::num::scientific(s, v, 2));
                     ui.end_row();
                 }
             });
@@ -188,11 +188,17 @@ impl Lesson for StabilityLesson {
                 ui.strong(s.stab_plot_constraint);
                 plot::line_plot(
                     ui,
+                    s,
                     &plot_of(s.stab_plot_constraint, s.stab_axis_constraint),
                     &constraint,
                 );
                 ui.strong(s.stab_plot_angle);
-                plot::line_plot(ui, &plot_of(s.stab_plot_angle, s.stab_axis_angle), &angle);
+                plot::line_plot(
+                    ui,
+                    s,
+                    &plot_of(s.stab_plot_angle, s.stab_axis_angle),
+                    &angle,
+                );
                 ui.label(s.stab_legend);
                 if let Some(last) = run.last() {
                     ui.label(claim(s, last));

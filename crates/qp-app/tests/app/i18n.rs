@@ -157,7 +157,12 @@ fn fields(debug: &str) -> Vec<(String, String)> {
     let mut out = Vec::new();
     let mut rest = debug.split_once('{').map_or("", |(_, r)| r);
     while let Some((key, after)) = rest.split_once(": \"") {
-        let key = key.trim_start_matches([',', ' ', '\n']).trim().to_owned();
+        // The last word before `: "`: fields that are not text (a bool) come before it.
+        let key = key
+            .rsplit([',', ' ', '\n'])
+            .find(|k| !k.is_empty())
+            .unwrap_or_default()
+            .to_owned();
         let mut value = String::new();
         let mut chars = after.char_indices();
         let mut end = after.len();

@@ -238,3 +238,17 @@ fn reset_returns_to_the_opened_link_and_the_defaults_stay_reachable() {
     b.command(Command::Reset);
     assert!(b.link_notes().is_empty());
 }
+
+#[test]
+fn large_text_is_part_of_the_link() {
+    let mut a = app();
+    assert!(a.apply_link("v=1&l=rotate&big=1").is_empty());
+    assert_eq!(a.link(), "v=1&l=rotate&lang=en&big=1");
+    assert!(a.apply_link("v=1&l=rotate").is_empty());
+    assert_eq!(a.link(), "v=1&l=rotate&lang=en");
+    // A value that is not 0 or 1 is refused with a note and changes nothing.
+    assert!(a.apply_link("v=1&l=rotate&big=1").is_empty());
+    let notes = a.apply_link("v=1&l=rotate&big=yes").to_vec();
+    assert_eq!(notes, [Note::Unreadable("big".to_owned())]);
+    assert_eq!(a.link(), "v=1&l=rotate&lang=en&big=1");
+}

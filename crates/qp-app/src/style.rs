@@ -1,0 +1,128 @@
+//! The look every window shares: theme, fonts, and text sizes and colours that read on a projector.
+
+/// The body text size (points): no text that carries meaning is smaller.
+pub const BODY_SIZE: f32 = 12.5;
+/// Headings (points).
+pub const HEADING_SIZE: f32 = 18.0;
+/// How much larger every text is with "Large text" (for projection), a share-link flag.
+pub const LARGE_TEXT_SCALE: f32 = 1.35;
+/// Text on the dark panels: 10.7:1 against them (WCAG AAA asks 7:1 for body text).
+pub const TEXT: egui::Color32 = egui::Color32::from_gray(205);
+/// Weak text (disabled controls, hints): 7.1:1.
+pub const WEAK_TEXT: egui::Color32 = egui::Color32::from_gray(165);
+
+/// The theme, fonts and text style every window of the app uses (eframe's page, the native window, the tests).
+pub fn setup_context(ctx: &egui::Context) {
+    // One theme everywhere: the viewport is dark, and links must look the same on every machine.
+    ctx.set_theme(egui::ThemePreference::Dark);
+    // egui's proportional font lacks → ⁻ ‖; its monospace font (Hack, already in the bundle)
+    // has them, so it is the proportional family's last fallback.
+    let mut fonts = egui::FontDefinitions::default();
+    if let Some(hack) = fonts
+        .families
+        .get(&egui::FontFamily::Monospace)
+        .and_then(|m| m.first())
+        .cloned()
+        && let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional)
+    {
+        family.push(hack);
+    }
+    ctx.set_fonts(fonts);
+    set_text_style(ctx, false);
+}
+
+/// Text sizes and colours: every style at least the body size (egui's small text is 9 points,
+/// unreadable on a projector), `large` scales them all by [`LARGE_TEXT_SCALE`].
+pub fn set_text_style(ctx: &egui::Context, large: bool) {
+    let k = if large { LARGE_TEXT_SCALE } else { 1.0 };
+    ctx.all_styles_mut(|style| {
+        use egui::{FontFamily, FontId, TextStyle};
+        let body = FontId::new(BODY_SIZE * k, FontFamily::Proportional);
+        style.text_styles = [
+            (TextStyle::Small, body.clone()),
+            (TextStyle::Body, body.clone()),
+            (TextStyle::Button, body),
+            (
+                TextStyle::Monospace,
+                FontId::new(BODY_SIZE * k, FontFamily::Monospace),
+            ),
+            (
+                TextStyle::Heading,
+                FontId::new(HEADING_SIZE * k, FontFamily::Proportional),
+            ),
+        ]
+        .into();
+        if style.visuals.dark_mode {
+            style.visuals.widgets.noninteractive.fg_stroke.color = TEXT;
+            style.visuals.weak_text_color = Some(WEAK_TEXT);
+        }
+    });
+}
+
+/// The WCAG contrast ratio of two colours, from 1 (none) to 21 (black on white).
+#[must_use]
+pub fn contrast(a: egui::Color32, b: egui::Color32) -> f32 {
+    let luminance = |c: egui::Color32| {
+        let lin = |u: u8| {
+            let s = f32::from(u) / 255.0;
+            if s <= 0.040_45 {
+                s / 12.92
+            } else {
+                ((s + 0.055) / 1.055).powf(2.4)
+            }
+        };
+        0.2126 * lin(c.r()) + 0.7152 * lin(c.g()) + 0.0722 * lin(c.b())
+    };
+    let (la, lb) = (luminance(a), luminance(b));
+    (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn styled(large: bool) -> egui::Style {
+        let ctx = egui::Context::default();
+        setup_context(&ctx);
+        set_text_style(&ctx, large);
+        (*ctx.style_of(egui::Theme::Dark)).clone()
+    }
+
+    #[test]
+    fn no_text_style_is_smaller_than_the_body() {
+        for large in [false, true] {
+            let style = styled(large);
+            let body = style.text_styles[&egui::TextStyle::Body].size;
+            assert!(body >= BODY_SIZE * if large { LARGE_TEXT_SCALE } else { 1.0 });
+            for (name, font) in &style.text_styles {
+                assert!(font.size >= body, "{name:?}: {} < {body}", font.size);
+            }
+        }
+    }
+
+    #[test]
+    fn text_contrast_meets_aaa_for_body_and_aa_for_everything() {
+        let v = styled(false).visuals;
+        let panel = v.panel_fill;
+        assert!((contrast(egui::Color32::BLACK, egui::Color32::WHITE) - 21.0).abs() < 0.01);
+        assert!(
+            contrast(v.text_color(), panel) >= 7.0,
+            "{}",
+            contrast(v.text_color(), panel)
+        );
+        assert!(contrast(v.weak_text_color(), panel) >= 4.5);
+        assert!(contrast(v.strong_text_color(), panel) >= 7.0);
+        let w = &v.widgets;
+        for (name, state) in [
+            ("inactive", &w.inactive),
+            ("hovered", &w.hovered),
+            ("active", &w.active),
+            ("open", &w.open),
+        ] {
+            let c = contrast(state.fg_stroke.color, state.weak_bg_fill);
+            assert!(c >= 4.5, "{name} widget text: {c}");
+        }
+        // The colour egui gave body text before: 5.1:1, under AAA.
+        assert!(contrast(egui::Color32::from_gray(140), panel) < 7.0);
+    }
+}
