@@ -132,7 +132,8 @@ export async function shareSuite(URL_BASE, check) {
       await page.keyboard.press("ArrowRight");
       await page.waitForTimeout(300);
       const hash = await page.evaluate(() => location.hash);
-      assert(hash.includes("t=1.75"), `after a step the fragment is ${hash}`);
+      // A step is one phase of the composition: from 1.5 to the start of phase 2.
+      assert(hash.includes("t=2&") || hash.endsWith("t=2"), `after a step the fragment is ${hash}`);
       assert((await page.evaluate(() => history.length)) === length + 1, "no new history entry");
       await page.goBack();
       await page.waitForTimeout(500);
@@ -251,14 +252,15 @@ export async function shareSuite(URL_BASE, check) {
       await page.goto(URL_BASE + "#v=1&l=rotate&a=90");
       await waitForFrames(page, 2);
       // The buttons under "Share" at the foot of the rotation lesson's panel (egui draws them;
-      // they move down 23 px with every lesson added to the list).
+      // they move down 23 px with every lesson added to the list, and with the panel's rows).
       let download = page.waitForEvent("download", { timeout: 15000 });
-      await page.mouse.click(40, 814);
+      await page.mouse.click(42, 769);
       const png = decode(fs.readFileSync(await (await download).path()));
-      assert(png.width > 900 && png.width < 1000 && png.height === 1000, `PNG is ${png.width}x${png.height}, not the view`);
+      // The view right of the side panel (32 % of the window's width).
+      assert(png.width > 820 && png.width < 900 && png.height === 1000, `PNG is ${png.width}x${png.height}, not the view`);
       assert(coverage(png, [0.2, 0.2, 0.8, 0.8], pixel(png, 2, png.height - 2)) > 0.03, "the PNG is blank");
       download = page.waitForEvent("download", { timeout: 20000 });
-      await page.mouse.click(140, 814);
+      await page.mouse.click(145, 769);
       const webm = fs.readFileSync(await (await download).path());
       assert(webm.length > 2000 && webm.readUInt32BE(0) === 0x1a45dfa3, `not a WebM file (${webm.length} bytes)`);
       await page.close();
