@@ -638,12 +638,18 @@ impl PlaygroundApp {
             return;
         }
         let mut close = false;
+        // No title bar (egui cuts a title wider than the window's content: the title is the
+        // first line instead, wrapping), and at the bottom right, clear of the side panel, of
+        // the views' captions (top left of each view) and of the embed's link below it.
         egui::Window::new(s.link_notes_title)
             .id(egui::Id::unique("link_notes"))
-            .anchor(egui::Align2::CENTER_TOP, [0.0, 12.0])
+            .title_bar(false)
+            .anchor(egui::Align2::RIGHT_BOTTOM, [-12.0, -32.0])
+            .max_width(420.0)
             .collapsible(false)
             .resizable(false)
             .show(ctx, |ui| {
+                ui.strong(s.link_notes_title);
                 // At most a handful: a garbled link must not fill the screen.
                 for note in self.link_notes.iter().take(6) {
                     ui.label(note.text(s));

@@ -73,8 +73,8 @@ impl Note {
             Self::UnknownLesson(id) => format!("{} {id}", s.tag(s.note_unknown_lesson)),
             Self::UnknownKey(k) => format!("{} {k}", s.tag(s.note_unknown_key)),
             Self::Unreadable(k) => format!("{} {}", s.note_unreadable, s.quote(k)),
-            Self::OutOfRange(k) => format!("{} \"{k}\"", s.note_out_of_range),
-            Self::Normalised(k) => format!("{} \"{k}\"", s.note_normalised),
+            Self::OutOfRange(k) => format!("{} {}", s.note_out_of_range, s.quote(k)),
+            Self::Normalised(k) => format!("{} {}", s.note_normalised, s.quote(k)),
             Self::Repeated(k) => format!("{} {k}", s.tag(s.note_repeated)),
         }
     }

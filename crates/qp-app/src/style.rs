@@ -11,6 +11,37 @@ pub const TEXT: egui::Color32 = egui::Color32::from_gray(205);
 /// Weak text (disabled controls, hints): 7.1:1.
 pub const WEAK_TEXT: egui::Color32 = egui::Color32::from_gray(165);
 
+/// Colours by meaning, the same in every lesson. None is the red, green or blue of the world
+/// axes (x, y, z), which every 3D view shows: a sphere or curve of those colours read as an axis.
+pub mod palette {
+    use egui::Color32;
+
+    /// Slerp, its path and its arc on the 3-sphere.
+    pub const SLERP: Color32 = Color32::from_rgb(0x00, 0xD5, 0xFF);
+    /// Normalised lerp.
+    pub const NLERP: Color32 = Color32::from_rgb(0xFF, 0x9F, 0x1C);
+    /// Unnormalised lerp.
+    pub const LERP: Color32 = Color32::from_rgb(0xE0, 0x7B, 0xB5);
+    /// Euler-angle lerp.
+    pub const EULER_LERP: Color32 = Color32::from_rgb(0xF0, 0xE4, 0x42);
+    /// Element-wise matrix lerp.
+    pub const MATRIX_LERP: Color32 = Color32::from_rgb(0xB5, 0x7B, 0xFF);
+    /// The start orientation q0 (3-sphere).
+    pub const Q0: Color32 = Color32::from_rgb(0xE0, 0x7B, 0xB5);
+    /// The end orientation q1 (3-sphere).
+    pub const Q1: Color32 = Color32::from_rgb(0x2E, 0xC4, 0xB6);
+    /// The moving q(t) and −q(t) (3-sphere).
+    pub const Q_NOW: Color32 = Color32::from_rgb(0xFF, 0x8C, 0x28);
+    /// −q(t).
+    pub const MINUS_Q_NOW: Color32 = Color32::from_rgb(0xC8, 0x5A, 0xFF);
+    /// The first, second and third gimbal rings of an Euler convention, in the order applied.
+    pub const GIMBALS: [Color32; 3] = [
+        Color32::from_rgb(0xFF, 0x9F, 0x1C),
+        Color32::from_rgb(0xE0, 0x7B, 0xB5),
+        Color32::from_rgb(0x2E, 0xC4, 0xB6),
+    ];
+}
+
 /// The theme, fonts and text style every window of the app uses (eframe's page, the native window, the tests).
 pub fn setup_context(ctx: &egui::Context) {
     // One theme everywhere: the viewport is dark, and links must look the same on every machine.
@@ -86,6 +117,36 @@ mod tests {
         setup_context(&ctx);
         set_text_style(&ctx, large);
         (*ctx.style_of(egui::Theme::Dark)).clone()
+    }
+
+    #[test]
+    fn no_colour_of_a_meaning_looks_like_a_world_axis() {
+        use palette::*;
+        let axes = qp_render::WORLD_AXIS_COLOURS.map(|h| {
+            let [_, r, g, b] = h.to_be_bytes();
+            egui::Color32::from_rgb(r, g, b)
+        });
+        let named = [
+            SLERP,
+            NLERP,
+            LERP,
+            EULER_LERP,
+            MATRIX_LERP,
+            Q0,
+            Q1,
+            Q_NOW,
+            MINUS_Q_NOW,
+        ];
+        for c in named.into_iter().chain(GIMBALS) {
+            for a in axes {
+                let d = [(c.r(), a.r()), (c.g(), a.g()), (c.b(), a.b())]
+                    .map(|(x, y)| (f32::from(x) - f32::from(y)).powi(2))
+                    .iter()
+                    .sum::<f32>()
+                    .sqrt();
+                assert!(d > 80.0, "{c:?} is {d:.0} from the axis colour {a:?}");
+            }
+        }
     }
 
     #[test]

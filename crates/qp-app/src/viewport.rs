@@ -154,6 +154,11 @@ fn paint_labels(
             continue;
         };
         let at = rect.center() + egui::vec2(x * rect.width(), -y * rect.height()) * 0.5;
+        // Kept whole inside the view: a tip near the edge would cut its letter.
+        let at = at.clamp(
+            rect.min + egui::vec2(10.0, 10.0),
+            rect.max - egui::vec2(10.0, 10.0),
+        );
         let [r, g, b, _] = label.tint;
         // Lighter than the arrow, so the letter reads on the dark background.
         let color = egui::Color32::from(egui::Rgba::from_rgb(r, g, b))

@@ -102,6 +102,9 @@ impl DrawItem {
     }
 }
 
+/// The world axes' colours as sRGB hex: x red, y green, z blue.
+pub const WORLD_AXIS_COLOURS: [u32; 3] = [0xE5484D, 0x46A758, 0x3E7BFA];
+
 /// An orbit camera around the origin; z is up.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OrbitCamera {
@@ -236,7 +239,7 @@ impl Scene {
 
     /// Adds the three world axes as arrows, x red, y green, z blue, each named at its tip.
     pub fn add_world_axes(&mut self, length: f32) {
-        let colours = [0xE5484D, 0x46A758, 0x3E7BFA].map(crate::mesh::srgb_hex);
+        let colours = WORLD_AXIS_COLOURS.map(crate::mesh::srgb_hex);
         for (i, (tint, text)) in colours.into_iter().zip(["x", "y", "z"]).enumerate() {
             let mut dir = [0.0; 3];
             dir[i] = 1.0;

@@ -75,11 +75,14 @@ fn minus_q_draws_the_same_picture() {
     assert!(q_text(&h, "+0.9397"));
     h.get_by_label("Show −Q (the same rotation)").click();
     h.run();
-    // The numbers changed sign…
+    // The numbers changed sign, and the heading names −Q…
     assert!(q_text(&h, "−0.9397"));
+    assert!(q_text(&h, qp_app::i18n::EN.quaternion_negated));
+    assert!(!q_text(&h, qp_app::i18n::EN.quaternion));
     let after = h.render().expect("render");
     // …but the viewport (right of the side panel) is pixel-identical.
-    let changed = viewport_pixels_changed(&before, &after, 340);
+    let panel = qp_app::side_panel_width(1000.0) as u32;
+    let changed = viewport_pixels_changed(&before, &after, panel);
     assert_eq!(changed, 0, "−Q must draw exactly the same rotation");
 }
 
@@ -128,7 +131,8 @@ fn play_moves_every_lesson() {
         h.get_by_label("Play").click();
         h.run_steps(15);
         let after = h.render().expect("render");
-        let changed = viewport_pixels_changed(&before, &after, 340);
+        let changed =
+            viewport_pixels_changed(&before, &after, qp_app::side_panel_width(1000.0) as u32);
         assert!(changed > 300, "{id}: play changed only {changed} pixels");
     }
     assert!(animated >= 4, "only {animated} lessons animate");
@@ -274,5 +278,55 @@ fn rendering_several_frames_of_a_paused_link_plays_it_without_the_page_link() {
     assert!(
         changed > 50,
         "only {changed} pixels differ without the page link"
+    );
+}
+
+/// Drags the pointer from `from` to `to` in a few frames, as a hand does.
+fn drag(h: &mut Harness<'static, PlaygroundApp>, from: egui::Pos2, to: egui::Pos2) {
+    h.hover_at(from);
+    h.run_steps(1);
+    h.drag_at(from);
+    h.run_steps(1);
+    for k in 1..=4 {
+        h.hover_at(from + (to - from) * (k as f32 / 4.0));
+        h.run_steps(1);
+    }
+    h.drop_at(to);
+    h.run_steps(1);
+}
+
+#[test]
+fn the_composition_views_share_one_camera_unless_unlinked() {
+    let s = &qp_app::i18n::EN;
+    // Tall, so the checkbox at the foot of the panel is on screen.
+    let render_state = qp_tests::lavapipe_render_state();
+    let mut app = PlaygroundApp::new(Lang::En, GpuInfo::install(&render_state));
+    assert!(app.select_lesson("compose"));
+    let mut h = qp_tests::app_harness(app, (1000.0, 1400.0), render_state);
+    h.run();
+    let views: Vec<egui::Rect> = h.get_all_by_label(s.viewport).map(|n| n.rect()).collect();
+    assert_eq!(views.len(), 2);
+    // Orbiting the second view turns the one camera: the link has `c` and no `c2`.
+    let c = views[1].center();
+    drag(&mut h, c, c + egui::vec2(80.0, 0.0));
+    let link = h.state_mut().link();
+    assert!(link.contains("&c=") && !link.contains("c2="), "{link}");
+    // Unlinked, the second view has a camera of its own.
+    h.get_by_label(s.link_cameras).click();
+    h.run_steps(2);
+    drag(&mut h, c, c + egui::vec2(0.0, 60.0));
+    let link = h.state_mut().link();
+    assert!(link.contains("uc=1") && link.contains("c2="), "{link}");
+    // A link from before the cameras were linked (it has c2) keeps its two viewpoints.
+    let mut old = harness("compose");
+    assert!(
+        old.state_mut()
+            .apply_link("v=1&l=compose&c2=1,0.3,6")
+            .is_empty()
+    );
+    let link = old.state_mut().link();
+    assert!(
+        link.contains("uc=1") && link.contains("c2=1,0.3,6"),
+        "{link}"
     );
 }

@@ -53,12 +53,13 @@ impl Shown {
     }
 
     fn color(self) -> egui::Color32 {
+        use crate::style::palette;
         match self {
-            Self::Slerp => egui::Color32::from_rgb(80, 160, 255),
-            Self::Nlerp => egui::Color32::from_rgb(255, 160, 60),
-            Self::Lerp => egui::Color32::from_rgb(240, 80, 80),
-            Self::Euler => egui::Color32::from_rgb(90, 200, 110),
-            Self::Matrix => egui::Color32::from_rgb(190, 120, 255),
+            Self::Slerp => palette::SLERP,
+            Self::Nlerp => palette::NLERP,
+            Self::Lerp => palette::LERP,
+            Self::Euler => palette::EULER_LERP,
+            Self::Matrix => palette::MATRIX_LERP,
         }
     }
 

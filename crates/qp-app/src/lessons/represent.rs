@@ -340,11 +340,8 @@ impl RepresentLesson {
             e[axis.index()] = 1.0;
             let d = carried.mul_vec3(Vec3::new(e[0], e[1], e[2]));
             let radius = 1.75 - 0.2 * k as f64;
-            let color = [
-                egui::Color32::from_rgb(235, 90, 90),
-                egui::Color32::from_rgb(90, 200, 110),
-                egui::Color32::from_rgb(90, 140, 245),
-            ][axis.index()];
+            // Coloured by their place in the sequence, not by axis: red, green and blue are the world's.
+            let color = crate::style::palette::GIMBALS[k];
             scene.add_polyline(&ring(d, carried, radius), 0.022, common::rgba(color));
             common::add_axis(&mut scene, [d.x as f32, d.y as f32, d.z as f32], color);
             let turn = Quat::from_axis_angle(Vec3::new(e[0], e[1], e[2]), angle)
@@ -376,15 +373,25 @@ fn ring(d: Vec3<f64>, frame: Quat<f64>, radius: f64) -> Vec<[f32; 3]> {
         .collect()
 }
 
-fn number_fields(ui: &mut egui::Ui, texts: &mut [String], names: &[&str]) -> bool {
+/// A row of named number fields, the names above the fields: the row's whole width goes to
+/// the fields, so a value such as −0.123456 shows whole.
+fn number_fields(ui: &mut egui::Ui, id: &str, texts: &mut [String], names: &[&str]) -> bool {
     let mut changed = false;
-    for (text, name) in texts.iter_mut().zip(names) {
-        let label = ui.label(*name);
-        changed |= ui
-            .add(egui::TextEdit::singleline(text).desired_width(62.0))
-            .labelled_by(label.id)
-            .changed();
-    }
+    let n = texts.len().max(1) as f32;
+    let gap = ui.spacing().item_spacing.x;
+    let each = ((ui.available_width() - n * 2.0 * gap) / n).max(62.0);
+    egui::Grid::new(id).show(ui, |ui| {
+        let labels: Vec<egui::Response> = names.iter().map(|name| ui.label(*name)).collect();
+        ui.end_row();
+        for (text, label) in texts.iter_mut().zip(labels) {
+            let height = ui.spacing().interact_size.y;
+            changed |= ui
+                .add_sized([each, height], egui::TextEdit::singleline(text))
+                .labelled_by(label.id)
+                .changed();
+        }
+        ui.end_row();
+    });
     changed
 }
 
@@ -431,21 +438,21 @@ impl Lesson for RepresentLesson {
                 self.refresh(None);
             }
         });
-        ui.horizontal(|ui| {
-            if number_fields(ui, &mut self.fields.quat, &names(self.xyzw)) {
-                edited = Some(Group::Quat);
-            }
-        });
+        if number_fields(ui, "quat_fields", &mut self.fields.quat, &names(self.xyzw)) {
+            edited = Some(Group::Quat);
+        }
         self.refusal_ui(ui, s, Group::Quat);
 
         ui.strong(s.matrix_title);
         for r in 0..3 {
             ui.horizontal(|ui| {
                 let label = ui.small(format!("{} {}", s.row, r + 1));
+                let gap = ui.spacing().item_spacing.x;
+                let each = ((ui.available_width() - 3.0 * 3.0 * gap) / 3.0).max(78.0);
                 for c in 0..3 {
                     let text = &mut self.fields.matrix[3 * r + c];
                     if ui
-                        .add(egui::TextEdit::singleline(text).desired_width(78.0))
+                        .add(egui::TextEdit::singleline(text).desired_width(each))
                         .labelled_by(label.id)
                         .changed()
                     {
@@ -457,11 +464,10 @@ impl Lesson for RepresentLesson {
         self.refusal_ui(ui, s, Group::Matrix);
 
         ui.strong(s.axis_angle_title);
-        ui.horizontal(|ui| {
-            if number_fields(ui, &mut self.fields.axis, &[s.axis_x, s.axis_y, s.axis_z]) {
-                edited = Some(Group::AxisAngle);
-            }
-        });
+        let axis_names = [s.axis_x, s.axis_y, s.axis_z];
+        if number_fields(ui, "axis_fields", &mut self.fields.axis, &axis_names) {
+            edited = Some(Group::AxisAngle);
+        }
         ui.horizontal(|ui| {
             let label = ui.label(s.angle_short);
             if ui
@@ -476,11 +482,10 @@ impl Lesson for RepresentLesson {
         self.refusal_ui(ui, s, Group::AxisAngle);
 
         ui.strong(s.rotation_vector_title);
-        ui.horizontal(|ui| {
-            if number_fields(ui, &mut self.fields.rotvec, &["x", "y", "z"]) {
-                edited = Some(Group::RotVec);
-            }
-        });
+        let rotvec_id: &str = "rotvec_fields";
+        if number_fields(ui, rotvec_id, &mut self.fields.rotvec, &["x", "y", "z"]) {
+            edited = Some(Group::RotVec);
+        }
         self.refusal_ui(ui, s, Group::RotVec);
 
         ui.separator();

@@ -12,6 +12,7 @@ use super::common::{self, AxisAngleInput, format_quat};
 use super::{Command, Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
+use crate::style::palette;
 use crate::timeline::Timeline;
 use crate::viewport;
 
@@ -130,20 +131,15 @@ impl Sphere3Lesson {
         }
         let arc =
             (0..=100).map(|i| interp::slerp(a, b, f64::from(i) / 100.0, Path::Shortest).cast());
-        self.add_curve(
-            &mut scene,
-            arc,
-            0.022,
-            egui::Color32::from_rgb(80, 160, 255),
-        );
+        self.add_curve(&mut scene, arc, 0.022, palette::SLERP);
         let q = self.current();
         for (point, color, r) in [
             (one, egui::Color32::WHITE, 0.07),
             (-one, egui::Color32::from_gray(150), 0.07),
-            (q0, egui::Color32::from_rgb(80, 160, 255), 0.08),
-            (q1, egui::Color32::from_rgb(90, 200, 110), 0.08),
-            (q, egui::Color32::from_rgb(255, 140, 40), 0.11),
-            (-q, egui::Color32::from_rgb(200, 90, 255), 0.11),
+            (q0, palette::Q0, 0.08),
+            (q1, palette::Q1, 0.08),
+            (q, palette::Q_NOW, 0.11),
+            (-q, palette::MINUS_Q_NOW, 0.11),
         ] {
             if let Some(p) = self.project(point) {
                 scene

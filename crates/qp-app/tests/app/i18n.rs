@@ -76,8 +76,9 @@ fn allowed(text: &str, before: &str) -> bool {
         "visit_turns(v, ",
         "visit_camera(v, ",
         "id: &str = ",
-        // The id argument of `AxisAngleInput::ui`.
+        // The id argument of `AxisAngleInput::ui` and of the representations' number rows.
         ".ui(ui, s, ",
+        "number_fields(ui, ",
     ];
     if id_contexts
         .iter()
