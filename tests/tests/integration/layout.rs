@@ -63,7 +63,7 @@ fn clipped_texts(
 }
 
 #[test]
-fn no_text_is_cut_at_the_edge_of_its_panel_in_any_lesson_or_language() {
+fn no_text_is_cut_at_the_edge_of_its_panel_and_no_embed_is_blank_in_any_lesson_or_language() {
     let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
     let mut found = Vec::new();
     for (size, embed) in [((1280.0, 800.0), false), ((960.0, 540.0), true)] {
@@ -83,12 +83,29 @@ fn no_text_is_cut_at_the_edge_of_its_panel_in_any_lesson_or_language() {
                         size.1
                     ));
                 }
+                if embed {
+                    // The view alone must show something: an empty frame in a slide is a bug.
+                    let picture = h.render().expect("render");
+                    // Inside the harness's margin: the share of the commonest colour.
+                    let mut counts = std::collections::HashMap::new();
+                    let (w, h) = picture.dimensions();
+                    for y in 12..h - 12 {
+                        for x in 12..w - 12 {
+                            *counts.entry(picture.get_pixel(x, y).0).or_insert(0_usize) += 1;
+                        }
+                    }
+                    let total = ((w - 24) * (h - 24)) as usize;
+                    let background = counts.values().copied().max().unwrap_or(0);
+                    if background * 100 > total * 99 {
+                        found.push(format!("{id} {} embed: the view is blank", lang.code()));
+                    }
+                }
             }
         }
     }
     assert!(
         found.is_empty(),
-        "{} cut texts:\n{}",
+        "{} cut texts or blank embeds:\n{}",
         found.len(),
         found.join("\n")
     );

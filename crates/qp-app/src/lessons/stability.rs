@@ -140,6 +140,10 @@ impl Lesson for StabilityLesson {
 
     fn central(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
+        // In an embed the side panel, which runs the composition, is not drawn: run it here.
+        if self.run.is_none() {
+            self.compute();
+        }
         let Some(run) = &self.run else { return };
         egui::Frame::central_panel(ui.style())
             .fill(egui::Color32::TRANSPARENT)
