@@ -154,9 +154,9 @@ fn paint_labels(
             continue;
         };
         let at = rect.center() + egui::vec2(x * rect.width(), -y * rect.height()) * 0.5;
-        // Kept whole inside the view: a tip near the edge would cut its letter.
+        // Kept whole inside the view, below the row where lessons write a view's caption.
         let at = at.clamp(
-            rect.min + egui::vec2(10.0, 10.0),
+            rect.min + egui::vec2(10.0, 34.0),
             rect.max - egui::vec2(10.0, 10.0),
         );
         let [r, g, b, _] = label.tint;

@@ -164,19 +164,23 @@ impl Lesson for ComplexLesson {
         painter.line_segment([to_screen([-1.3, 0.0]), to_screen([1.3, 0.0])], (1.0, grid));
         painter.line_segment([to_screen([0.0, -1.3]), to_screen([0.0, 1.3])], (1.0, grid));
         painter.circle_stroke(center, scale, (1.5, egui::Color32::from_gray(120)));
+        // Axis names inside the axes' ends (beside them they left the picture when exported),
+        // in the weak text colour (the grid's grey is too faint to read).
         painter.text(
-            to_screen([1.32, 0.0]),
-            egui::Align2::LEFT_CENTER,
+            to_screen([1.3, 0.0]) + egui::vec2(0.0, -4.0),
+            egui::Align2::RIGHT_BOTTOM,
             "Re",
             egui::FontId::proportional(14.0),
-            grid,
+            crate::style::WEAK_TEXT,
         );
+        // Left of the axis (points are named on their right), below the hint's line.
+        let im_at = to_screen([0.0, 1.3]);
         painter.text(
-            to_screen([0.0, 1.32]),
-            egui::Align2::CENTER_BOTTOM,
+            egui::pos2(im_at.x - 6.0, im_at.y.max(painter.clip_rect().top() + 30.0)),
+            egui::Align2::RIGHT_TOP,
             "Im",
             egui::FontId::proportional(14.0),
-            grid,
+            crate::style::WEAK_TEXT,
         );
         let shape = |z: Complex<f32>, color: egui::Color32, fill: bool| {
             let pts: Vec<egui::Pos2> = LETTER_F
