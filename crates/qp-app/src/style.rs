@@ -6,6 +6,8 @@ pub const BODY_SIZE: f32 = 12.5;
 pub const HEADING_SIZE: f32 = 18.0;
 /// How much larger every text is with "Large text" (for projection), a share-link flag.
 pub const LARGE_TEXT_SCALE: f32 = 1.35;
+/// The name of the project's font of missing mathematical glyphs.
+const MATH_FONT: &str = "qp-math";
 /// Text on the dark panels: 10.7:1 against them (WCAG AAA asks 7:1 for body text).
 pub const TEXT: egui::Color32 = egui::Color32::from_gray(205);
 /// Weak text (disabled controls, hints): 7.1:1.
@@ -47,16 +49,26 @@ pub fn setup_context(ctx: &egui::Context) {
     // One theme everywhere: the viewport is dark, and links must look the same on every machine.
     ctx.set_theme(egui::ThemePreference::Dark);
     // egui's proportional font lacks → ⁻ ‖; its monospace font (Hack, already in the bundle)
-    // has them, so it is the proportional family's last fallback.
+    // has them, so it is the proportional family's fallback. Neither has ᵀ: the project's
+    // own one-glyph font (assets/qp-math.ttf, 712 bytes, made by make_math_font.py) draws it.
     let mut fonts = egui::FontDefinitions::default();
-    if let Some(hack) = fonts
+    fonts.font_data.insert(
+        MATH_FONT.to_owned(),
+        std::sync::Arc::new(egui::FontData::from_static(include_bytes!(
+            "../assets/qp-math.ttf"
+        ))),
+    );
+    let hack = fonts
         .families
         .get(&egui::FontFamily::Monospace)
         .and_then(|m| m.first())
-        .cloned()
-        && let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional)
-    {
-        family.push(hack);
+        .cloned();
+    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
+        family.extend(hack);
+        family.push(MATH_FONT.to_owned());
+    }
+    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Monospace) {
+        family.push(MATH_FONT.to_owned());
     }
     ctx.set_fonts(fonts);
     set_text_style(ctx, false);

@@ -94,18 +94,16 @@ fn run_benchmark(s: &'static Strings) -> Vec<Timing> {
     ]
 }
 
-/// The core writes formulas with Unicode sub- and superscripts that the page's fonts lack:
-/// spell them in plain characters (R₂ → R2, Nᵀ → N^T) instead of drawing missing glyphs.
+/// The core writes formulas with subscript letters that the page's fonts lack: spell them in
+/// plain letters (R₂ᵢₖ → R₂ik) instead of drawing missing glyphs; subscript digits stay.
 fn plain_math(formula: &str) -> String {
     let mut out = String::with_capacity(formula.len());
     for c in formula.chars() {
         match c {
-            '₀'..='₉' => out.push(char::from(b'0' + (c as u32 - '₀' as u32) as u8)),
             'ᵢ' => out.push('i'),
             'ⱼ' => out.push('j'),
             'ₖ' => out.push('k'),
             'ₓ' => out.push('x'),
-            'ᵀ' => out.push_str("^T"),
             _ => out.push(c),
         }
     }
@@ -333,12 +331,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn formulas_are_spelled_in_plain_characters() {
+    fn formulas_are_spelled_in_characters_the_fonts_have() {
         assert_eq!(
             plain_math("(R₂R₁)ᵢⱼ = Σₖ R₂ᵢₖ R₁ₖⱼ"),
-            "(R2R1)ij = Σk R2ik R1kj"
+            "(R₂R₁)ij = Σk R₂ik R₁kj"
         );
-        assert_eq!(plain_math("N Nᵀ, aa′"), "N N^T, aa′");
+        assert_eq!(plain_math("N Nᵀ, aa′, R₂ᵢₖ"), "N Nᵀ, aa′, R₂ik");
     }
 
     #[test]

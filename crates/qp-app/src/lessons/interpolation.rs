@@ -528,7 +528,7 @@ impl InterpolationLesson {
         for m in self.enabled() {
             let mat = self.matrix_at(m, t);
             ui.small(format!(
-                "{} det = {}, ‖R^T R − I‖ = {}",
+                "{} det = {}, ‖RᵀR − I‖ = {}",
                 s.tag(m.name(s)),
                 crate::num::fixed(s, mat.determinant(), 3),
                 crate::num::fixed(s, mat.orthogonality_error(), 3)

@@ -139,7 +139,7 @@ fn error_text(e: &RotationError, s: &Strings) -> String {
             orthogonality_error,
             determinant,
         } => format!(
-            "{} (‖R^T R − I‖ = {}, det = {})",
+            "{} (‖RᵀR − I‖ = {}, det = {})",
             s.err_not_rotation,
             crate::num::scientific(s, *orthogonality_error, 2),
             crate::num::fixed(s, *determinant, 4)

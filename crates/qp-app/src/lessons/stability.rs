@@ -118,7 +118,7 @@ impl Lesson for StabilityLesson {
             ui.strong(format!("{} N = {}", s.stab_after, last.step));
             egui::Grid::new("stab_last").striped(true).show(ui, |ui| {
                 let rows = [
-                    ("‖R^T R − I‖", last.matrix_orthogonality, false),
+                    ("‖RᵀR − I‖", last.matrix_orthogonality, false),
                     (s.stab_m_reortho, last.matrix_reortho_orthogonality, true),
                     ("|‖q‖ − 1|", last.quat_norm_error, false),
                     (s.stab_q_renorm, last.quat_renorm_norm_error, true),

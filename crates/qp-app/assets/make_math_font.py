@@ -1,0 +1,41 @@
+"""Writes qp-math.ttf: the few glyphs egui's bundled fonts lack, drawn here as rectangles.
+
+Run from this folder with fontTools installed (`pip install fonttools`):
+    python3 make_math_font.py
+"""
+from fontTools.fontBuilder import FontBuilder
+from fontTools.pens.ttGlyphPen import TTGlyphPen
+
+EM = 1000
+ASCENT, DESCENT = 800, -200
+
+
+def boxes(rects, width):
+    """A glyph made of axis-aligned rectangles (x0, y0, x1, y1), in font units."""
+    pen = TTGlyphPen(None)
+    for x0, y0, x1, y1 in rects:
+        pen.moveTo((x0, y0))
+        pen.lineTo((x0, y1))
+        pen.lineTo((x1, y1))
+        pen.lineTo((x1, y0))
+        pen.closePath()
+    return pen.glyph(), width
+
+
+# Superscript capital T (U+1D40, as in Rᵀ): a bar and a stem, raised to the cap height.
+GLYPHS = {
+    ".notdef": boxes([(50, 0, 450, 60), (50, 640, 450, 700), (50, 0, 110, 700), (390, 0, 450, 700)], 500),
+    "uni1D40": boxes([(50, 640, 430, 700), (210, 330, 270, 640)], 480),
+}
+CMAP = {0x1D40: "uni1D40"}
+
+fb = FontBuilder(EM, isTTF=True)
+fb.setupGlyphOrder(list(GLYPHS))
+fb.setupCharacterMap(CMAP)
+fb.setupGlyf({name: glyph for name, (glyph, _) in GLYPHS.items()})
+fb.setupHorizontalMetrics({name: (width, 0) for name, (_, width) in GLYPHS.items()})
+fb.setupHorizontalHeader(ascent=ASCENT, descent=DESCENT)
+fb.setupNameTable({"familyName": "QP Math", "styleName": "Regular"})
+fb.setupOS2(sTypoAscender=ASCENT, sTypoDescender=DESCENT, usWinAscent=ASCENT, usWinDescent=-DESCENT)
+fb.setupPost()
+fb.save("qp-math.ttf")
