@@ -48,9 +48,10 @@ pub mod palette {
 pub fn setup_context(ctx: &egui::Context) {
     // One theme everywhere: the viewport is dark, and links must look the same on every machine.
     ctx.set_theme(egui::ThemePreference::Dark);
-    // egui's proportional font lacks → ⁻ ‖; its monospace font (Hack, already in the bundle)
-    // has them, so it is the proportional family's fallback. Neither has ᵀ: the project's
-    // own one-glyph font (assets/qp-math.ttf, 712 bytes, made by make_math_font.py) draws it.
+    // egui's proportional font lacks → ⁻ ‖ ′; its monospace font (Hack, already in the
+    // bundle) has them, so it is the proportional family's fallback. Neither has ᵀ, and Hack's
+    // ′ is a letter wide: the project's own font (assets/qp-math.ttf, 760 bytes, written by
+    // make_math_font.py) draws those two, before Hack in proportional text.
     let mut fonts = egui::FontDefinitions::default();
     fonts.font_data.insert(
         MATH_FONT.to_owned(),
@@ -64,8 +65,8 @@ pub fn setup_context(ctx: &egui::Context) {
         .and_then(|m| m.first())
         .cloned();
     if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
-        family.extend(hack);
         family.push(MATH_FONT.to_owned());
+        family.extend(hack);
     }
     if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Monospace) {
         family.push(MATH_FONT.to_owned());

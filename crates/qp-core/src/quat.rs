@@ -439,6 +439,10 @@ impl<S: Scalar> Quat<S> {
     }
 
     /// The unit quaternion of a rotation matrix (see [`Mat3::to_quat`]).
+    ///
+    /// Unchecked: for a matrix that is not a rotation the result is not unit and means
+    /// nothing. Use it on matrices built as rotations; for typed or drifted ones use
+    /// [`Quat::try_from_mat3`] (refuses) or [`Mat3::nearest_rotation`] first (repairs).
     #[must_use]
     pub fn from_mat3(m: &Mat3<S>) -> Self {
         m.to_quat()
@@ -494,12 +498,19 @@ impl<S: Scalar> Quat<S> {
     /// [`RotationError::ZeroNorm`] for zero, [`RotationError::NonFinite`] for NaN/infinite components.
     pub fn log(self) -> Result<Self, RotationError> {
         let u = self.normalize()?;
-        let n = self.norm();
+        // ln‖Q‖ = ln m + ln‖Q/m‖ with m the largest component: ‖Q‖ itself overflows for
+        // components near the largest float and underflows near the smallest.
+        let m = self.max_abs();
+        let ln_norm = m.ln() + (self / m).norm().ln();
         let l = u.ln_unit();
-        Ok(Self::from_scalar_vector(n.ln(), l.vector()))
+        Ok(Self::from_scalar_vector(ln_norm, l.vector()))
     }
 
     /// Power Q^t of a unit quaternion, exp(t ln Q): the same axis, t times the angle.
+    ///
+    /// A power of the quaternion, not of its rotation: Q and −Q (one rotation) have different
+    /// powers for a non-integer t (−Q's angle Φ is π minus Q's). For "t times the rotation
+    /// the shorter way", take `self.canonical().powf(t)`.
     #[must_use]
     pub fn powf(self, t: S) -> Self {
         (self.ln_unit() * t).exp()

@@ -142,18 +142,39 @@ fn ensure_debian(packages: &[&str]) -> Result<(), String> {
     run(&mut install)
 }
 
+/// `npm ci` unless `node_modules` was installed from this very lock file (its content, not
+/// its time: a fresh clone's files all have the clone's time).
 fn ensure_npm() -> Result<(), String> {
     let dir = root().join("tests/browser");
-    let marker = dir.join("node_modules/.package-lock.json");
-    let lock = dir.join("package-lock.json");
-    let fresh = match (std::fs::metadata(&marker), std::fs::metadata(&lock)) {
-        (Ok(m), Ok(l)) => m.modified().ok() >= l.modified().ok(),
-        _ => false,
-    };
-    if fresh {
+    let stamp = dir.join("node_modules/.qp-lock-hash");
+    let lock = std::fs::read(dir.join("package-lock.json"))
+        .map_err(|e| format!("cannot read tests/browser/package-lock.json: {e}"))?;
+    let hash = format!("{:016x}", fnv1a(&lock));
+    if std::fs::read_to_string(&stamp).is_ok_and(|s| s.trim() == hash) {
         return Ok(());
     }
     run(Command::new("npm")
         .args(["ci", "--no-audit", "--no-fund"])
-        .current_dir(&dir))
+        .current_dir(&dir))?;
+    std::fs::write(&stamp, &hash).map_err(|e| format!("cannot write {}: {e}", stamp.display()))
+}
+
+/// The 64-bit FNV-1a hash of `bytes` (a content stamp, not a security measure).
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fnv1a;
+
+    #[test]
+    fn the_lock_stamp_is_fnv1a() {
+        // The published FNV-1a 64 test vectors.
+        assert_eq!(fnv1a(b""), 0xcbf2_9ce4_8422_2325);
+        assert_eq!(fnv1a(b"a"), 0xaf63_dc4c_8601_ec8c);
+        assert_ne!(fnv1a(b"lock 1"), fnv1a(b"lock 2"));
+    }
 }

@@ -231,3 +231,31 @@ fn extreme_inputs_never_produce_nan() {
             .is_finite()
     );
 }
+
+#[test]
+fn the_logarithm_of_a_huge_or_tiny_quaternion_is_finite() {
+    for scale in [1e300, 1e-300, f64::MAX / 4.0, 1e-310] {
+        let q = Quat::new(scale, scale, 0.0, 0.0);
+        let l = q.log().unwrap();
+        let expected = (2.0_f64.sqrt() * scale).ln();
+        assert!(
+            l.w.is_finite() && (l.w - expected).abs() < 1e-9 * expected.abs(),
+            "{scale}: {l:?}"
+        );
+        assert!(
+            (l.x - std::f64::consts::FRAC_PI_4).abs() < 1e-12,
+            "{scale}: {l:?}"
+        );
+    }
+}
+
+#[test]
+fn a_power_belongs_to_the_quaternion_not_to_its_rotation() {
+    let q = Quat::<f64>::from_axis_angle(Vec3::new(0.0, 0.0, 1.0), 1.0).unwrap();
+    // −Q is the same rotation, but its half power is not the same rotation as Q's.
+    let (a, b) = (q.powf(0.5), (-q).powf(0.5));
+    assert!(!a.same_rotation(b, 1e-6));
+    assert!((a.angle() - 0.5).abs() < 1e-12);
+    // The canonical sign gives the rotation's power, whichever sign one starts from.
+    assert!((-q).canonical().powf(0.5).same_rotation(a, 1e-12));
+}
