@@ -147,6 +147,13 @@ fn the_stability_repair_button_shows_the_repaired_errors() {
     h.run();
     assert!(h.query_by_label(s.stab_m_reortho).is_some());
     assert!(h.query_by_label(s.stab_q_renorm).is_some());
+    // The lecture's claim, said against this run (its quaternion angle error is the larger).
+    let claim = s
+        .stab_claim_contradicted
+        .split("{n}")
+        .next()
+        .unwrap_or_default();
+    assert!(h.query_by_label_contains(claim).is_some());
 }
 
 #[test]

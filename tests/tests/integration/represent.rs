@@ -2,7 +2,7 @@
 //! a bad entry is refused with a message, changes nothing, and offers its repair.
 
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use qp_app::i18n::Lang;
 use qp_app::{GpuInfo, PlaygroundApp};
 
@@ -92,4 +92,13 @@ fn gimbal_lock_is_announced_when_the_middle_angle_reaches_its_limit() {
     h.run_steps(3);
     assert!(h.query_by_label_contains("Gimbal lock:").is_some());
     assert_eq!(value(&h, "2nd, about Y (moving axis)", 0), "90");
+    // While the demonstration swings the aeroplane, the numbers of what is drawn follow.
+    let drawn = qp_app::i18n::EN.gimbal_drawn;
+    let first = h.get_by_label_contains(drawn).accesskit_node().value();
+    h.run_steps(10);
+    let later = h.get_by_label_contains(drawn).accesskit_node().value();
+    assert_ne!(
+        first, later,
+        "the drawn angles did not follow the aeroplane"
+    );
 }

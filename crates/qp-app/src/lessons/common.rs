@@ -247,6 +247,24 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_rotation_axis_along_a_world_axis_covers_it_instead_of_z_fighting() {
+        let mut scene = Scene::default();
+        scene.add_world_axes(1.7);
+        add_axis(&mut scene, [0.0, 0.0, 1.0], egui::Color32::YELLOW);
+        let radius = |item: &DrawItem| {
+            let c = item.world_from_body.cols[0];
+            (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt()
+        };
+        let (world_z, n) = (&scene.items[2], &scene.items[3]);
+        assert!(
+            radius(n) > 1.3 * radius(world_z),
+            "{} vs {}",
+            radius(n),
+            radius(world_z)
+        );
+    }
+
+    #[test]
     fn a_swept_arc_is_as_smooth_at_720_degrees_as_at_90() {
         let u = Vec3::new(1.0, 0.2, 0.0);
         for degrees in [90.0_f32, 360.0, 720.0] {
