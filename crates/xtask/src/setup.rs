@@ -111,14 +111,59 @@ fn dpkg_installed(package: &str) -> bool {
         .is_ok_and(|o| String::from_utf8_lossy(&o.stdout).contains("install ok installed"))
 }
 
-fn ensure_debian(packages: &[&str]) -> Result<(), String> {
-    let missing: Vec<&str> = packages
+/// Debian packages whose tool may already be on PATH, from any source: then nothing is installed.
+const TOOL_OF_PACKAGE: [(&str, &str); 2] = [("binaryen", "wasm-opt"), ("chromium", "chromium")];
+
+/// Whether `command` is an executable file in a directory of PATH.
+fn on_path(command: &str) -> bool {
+    std::env::var_os("PATH")
+        .is_some_and(|path| std::env::split_paths(&path).any(|dir| dir.join(command).is_file()))
+}
+
+/// The Chromium the browser tests drive: `CHROMIUM` or `CHROME` if set, else `chromium` on PATH.
+#[must_use]
+pub fn chromium() -> Option<std::path::PathBuf> {
+    for var in ["CHROMIUM", "CHROME"] {
+        if let Some(path) = std::env::var_os(var).map(std::path::PathBuf::from)
+            && path.is_file()
+        {
+            return Some(path);
+        }
+    }
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|dir| dir.join("chromium"))
+        .find(|p| p.is_file())
+}
+
+/// Whether a package's work is done already: its tool found (PATH, or `CHROMIUM`/`CHROME`),
+/// or dpkg has it.
+fn satisfied(package: &str) -> bool {
+    let tool = TOOL_OF_PACKAGE
         .iter()
-        .copied()
-        .filter(|p| !dpkg_installed(p))
-        .collect();
+        .find(|(p, _)| *p == package)
+        .map(|(_, t)| *t);
+    match tool {
+        Some("chromium") if chromium().is_some() => true,
+        Some(t) if on_path(t) => true,
+        // Without dpkg there is no way to ask; the tests say what is missing (lavapipe's check).
+        _ => !on_path("dpkg-query") || dpkg_installed(package),
+    }
+}
+
+fn ensure_debian(packages: &[&str]) -> Result<(), String> {
+    let missing: Vec<&str> = packages.iter().copied().filter(|p| !satisfied(p)).collect();
     if missing.is_empty() {
         return Ok(());
+    }
+    if !on_path("apt-get") {
+        return Err(format!(
+            "missing: {} (Debian package names). Without apt, install them with your \
+             system's package manager: wasm-opt comes with binaryen; for the browser tests \
+             set CHROMIUM to a Chromium or Chrome binary; lavapipe is Mesa's Vulkan driver \
+             (mesa-vulkan-drivers on Debian, mesa-vulkan-drivers or vulkan-swrast elsewhere)",
+            missing.join(" ")
+        ));
     }
     eprintln!("installing Debian packages: {}", missing.join(" "));
     let is_root = Command::new("id")

@@ -144,6 +144,7 @@ pub fn run() -> Result<(), String> {
             let (ok, out) = run_capture(
                 Command::new("node")
                     .arg("run.mjs")
+                    .envs(setup::chromium().map(|c| ("QP_CHROMIUM", c)))
                     .env("QP_URL", format!("http://127.0.0.1:{}/", server.port))
                     .env("QP_DIST", &dist)
                     .env("QP_SHOTS", &shots)

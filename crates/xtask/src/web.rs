@@ -194,6 +194,7 @@ pub fn bench() -> Result<(), String> {
     let server = crate::serve::spawn(&dist, 0)?;
     let result = run(Command::new("node")
         .arg("bench.mjs")
+        .envs(setup::chromium().map(|c| ("QP_CHROMIUM", c)))
         .env("QP_URL", format!("http://127.0.0.1:{}/", server.port))
         .current_dir(root().join("tests/browser")));
     let _ = server;
