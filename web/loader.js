@@ -255,6 +255,8 @@ function listenToHost() {
       if (m && typeof m === "object" && "type" in m) console.warn("Quaternion Playground: ignored message", m);
       return;
     }
+    // Answers (ours, seen by a host in the same window) are not requests.
+    if (["qp:done", "qp:state", "qp:ready"].includes(m.type)) return;
     const run = COMMANDS[m.type];
     if (!run) {
       console.warn(`Quaternion Playground: unknown message type ${JSON.stringify(m.type)}`);

@@ -81,21 +81,32 @@ async function suite(backend, expectedName) {
       const n = changedPixels(first, after);
       assert(n > 500, `only ${n} pixels changed`);
     });
-    // The other lessons, picked in the side panel's lesson list (egui draws it; rows are 23 px apart).
-    // Rows: 0 complex numbers, 1 algebra, 2 rotation (the landing lesson), 3 composition, 4 interpolation,
-    // 5 representations, 6 the 3-sphere, 7 cost, 8 stability.
-    for (const [i, name, plays] of [[0, "2D complex numbers", true], [1, "algebra", false], [3, "composition", true], [4, "interpolation", true], [5, "representations (Space: gimbal lock)", true], [6, "3-sphere", true], [7, "cost", false], [8, "stability", false]]) {
-      await check(`${backend}: ${name} lesson draws and plays`, async () => {
-        await page.mouse.click(60, 86 + 23 * i);
+    // Every other lesson of the registry (the page lists it on the canvas), opened by link and
+    // played through the postMessage API, as a host page would.
+    const lessons = (await page.getAttribute("#qp-canvas", "data-lessons")).split(",");
+    const animated = new Set((await page.getAttribute("#qp-canvas", "data-animated-lessons")).split(","));
+    const say = (type) => page.evaluate((type) => new Promise((resolve) => {
+      addEventListener("message", function answer(e) {
+        if (e.data && e.data.request === type) { removeEventListener("message", answer); resolve(e.data); }
+      });
+      postMessage({ type }, location.origin);
+    }), type);
+    for (const id of lessons.filter((l) => l !== "rotate")) {
+      await check(`${backend}: ${id} lesson draws${animated.has(id) ? " and plays" : ""}`, async () => {
+        await page.evaluate((id) => { location.hash = `#v=1&l=${id}`; }, id);
+        await page.waitForFunction((id) => document.getElementById("qp-canvas").dataset.lesson === id, id, { timeout: 30000 });
         await page.mouse.move(5, 5);
         const shown = await stillShot(page);
         const bg = pixel(shown, shown.width - 5, shown.height - 5);
         const c = coverage(shown, [0.3, 0.05, 1.0, 0.95], bg);
         assert(c > 0.03, `only ${(c * 100).toFixed(2)}% of the viewport differs from the background`);
         assert(changedPixels(first, shown) > 2000, "the picture did not change when switching lesson");
-        if (!plays) return;
-        await page.mouse.click(1200, 790);
-        await playFor(page, 800);
+        if (!animated.has(id)) return;
+        const before = await frameCount(page);
+        await say("qp:play");
+        await page.waitForTimeout(800);
+        await page.waitForFunction((n) => Number(document.getElementById("qp-canvas").dataset.frames) >= n, before + 3, { timeout: 30000 });
+        await say("qp:pause");
         const played = await stillShot(page);
         const n = changedPixels(shown, played);
         assert(n > 500, `play changed only ${n} pixels`);

@@ -81,6 +81,8 @@ struct WebApp {
     bench: Option<Bench>,
     history: History,
     ctx: egui::Context,
+    /// The lesson last written to the canvas's `data-lesson` (tests switch lessons by link and read it).
+    lesson_shown: &'static str,
 }
 
 /// The frame at which `?panic-test` panics: the second, after the page has started and drawn.
@@ -142,6 +144,11 @@ impl eframe::App for WebApp {
         let _ = self
             .canvas
             .set_attribute("data-frames", &self.frames.to_string());
+        let lesson = self.inner.current_lesson();
+        if lesson != self.lesson_shown {
+            let _ = self.canvas.set_attribute("data-lesson", lesson);
+            self.lesson_shown = lesson;
+        }
         if let Some(bench) = &mut self.bench
             && let Some(report) = bench.after_frame(
                 &mut self.inner,
@@ -337,6 +344,13 @@ impl WebHandle {
                     if let Some(backend) = qp_app_backend(&app) {
                         let _ = canvas_for_app.set_attribute("data-backend", &backend);
                     }
+                    // The registry, for tests that visit every lesson by link.
+                    let _ =
+                        canvas_for_app.set_attribute("data-lessons", &app.lesson_ids().join(","));
+                    let _ = canvas_for_app.set_attribute(
+                        "data-animated-lessons",
+                        &app.animated_lesson_ids().join(","),
+                    );
                     app.set_embed(query_flag("embed"));
                     app.set_export_supported(true);
                     app.set_page_url(&page_url());
@@ -359,6 +373,7 @@ impl WebHandle {
                         bench,
                         history,
                         ctx: cc.egui_ctx.clone(),
+                        lesson_shown: "",
                     }))
                 }),
             )
