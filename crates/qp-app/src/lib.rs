@@ -4,6 +4,7 @@
 //! help). It runs unchanged as a native window (`main.rs`), in the browser (the
 //! `qp-web` crate) and inside kittest for snapshot tests.
 
+pub mod command;
 pub mod gizmo;
 pub mod i18n;
 pub mod lessons;

@@ -1,7 +1,7 @@
 //! Animation controls shared by every lesson: play/pause, speed, scrub, loop, step.
 
+use crate::command::Command;
 use crate::i18n::Strings;
-use crate::lessons::Command;
 use crate::link::Visitor;
 
 /// A time parameter running over `[0, end]`.

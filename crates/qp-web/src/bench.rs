@@ -131,7 +131,7 @@ impl Bench {
                 if self.app_ms.is_empty() {
                     // Trace marks: `cargo xtask bench-web` reads the thread CPU time of the
                     // animation frames between them from a Chrome trace.
-                    crate::web::mark(&format!("qp-bench-start:{}", self.ids[self.lesson]));
+                    crate::marks::mark(&format!("qp-bench-start:{}", self.ids[self.lesson]));
                 }
                 // The first frame's predecessor belongs to the previous lesson's rest.
                 if !self.app_ms.is_empty()
@@ -143,7 +143,7 @@ impl Bench {
                     self.app_ms.push(app_ms);
                 }
                 if self.frame_ms.len() >= FRAMES {
-                    crate::web::mark(&format!("qp-bench-end:{}", self.ids[self.lesson]));
+                    crate::marks::mark(&format!("qp-bench-end:{}", self.ids[self.lesson]));
                     app.set_playing(false);
                     self.phase = Phase::Settle {
                         until: now_ms + SETTLE.as_secs_f64() * 1e3,

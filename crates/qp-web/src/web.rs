@@ -4,6 +4,7 @@ use qp_app::PlaygroundApp;
 use qp_app::lessons::Command;
 
 use crate::bench::Bench;
+use crate::marks::mark;
 use qp_app::i18n::Lang;
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
@@ -87,13 +88,6 @@ struct WebApp {
 
 /// The frame at which `?panic-test` panics: the second, after the page has started and drawn.
 const PANIC_TEST_FRAME: u64 = 1;
-
-/// A `performance.mark`, so `cargo xtask bench-web` can show where the first frame's time goes.
-pub(crate) fn mark(name: &str) {
-    if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
-        let _ = p.mark(name);
-    }
-}
 
 fn now_ms() -> f64 {
     web_sys::window()

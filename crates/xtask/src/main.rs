@@ -4,6 +4,7 @@
 //! installs what it lacks (rustup target, wasm-bindgen CLI at the locked version,
 //! Debian packages, npm packages from the lock file) and skips that quickly when present.
 
+mod bench;
 mod serve;
 mod setup;
 mod test;
@@ -29,7 +30,7 @@ fn main() -> ExitCode {
         Some("serve") => serve::run(&args[1..]),
         Some("dist") => setup::ensure_web_tools().and_then(|()| web::build_dist().map(|_| ())),
         Some("test") => test::run(),
-        Some("bench-web") => web::bench(),
+        Some("bench-web") => bench::bench_web(),
         Some("update-snapshots") => test::update_snapshots(),
         Some("render") => setup::ensure_render_tools().and_then(|()| {
             run(test::test_env(

@@ -72,9 +72,6 @@ fn content_type(path: &Path) -> &'static str {
 /// The Content-Security-Policy every page of the site works under.
 pub const CSP: &str = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
 
-/// The self-contained page for classrooms without network (see `web::build_dist`).
-pub const OFFLINE_FILE: &str = "quaternion-playground-offline.html";
-
 fn resolve(dir: &Path, target: &str) -> Option<PathBuf> {
     let path = target.split(['?', '#']).next().unwrap_or("/");
     let mut out = dir.to_path_buf();
@@ -126,7 +123,7 @@ fn handle(stream: &TcpStream, dir: &Path) -> std::io::Result<()> {
             let body = std::fs::read(&path)?;
             // The page is served under the strict policy a course site may impose on it; the
             // offline file inlines its scripts and is meant for file://, where no header applies.
-            let offline = path.file_name() == Some(std::ffi::OsStr::new(OFFLINE_FILE));
+            let offline = path.file_name() == Some(std::ffi::OsStr::new(web::OFFLINE_FILE));
             write!(
                 out,
                 "HTTP/1.1 200 OK\r\nContent-Type: {}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\n{}\r\n",

@@ -1,12 +1,14 @@
 //! Building the static site (`dist/`) and measuring it.
 
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::{cargo, root, run, setup};
+use crate::{cargo, root, run};
 
 /// Builds the release page into `dist/` and returns its path.
+/// The single-file page for classrooms without network, written next to `index.html` in `dist/`.
+pub const OFFLINE_FILE: &str = "quaternion-playground-offline.html";
+
 pub fn build_dist() -> Result<PathBuf, String> {
     let root = root();
     run(cargo().args([
@@ -140,7 +142,7 @@ fn write_offline_page(root: &Path, dist: &Path) -> Result<(), String> {
             base64(&wasm)
         ),
     )?;
-    let out = dist.join(crate::serve::OFFLINE_FILE);
+    let out = dist.join(OFFLINE_FILE);
     std::fs::write(&out, page).map_err(|e| format!("cannot write {}: {e}", out.display()))
 }
 
@@ -164,41 +166,6 @@ fn copy_dir(from: &Path, to: &Path) -> Result<(), String> {
         }
     }
     Ok(())
-}
-
-fn gzip_len(bytes: &[u8]) -> Result<usize, String> {
-    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
-    enc.write_all(bytes).map_err(|e| e.to_string())?;
-    enc.finish().map(|v| v.len()).map_err(|e| e.to_string())
-}
-
-/// `bench-web`: bundle size (raw and gzip) and navigation-to-first-frame (median of 5) in headless Chromium.
-pub fn bench() -> Result<(), String> {
-    setup::ensure_test_tools()?;
-    let dist = build_dist()?;
-    let mut raw = 0;
-    let mut gz = 0;
-    for name in ["qp_web_bg.wasm", "qp_web.js"] {
-        let bytes =
-            std::fs::read(dist.join("pkg").join(name)).map_err(|e| format!("{name}: {e}"))?;
-        let g = gzip_len(&bytes)?;
-        println!("{name}: {} bytes raw, {g} bytes gzip", bytes.len());
-        raw += bytes.len();
-        gz += g;
-    }
-    println!(
-        "bundle (wasm + js): {raw} bytes raw ({:.2} MB), {gz} bytes gzip ({:.2} MB)",
-        raw as f64 / 1e6,
-        gz as f64 / 1e6
-    );
-    let server = crate::serve::spawn(&dist, 0)?;
-    let result = run(Command::new("node")
-        .arg("bench.mjs")
-        .envs(setup::chromium().map(|c| ("QP_CHROMIUM", c)))
-        .env("QP_URL", format!("http://127.0.0.1:{}/", server.port))
-        .current_dir(root().join("tests/browser")));
-    let _ = server;
-    result
 }
 
 #[cfg(test)]
