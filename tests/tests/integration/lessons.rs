@@ -112,30 +112,31 @@ fn interpolation_keyframes() {
 }
 
 #[test]
-fn play_moves_every_lesson() {
-    let ids = harness("rotate").state().lesson_ids();
-    let mut animated = 0;
-    for id in ids {
+fn play_moves_every_lesson_that_animates_and_space_is_play() {
+    let registry = harness("rotate").state().animated_lesson_ids();
+    for id in harness("rotate").state().lesson_ids() {
         let mut h = harness(id);
         let before = h.render().expect("render");
-        // Calculators and tables have nothing to play; the representations lesson plays its
-        // gimbal-lock demonstration from its own button (and Space).
-        if h.query_by_label("Play").is_none() {
-            assert!(
-                ["algebra", "cost", "stability", "represent"].contains(&id),
-                "{id} has no Play button"
-            );
+        if !registry.contains(&id) {
+            // Calculators and tables: Space changes nothing.
+            h.key_press(egui::Key::Space);
+            h.run_steps(15);
+            assert!(!h.state().is_playing(), "{id} does not animate but plays");
             continue;
         }
-        animated += 1;
-        h.get_by_label("Play").click();
+        h.key_press(egui::Key::Space);
         h.run_steps(15);
+        assert!(h.state().is_playing(), "{id}: Space did not play");
         let after = h.render().expect("render");
         let changed =
             viewport_pixels_changed(&before, &after, qp_app::side_panel_width(1000.0) as u32);
         assert!(changed > 300, "{id}: play changed only {changed} pixels");
     }
-    assert!(animated >= 4, "only {animated} lessons animate");
+    assert!(
+        registry.len() >= 4,
+        "only {} lessons animate",
+        registry.len()
+    );
 }
 
 #[test]
