@@ -3,7 +3,7 @@
 
 use qp_core::{Quat, UNIT_TABLE, Unit, Vec3};
 
-use super::{Command, Lesson, LessonContext};
+use super::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::num;
@@ -202,28 +202,12 @@ impl Lesson for AlgebraLesson {
             });
     }
 
-    fn tick(&mut self, _cx: &LessonContext<'_>) -> bool {
-        false
-    }
-
-    fn command(&mut self, _command: Command) {
-        // Nothing plays here; Reset is the app's (see `Command::Reset`).
-    }
-
     fn visit_link(&mut self, v: &mut dyn Visitor) {
         v.floats("q", &mut self.q, -10.0..=10.0);
         v.floats("q2", &mut self.q2, -10.0..=10.0);
         let mut cell = (self.cell.0 * 4 + self.cell.1) as u64;
         v.uint("cell", &mut cell, 0..=15);
         self.cell = ((cell / 4) as usize, (cell % 4) as usize);
-    }
-
-    fn animates(&self) -> bool {
-        false
-    }
-
-    fn set_playing(&mut self, _playing: bool) {
-        // Nothing animates here: the lesson is a calculator.
     }
 }
 

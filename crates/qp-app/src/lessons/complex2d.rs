@@ -3,7 +3,7 @@
 
 use qp_core::{Complex, Vec2};
 
-use super::{Command, Lesson, LessonContext};
+use super::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::num;
@@ -74,6 +74,14 @@ impl Lesson for ComplexLesson {
 
     fn title(&self, s: &'static Strings) -> &'static str {
         s.complex_title
+    }
+
+    fn timeline(&self) -> Option<&Timeline> {
+        Some(&self.timeline)
+    }
+
+    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
+        Some(&mut self.timeline)
     }
 
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
@@ -261,24 +269,12 @@ impl Lesson for ComplexLesson {
         );
     }
 
-    fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
-        self.timeline.tick(cx.dt)
-    }
-
-    fn command(&mut self, command: Command) {
-        self.timeline.command(command);
-    }
-
     fn visit_link(&mut self, v: &mut dyn Visitor) {
         let mut thetas = [self.theta1, self.theta2];
         v.floats("th", &mut thetas, -20.0..=20.0);
         [self.theta1, self.theta2] = thetas;
         v.flag("sw", &mut self.swapped);
         self.timeline.visit_link(v);
-    }
-
-    fn set_playing(&mut self, playing: bool) {
-        self.timeline.playing = playing;
     }
 }
 

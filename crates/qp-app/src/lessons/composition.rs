@@ -189,6 +189,14 @@ impl Lesson for CompositionLesson {
         s.composition_title
     }
 
+    fn timeline(&self) -> Option<&Timeline> {
+        Some(&self.timeline)
+    }
+
+    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
+        Some(&mut self.timeline)
+    }
+
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.composition_intro);
@@ -349,18 +357,6 @@ impl Lesson for CompositionLesson {
                 );
             }
         });
-    }
-
-    fn set_playing(&mut self, playing: bool) {
-        self.timeline.playing = playing;
-    }
-
-    fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
-        self.timeline.tick(cx.dt)
-    }
-
-    fn command(&mut self, command: Command) {
-        self.timeline.command(command);
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {

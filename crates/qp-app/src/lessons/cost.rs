@@ -6,7 +6,7 @@ use std::hint::black_box;
 use qp_core::cost::{self, CostGroup, CostRow, Standing};
 use qp_core::{Mat3, Quat, Vec3};
 
-use super::{Command, Lesson, LessonContext};
+use super::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 
@@ -242,22 +242,6 @@ impl Lesson for CostLesson {
                     timings_ui(&self.timings, ui, s);
                 });
             });
-    }
-
-    fn tick(&mut self, _cx: &LessonContext<'_>) -> bool {
-        false
-    }
-
-    fn animates(&self) -> bool {
-        false
-    }
-
-    fn set_playing(&mut self, _playing: bool) {
-        // Nothing animates: the benchmark runs on request.
-    }
-
-    fn command(&mut self, _command: Command) {
-        // Tables and measurements: nothing to play, step or reset.
     }
 
     fn visit_link(&mut self, _v: &mut dyn Visitor) {

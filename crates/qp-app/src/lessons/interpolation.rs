@@ -6,7 +6,7 @@ use qp_core::{EulerSequence, Mat3, Quat, Squad};
 use qp_render::{DrawItem, OrbitCamera, Scene};
 
 use super::common::{self, AxisAngleInput};
-use super::{Command, Lesson, LessonContext};
+use super::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::plot::{self, Series};
@@ -397,6 +397,14 @@ impl Lesson for InterpolationLesson {
         s.interpolation_title
     }
 
+    fn timeline(&self) -> Option<&Timeline> {
+        Some(&self.timeline)
+    }
+
+    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
+        Some(&mut self.timeline)
+    }
+
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.interpolation_intro);
@@ -459,18 +467,6 @@ impl Lesson for InterpolationLesson {
             egui::Rect::from_min_size(origin, size),
             egui::Sense::hover(),
         );
-    }
-
-    fn set_playing(&mut self, playing: bool) {
-        self.timeline.playing = playing;
-    }
-
-    fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
-        self.timeline.tick(cx.dt)
-    }
-
-    fn command(&mut self, command: Command) {
-        self.timeline.command(command);
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {

@@ -14,6 +14,7 @@ mod stability;
 pub use crate::command::Command;
 use crate::i18n::Strings;
 use crate::link::Visitor;
+use crate::timeline::Timeline;
 
 /// What a lesson gets from the app for drawing.
 pub struct LessonContext<'a> {
@@ -57,14 +58,34 @@ pub trait Lesson {
     /// The 3D view(s), shown in the central panel.
     fn central(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>);
 
+    /// The lesson's animation, if it has one; the defaults below play, step and seek it.
+    fn timeline(&self) -> Option<&Timeline> {
+        None
+    }
+
+    /// The same, to change it.
+    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
+        None
+    }
+
     /// Advances animations by `cx.dt`; returns true while something moves (so the app keeps repainting).
-    fn tick(&mut self, cx: &LessonContext<'_>) -> bool;
+    fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
+        self.timeline_mut().is_some_and(|t| t.tick(cx.dt))
+    }
 
     /// Starts or stops the lesson's animation (used by the page's benchmark mode and by hosts).
-    fn set_playing(&mut self, playing: bool);
+    fn set_playing(&mut self, playing: bool) {
+        if let Some(t) = self.timeline_mut() {
+            t.playing = playing;
+        }
+    }
 
-    /// Obeys a keyboard or host command.
-    fn command(&mut self, command: Command);
+    /// Obeys a keyboard or host command (never Reset: the app's, see [`Command::Reset`]).
+    fn command(&mut self, command: Command) {
+        if let Some(t) = self.timeline_mut() {
+            t.command(command);
+        }
+    }
 
     /// Visits every piece of state a share link carries (see [`crate::link`]).
     ///
@@ -74,7 +95,7 @@ pub trait Lesson {
 
     /// Whether the lesson has an animation at all (calculators and tables do not).
     fn animates(&self) -> bool {
-        true
+        self.timeline().is_some()
     }
 }
 

@@ -404,6 +404,14 @@ impl Lesson for RepresentLesson {
         s.represent_title
     }
 
+    fn timeline(&self) -> Option<&Timeline> {
+        Some(&self.timeline)
+    }
+
+    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
+        Some(&mut self.timeline)
+    }
+
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         if self.decimal_comma != s.decimal_comma {
@@ -626,18 +634,6 @@ impl Lesson for RepresentLesson {
         let size = ui.available_size();
         let scene = self.scene(cx.s);
         viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
-    }
-
-    fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
-        self.timeline.tick(cx.dt)
-    }
-
-    fn set_playing(&mut self, playing: bool) {
-        self.timeline.playing = playing;
-    }
-
-    fn command(&mut self, command: Command) {
-        self.timeline.command(command);
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {

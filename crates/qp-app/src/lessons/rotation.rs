@@ -4,9 +4,10 @@ use qp_core::{Quat, Vec3};
 use qp_render::{DrawItem, Mat4, OrbitCamera, Scene, Shape};
 
 use super::common;
-use super::{Command, Lesson, LessonContext};
+use super::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
+use crate::timeline::Timeline;
 use crate::viewport;
 
 /// State of the rotation lesson.
@@ -15,11 +16,10 @@ pub struct RotationLesson {
     axis_input: [f32; 3],
     /// The last valid unit axis N.
     axis: Vec3<f32>,
-    /// The rotation angle 2Φ, degrees (as typed and as linked; radians are derived).
-    degrees: f32,
-    playing: bool,
-    /// Spin speed, degrees per second.
-    speed: f32,
+    /// The rotation angle 2Φ in degrees as the timeline's time (as typed and as linked;
+    /// radians are derived), over [0, 720°): the object is home at 360°, the quaternion
+    /// only at 720°. Its speed is in degrees per second; a step is 15°.
+    timeline: Timeline,
     camera: OrbitCamera,
     error: Option<&'static str>,
     /// Show −Q instead of Q: the same rotation (double cover).
@@ -36,9 +36,10 @@ impl Default for RotationLesson {
             axis: Vec3::new(1.0, 1.0, 1.0)
                 .normalize()
                 .unwrap_or(Vec3::new(0.0, 0.0, 1.0)),
-            degrees: 40.0,
-            playing: false,
-            speed: 45.0,
+            timeline: Timeline {
+                t: 40.0,
+                ..Timeline::new(720.0, 45.0, 15.0)
+            },
             camera: OrbitCamera::default(),
             error: None,
             negate: false,
@@ -50,7 +51,7 @@ impl Default for RotationLesson {
 impl RotationLesson {
     /// The rotation angle 2Φ, radians.
     fn angle(&self) -> f32 {
-        self.degrees.to_radians()
+        self.timeline.t.to_radians()
     }
 
     /// The lesson's quaternion cos Φ + sin Φ N with 2Φ = the angle.
@@ -129,6 +130,14 @@ impl Lesson for RotationLesson {
         s.rotation_title
     }
 
+    fn timeline(&self) -> Option<&Timeline> {
+        Some(&self.timeline)
+    }
+
+    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
+        Some(&mut self.timeline)
+    }
+
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.rotation_intro);
@@ -170,17 +179,17 @@ impl Lesson for RotationLesson {
             ui.colored_label(ui.visuals().error_fg_color, err);
         }
         ui.add(
-            crate::num::slider(s, &mut self.degrees, 0.0..=720.0)
+            crate::num::slider(s, &mut self.timeline.t, 0.0..=720.0)
                 .suffix("°")
                 .text(s.angle),
         );
         ui.label(format!(
             "{} = {}°",
             s.half_angle,
-            crate::num::fixed(s, 0.5 * self.degrees, 1)
+            crate::num::fixed(s, 0.5 * self.timeline.t, 1)
         ));
         ui.checkbox(&mut self.negate, s.show_minus_q);
-        let turns = self.degrees;
+        let turns = self.timeline.t;
         if (turns - 360.0).abs() < 0.5 {
             ui.label(s.home_at_360);
         } else if turns < 0.5 || (turns - 720.0).abs() < 0.5 {
@@ -188,12 +197,16 @@ impl Lesson for RotationLesson {
         }
         ui.add_space(6.0);
         ui.horizontal(|ui| {
-            let label = if self.playing { s.pause } else { s.play };
+            let label = if self.timeline.playing {
+                s.pause
+            } else {
+                s.play
+            };
             if ui.button(label).clicked() {
-                self.playing = !self.playing;
+                self.timeline.playing = !self.timeline.playing;
             }
             ui.add(
-                crate::num::slider(s, &mut self.speed, 5.0..=360.0)
+                crate::num::slider(s, &mut self.timeline.speed, 5.0..=360.0)
                     .suffix(s.speed_unit)
                     .text(s.speed),
             );
@@ -237,48 +250,14 @@ impl Lesson for RotationLesson {
         viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
     }
 
-    fn set_playing(&mut self, playing: bool) {
-        self.playing = playing;
-    }
-
-    fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
-        if self.playing {
-            // The angle runs over [0, 720°): the object is home at 360°, the quaternion only at 720°.
-            self.degrees += self.speed * cx.dt;
-            if self.degrees >= 720.0 {
-                self.degrees -= 720.0;
-            }
-        }
-        self.playing
-    }
-
-    fn command(&mut self, command: Command) {
-        match command {
-            Command::TogglePlay => self.playing = !self.playing,
-            Command::Play => self.playing = true,
-            Command::Pause => self.playing = false,
-            // The lesson's "time" is the angle 2Φ in degrees.
-            Command::Seek(deg) => {
-                self.playing = false;
-                if deg.is_finite() {
-                    self.degrees = deg.clamp(0.0, 720.0);
-                }
-            }
-            Command::Step(n) => {
-                self.playing = false;
-                self.degrees = (self.degrees + 15.0 * n as f32).clamp(0.0, 720.0);
-            }
-            Command::Reset => {}
-        }
-    }
-
     fn visit_link(&mut self, v: &mut dyn Visitor) {
         v.floats("n", &mut self.axis_input, -1.0..=1.0);
-        v.float("a", &mut self.degrees, 0.0..=720.0);
+        v.float("a", &mut self.timeline.t, 0.0..=720.0);
         v.flag("neg", &mut self.negate);
         v.floats("u", &mut self.u, -1.5..=1.5);
-        v.flag("p", &mut self.playing);
-        v.float("sp", &mut self.speed, 5.0..=360.0);
+        v.flag("p", &mut self.timeline.playing);
+        v.float("sp", &mut self.timeline.speed, 5.0..=360.0);
+        self.timeline.t = self.timeline.t.clamp(0.0, self.timeline.end);
         super::visit_camera(v, "c", &mut self.camera);
         // The axis follows the entry when it is valid (a zero entry keeps the last axis).
         if let Ok(n) =
@@ -326,11 +305,11 @@ mod tests {
 
     #[test]
     fn the_quaternion_is_cos_phi_plus_sin_phi_n() {
-        let lesson = RotationLesson {
+        let mut lesson = RotationLesson {
             axis: Vec3::new(0.0, 0.0, 1.0),
-            degrees: 1_f32.to_degrees(),
             ..RotationLesson::default()
         };
+        lesson.timeline.t = 1_f32.to_degrees();
         let q = lesson.quat();
         assert!((q.w - 0.5_f32.cos()).abs() < 1e-6);
         assert!((q.z - 0.5_f32.sin()).abs() < 1e-6);

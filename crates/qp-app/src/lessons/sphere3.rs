@@ -9,7 +9,7 @@ use qp_core::{Path, Quat, interp};
 use qp_render::{DrawItem, OrbitCamera, Scene};
 
 use super::common::{self, AxisAngleInput, format_quat};
-use super::{Command, Lesson, LessonContext};
+use super::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::style::palette;
@@ -160,6 +160,14 @@ impl Lesson for Sphere3Lesson {
         s.sphere3_title
     }
 
+    fn timeline(&self) -> Option<&Timeline> {
+        Some(&self.timeline)
+    }
+
+    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
+        Some(&mut self.timeline)
+    }
+
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.sphere3_intro);
@@ -195,18 +203,6 @@ impl Lesson for Sphere3Lesson {
         let size = ui.available_size();
         let scene = self.scene();
         viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
-    }
-
-    fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
-        self.timeline.tick(cx.dt)
-    }
-
-    fn set_playing(&mut self, playing: bool) {
-        self.timeline.playing = playing;
-    }
-
-    fn command(&mut self, command: Command) {
-        self.timeline.command(command);
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {

@@ -4,7 +4,7 @@
 
 use qp_core::stability::{StabilityConfig, StabilityStep, compose_random_rotations};
 
-use super::{Command, Lesson, LessonContext};
+use super::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::plot::{self, Series};
@@ -210,14 +210,6 @@ impl Lesson for StabilityLesson {
             });
     }
 
-    fn tick(&mut self, _cx: &LessonContext<'_>) -> bool {
-        false
-    }
-
-    fn command(&mut self, _command: Command) {
-        // Nothing plays here; Reset is the app's (see `Command::Reset`).
-    }
-
     fn visit_link(&mut self, v: &mut dyn Visitor) {
         v.flag("rep", &mut self.repair);
         let before = (self.steps, self.max_angle_deg, self.seed);
@@ -234,13 +226,5 @@ impl Lesson for StabilityLesson {
         if (self.steps, self.max_angle_deg, self.seed) != before {
             self.run = None;
         }
-    }
-
-    fn animates(&self) -> bool {
-        false
-    }
-
-    fn set_playing(&mut self, _playing: bool) {
-        // The experiment runs on request, not as an animation.
     }
 }
