@@ -114,6 +114,8 @@ pub struct PlaygroundApp {
     large_text: bool,
     /// The text size last given to egui's style (`None`: not yet).
     text_style_applied: Option<bool>,
+    /// Whether the side panel lists the lessons (a lesson's own snapshot leaves the list out).
+    lesson_list: bool,
 }
 
 impl PlaygroundApp {
@@ -153,12 +155,19 @@ impl PlaygroundApp {
             open_full_link: true,
             large_text: false,
             text_style_applied: None,
+            lesson_list: true,
         }
     }
 
     /// Embed mode: the lesson's view alone, with a link to the full page.
     pub fn set_embed(&mut self, embed: bool) {
         self.embed = embed;
+    }
+
+    /// Whether the side panel lists the lessons (on by default). Without it the panel shows
+    /// the current lesson's controls only: what a picture of one lesson needs, and no more.
+    pub fn set_lesson_list(&mut self, shown: bool) {
+        self.lesson_list = shown;
     }
 
     /// Whether the embed shows its link to the full page (frames rendered to a file leave it out).
@@ -343,6 +352,16 @@ impl PlaygroundApp {
         self.lessons.iter().map(|l| l.id()).collect()
     }
 
+    /// The title of the lesson with this id, in the current language.
+    #[must_use]
+    pub fn lesson_title(&self, id: &str) -> Option<&'static str> {
+        let s = self.lang.strings();
+        self.lessons
+            .iter()
+            .find(|l| l.id() == id)
+            .map(|l| l.title(s))
+    }
+
     /// The ids of the lessons that have an animation.
     #[must_use]
     pub fn animated_lesson_ids(&self) -> Vec<&'static str> {
@@ -468,9 +487,13 @@ impl PlaygroundApp {
                             .on_hover_text(s.large_text_hint);
                     });
                     ui.separator();
-                    ui.strong(s.lessons);
-                    for (i, lesson) in self.lessons.iter().enumerate() {
-                        ui.selectable_value(&mut self.current, i, lesson.title(s));
+                    if self.lesson_list {
+                        ui.strong(s.lessons);
+                        for (i, lesson) in self.lessons.iter().enumerate() {
+                            ui.selectable_value(&mut self.current, i, lesson.title(s));
+                        }
+                    } else {
+                        ui.strong(self.lessons[self.current].title(s));
                     }
                     ui.separator();
                     self.lessons[self.current].side_panel(ui, &cx);

@@ -11,6 +11,8 @@ fn harness(lesson: &str) -> Harness<'static, PlaygroundApp> {
     let gpu = GpuInfo::install(&render_state);
     let mut app = PlaygroundApp::new(Lang::En, gpu);
     assert!(app.select_lesson(lesson), "no lesson {lesson}");
+    // Snapshots of one lesson leave the list of lessons out (a new lesson changes none of them).
+    app.set_lesson_list(false);
     let mut h = qp_tests::app_harness(app, (1000.0, 640.0), render_state);
     h.run();
     h

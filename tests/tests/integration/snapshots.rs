@@ -11,7 +11,9 @@ fn harness(lang: Lang) -> Harness<'static, PlaygroundApp> {
     let render_state = qp_tests::lavapipe_render_state();
     let gpu = GpuInfo::install(&render_state);
     assert!(gpu.backend.as_deref() == Some("Vulkan"), "{gpu:?}");
-    let app = PlaygroundApp::new(lang, gpu);
+    let mut app = PlaygroundApp::new(lang, gpu);
+    // A lesson's picture without the list of every lesson: adding a lesson changes no other PNG.
+    app.set_lesson_list(false);
     qp_tests::app_harness(app, (1000.0, 640.0), render_state)
 }
 
@@ -50,6 +52,19 @@ fn every_lesson_in_its_default_state() {
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn the_chrome_with_the_lesson_list() {
+    let render_state = qp_tests::lavapipe_render_state();
+    let app = PlaygroundApp::new(Lang::En, GpuInfo::install(&render_state));
+    let mut h = qp_tests::app_harness(app, (1000.0, 640.0), render_state);
+    h.run();
+    for id in h.state().lesson_ids() {
+        let title = h.state().lesson_title(id).expect("a registered lesson");
+        let _ = h.get_by_label(title);
+    }
+    h.snapshot_options("chrome", &qp_tests::snapshot_options());
 }
 
 #[test]
