@@ -24,6 +24,8 @@
 
 use std::ops::RangeInclusive;
 
+use qp_core::{AxisAngle, Quat};
+
 /// The version this build writes; links with a higher version are read as far as possible.
 pub const VERSION: u32 = 1;
 
@@ -306,6 +308,23 @@ impl Reader {
         Some(out)
     }
 
+    /// The unit quaternion of `wxyz` as a link wrote it, and whether it had to be normalised
+    /// (with a note); `None` (with a note) for a (near-)zero or non-finite one, which names
+    /// no rotation.
+    fn unit(&mut self, key: &str, wxyz: [f32; 4]) -> Option<(Quat<f64>, bool)> {
+        let q = Quat::from_wxyz(wxyz).cast::<f64>();
+        let norm = q.norm();
+        if !(norm > 1e-6 && norm.is_finite()) {
+            self.notes.push(Note::Unreadable(key.to_owned()));
+            return None;
+        }
+        let normalised = (norm - 1.0).abs() > 1e-4;
+        if normalised {
+            self.notes.push(Note::Normalised(key.to_owned()));
+        }
+        q.normalize().ok().map(|unit| (unit, normalised))
+    }
+
     fn turn(
         &mut self,
         key: &'static str,
@@ -314,27 +333,11 @@ impl Reader {
     ) -> Option<Turn> {
         if let Some(quat) = text.strip_prefix('q') {
             let q = self.numbers(key, quat, 4, &(-1e6..=1e6))?;
-            let norm = q.iter().map(|v| f64::from(*v).powi(2)).sum::<f64>().sqrt();
-            if !(norm > 1e-6 && norm.is_finite()) {
-                self.notes.push(Note::Unreadable(key.to_owned()));
-                return None;
-            }
-            if (norm - 1.0).abs() > 1e-4 {
-                self.notes.push(Note::Normalised(key.to_owned()));
-            }
-            let (w, v) = (
-                f64::from(q[0]) / norm,
-                [q[1], q[2], q[3]].map(|c| f64::from(c) / norm),
-            );
-            let sin = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-            // Q = cos Φ + sin Φ N turns by 2Φ about N.
-            let angle = 2.0 * sin.atan2(w).to_degrees();
-            let axis = if sin > 1e-9 {
-                v.map(|c| (c / sin) as f32)
-            } else {
-                [0.0, 0.0, 1.0]
-            };
-            let angle = angle as f32;
+            let (q, _) = self.unit(key, [q[0], q[1], q[2], q[3]])?;
+            // Q = cos Φ + sin Φ N turns by 2Φ about N; the sign as written picks 2Φ or 360° − 2Φ.
+            let (axis, angle) = AxisAngle::as_written(q);
+            let axis = axis.map_or([0.0, 0.0, 1.0], |n| n.cast::<f32>().to_array());
+            let angle = angle.to_degrees() as f32;
             if !degrees.contains(&angle) {
                 self.notes.push(Note::OutOfRange(key.to_owned()));
                 return None;
@@ -410,16 +413,14 @@ impl Visitor for Reader {
         let Some(q) = self.numbers(key, &text, 4, &(-1e6..=1e6)) else {
             return;
         };
-        let norm = q.iter().map(|v| f64::from(*v).powi(2)).sum::<f64>().sqrt();
-        if !(norm > 1e-6 && norm.is_finite()) {
-            self.notes.push(Note::Unreadable(key.to_owned()));
-            return;
-        }
-        if (norm - 1.0).abs() > 1e-4 {
-            self.notes.push(Note::Normalised(key.to_owned()));
-            *value = [q[0], q[1], q[2], q[3]].map(|c| (f64::from(c) / norm) as f32);
-        } else {
-            *value = [q[0], q[1], q[2], q[3]];
+        let typed = [q[0], q[1], q[2], q[3]];
+        if let Some((unit, normalised)) = self.unit(key, typed) {
+            // Within the tolerance the link's digits are kept as they are.
+            *value = if normalised {
+                unit.cast::<f32>().to_wxyz()
+            } else {
+                typed
+            };
         }
     }
 
@@ -449,7 +450,7 @@ impl Visitor for Reader {
 
 /// Sets every field to a random valid value: the property tests' source of states.
 pub struct Randomizer {
-    rng: qp_core::stability::SplitMix64,
+    rng: qp_core::rng::SplitMix64,
 }
 
 impl Randomizer {
@@ -457,7 +458,7 @@ impl Randomizer {
     #[must_use]
     pub fn new(seed: u64) -> Self {
         Self {
-            rng: qp_core::stability::SplitMix64::new(seed),
+            rng: qp_core::rng::SplitMix64::new(seed),
         }
     }
 
@@ -503,10 +504,11 @@ impl Visitor for Randomizer {
 
     fn unit_quat(&mut self, _key: &'static str, value: &mut [f32; 4]) {
         loop {
-            let q = [(); 4].map(|()| self.in_range(&(-1.0..=1.0)));
-            let norm = q.iter().map(|v| f64::from(*v).powi(2)).sum::<f64>().sqrt();
-            if norm > 0.1 {
-                *value = q.map(|c| (f64::from(c) / norm) as f32);
+            let q = Quat::from_wxyz([(); 4].map(|()| self.in_range(&(-1.0..=1.0)))).cast::<f64>();
+            if q.norm() > 0.1
+                && let Ok(unit) = q.normalize()
+            {
+                *value = unit.cast::<f32>().to_wxyz();
                 return;
             }
         }

@@ -110,7 +110,7 @@ mod tests {
 
     #[test]
     fn each_snippet_reads_back_as_the_same_rotation() {
-        let mut rng = qp_core::stability::SplitMix64::new(5);
+        let mut rng = qp_core::rng::SplitMix64::new(5);
         for _ in 0..200 {
             let axis = rng.unit_vec3();
             let q = Quat::from_axis_angle(axis, rng.uniform(-3.1, 3.1)).expect("unit axis");

@@ -18,6 +18,28 @@ pub const WEAK_TEXT: egui::Color32 = egui::Color32::from_gray(165);
 pub mod palette {
     use egui::Color32;
 
+    const fn hex(rgb: u32) -> Color32 {
+        let [_, r, g, b] = rgb.to_be_bytes();
+        Color32::from_rgb(r, g, b)
+    }
+
+    /// The world axes x, y, z (the renderer's colours, for what the UI paints beside them).
+    pub const WORLD_AXES: [Color32; 3] = [
+        hex(qp_render::WORLD_AXIS_COLOURS[0]),
+        hex(qp_render::WORLD_AXIS_COLOURS[1]),
+        hex(qp_render::WORLD_AXIS_COLOURS[2]),
+    ];
+    /// The background of every view, 3D (the renderer's) and 2D.
+    pub const BACKGROUND: Color32 = hex(qp_render::BACKGROUND);
+    /// The rotation axis N (the 3D views, the direction gizmo, a family of rotations about N).
+    pub const AXIS_N: Color32 = hex(0xFFD23F);
+    /// A composed result: the one rotation a chain amounts to, the product z1·z2.
+    pub const COMPOSED: Color32 = hex(0xE65AE6);
+    /// A vector's image U′ = Q(0+U)Q* and the arc it sweeps.
+    pub const IMAGE: Color32 = hex(0x35D0E0);
+    /// "Holds", "fewer operations": a check that passed.
+    pub const HOLDS: Color32 = hex(0x5AC86E);
+
     /// Slerp, its path and its arc on the 3-sphere.
     pub const SLERP: Color32 = Color32::from_rgb(0x00, 0xD5, 0xFF);
     /// Normalised lerp.
@@ -135,10 +157,7 @@ mod tests {
     #[test]
     fn no_colour_of_a_meaning_looks_like_a_world_axis() {
         use palette::*;
-        let axes = qp_render::WORLD_AXIS_COLOURS.map(|h| {
-            let [_, r, g, b] = h.to_be_bytes();
-            egui::Color32::from_rgb(r, g, b)
-        });
+        let axes = WORLD_AXES;
         let named = [
             SLERP,
             NLERP,

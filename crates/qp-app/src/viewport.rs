@@ -109,17 +109,13 @@ pub fn show(
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, label));
     if response.dragged() {
         let delta = response.drag_delta();
-        // Kept in [-π, π) so share links stay short.
-        camera.yaw = (camera.yaw - delta.x * 0.01 + std::f32::consts::PI)
-            .rem_euclid(std::f32::consts::TAU)
-            - std::f32::consts::PI;
-        camera.pitch = (camera.pitch + delta.y * 0.01).clamp(-1.5, 1.5);
+        camera.orbit(-delta.x * 0.01, delta.y * 0.01);
     }
     if response.hovered() {
         let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
         let factor = (-scroll * 0.002).exp() / zoom;
         if (factor - 1.0).abs() > f32::EPSILON {
-            camera.distance = (camera.distance * factor).clamp(1.5, 30.0);
+            camera.zoom(factor);
         }
     }
     if response.double_clicked() {

@@ -15,7 +15,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use nalgebra as na;
-use qp_core::stability::SplitMix64;
+use qp_core::rng::SplitMix64;
 use qp_core::{Quat, Vec3};
 
 const N: usize = 1024;

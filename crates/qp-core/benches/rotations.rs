@@ -12,7 +12,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use nalgebra as na;
-use qp_core::stability::SplitMix64;
+use qp_core::rng::SplitMix64;
 use qp_core::{Mat3, Quat, Vec3};
 
 const N: usize = 1024;

@@ -54,7 +54,7 @@ fn main() {
         k *= 10;
     }
     let mut m = qp_core::Mat3::<f32>::IDENTITY;
-    let mut rng = qp_core::stability::SplitMix64::new(1);
+    let mut rng = qp_core::rng::SplitMix64::new(1);
     for _ in 0..steps {
         m = rng.small_rotation(0.05).to_mat3().cast::<f32>() * m;
     }

@@ -63,6 +63,19 @@ impl<S: Scalar> AxisAngle<S> {
         }
     }
 
+    /// The axis and angle a quaternion writes, its sign kept (not necessarily unit, non-zero):
+    /// θ = 2·atan2(‖V‖, w) in [0, 2π] and N = V/‖V‖, so −Q gives (−N, 2π − θ), the same
+    /// rotation written the other way. The axis is `None` when V = 0 (θ is then 0 or 2π).
+    #[must_use]
+    pub fn as_written(q: Quat<S>) -> (Option<Vec3<S>>, S) {
+        let v = q.vector();
+        match v.normalize() {
+            Ok(n) => (Some(n), S::TWO * v.dot(n).atan2(q.w)),
+            Err(_) if q.w < S::ZERO => (None, S::TWO * S::PI),
+            Err(_) => (None, S::ZERO),
+        }
+    }
+
     /// `true` when the angle is zero, i.e. the axis carries no information.
     #[must_use]
     pub fn is_identity(&self) -> bool {

@@ -9,6 +9,15 @@ use core::mem::size_of;
 
 use crate::{AxisAngle, Counted, Mat3, OpCounts, Quat, RotationVector, Vec3, count_ops};
 
+/// The `function` of the row composing two matrices.
+pub const MAT3_MUL_MAT3: &str = "Mat3 * Mat3";
+/// The `function` of the row composing two quaternions.
+pub const QUAT_MUL_QUAT: &str = "Quat * Quat";
+/// The `function` of the row rotating a vector by a matrix.
+pub const MAT3_MUL_VEC3: &str = "Mat3::mul_vec3";
+/// The `function` of the row rotating a vector by a quaternion, the playground's own way.
+pub const QUAT_MUL_VEC3: &str = "Quat::mul_vec3";
+
 /// Which of the lecture's comparisons a row belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum CostGroup {
@@ -68,6 +77,14 @@ pub enum Standing {
     },
     /// Nothing in the lecture to compare with (a conversion the other rows are built from).
     NoLectureRow,
+}
+
+/// The counted operations of the row that ran `function` (e.g. `"Quat * Quat"`), if `rows` has it.
+#[must_use]
+pub fn counts_of(rows: &[CostRow], function: &str) -> Option<OpCounts> {
+    rows.iter()
+        .find(|r| r.function == function)
+        .map(|r| r.counts)
 }
 
 impl CostRow {
@@ -165,7 +182,7 @@ fn composition_rows() -> Vec<CostRow> {
             group: CostGroup::Composition,
             name: "Rotation matrices",
             formula: "(R₂R₁)ᵢⱼ = Σₖ R₂ᵢₖ R₁ₖⱼ",
-            function: "Mat3 * Mat3",
+            function: MAT3_MUL_MAT3,
             counts: measure(|| m2 * m1),
             lecture: Some(lecture(27, 18, 0)),
             alternative_to: None,
@@ -174,7 +191,7 @@ fn composition_rows() -> Vec<CostRow> {
             group: CostGroup::Composition,
             name: "Quaternions",
             formula: "Q₂Q₁ = (w₂w₁ − x₂x₁ − y₂y₁ − z₂z₁) + (w₂x₁ + x₂w₁ + y₂z₁ − z₂y₁)i + …",
-            function: "Quat * Quat",
+            function: QUAT_MUL_QUAT,
             counts: measure(|| q2 * q1),
             lecture: Some(lecture(16, 12, 0)),
             alternative_to: None,
@@ -201,7 +218,7 @@ fn rotation_rows() -> Vec<CostRow> {
             group: CostGroup::RotateVector,
             name: "Rotation matrix",
             formula: "v′ = R v",
-            function: "Mat3::mul_vec3",
+            function: MAT3_MUL_VEC3,
             counts: measure(|| m1.mul_vec3(v)),
             lecture: Some(lecture(9, 6, 0)),
             alternative_to: None,
@@ -237,7 +254,7 @@ fn rotation_rows() -> Vec<CostRow> {
             group: CostGroup::RotateVector,
             name: "Quaternion, direct (t = 2 r×v)",
             formula: "v + w t + r×t",
-            function: "Quat::mul_vec3",
+            function: QUAT_MUL_VEC3,
             counts: measure(|| q1.mul_vec3(v)),
             lecture: None,
             alternative_to: Some("Quat::to_mat3 + Mat3::mul_vec3"),
@@ -319,6 +336,8 @@ fn conversion_rows() -> Vec<CostRow> {
 /// One row of the memory table: numbers stored per rotation, measured with `size_of`.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct MemoryRow {
+    /// Which representation.
+    pub representation: Representation,
     /// Representation name.
     pub name: &'static str,
     /// Numbers stored: `size_of::<T<f32>>() / size_of::<f32>()`.
@@ -327,27 +346,44 @@ pub struct MemoryRow {
     pub lecture: usize,
 }
 
+/// The representations of a rotation the lecture's memory table compares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Representation {
+    /// A 3×3 rotation matrix.
+    Matrix,
+    /// A unit quaternion.
+    Quaternion,
+    /// An axis and an angle.
+    AxisAngle,
+    /// A rotation vector θN.
+    RotationVector,
+}
+
 /// The lecture's memory table ("Coût mémoire"), measured: 9, 4, 4 and 3 numbers.
 #[must_use]
 pub fn memory_table() -> Vec<MemoryRow> {
     let n = |bytes: usize| bytes / size_of::<f32>();
     vec![
         MemoryRow {
+            representation: Representation::Matrix,
             name: "Rotation matrix",
             numbers: n(size_of::<Mat3<f32>>()),
             lecture: 9,
         },
         MemoryRow {
+            representation: Representation::Quaternion,
             name: "Quaternion",
             numbers: n(size_of::<Quat<f32>>()),
             lecture: 4,
         },
         MemoryRow {
+            representation: Representation::AxisAngle,
             name: "Axis and angle",
             numbers: n(size_of::<AxisAngle<f32>>()),
             lecture: 4,
         },
         MemoryRow {
+            representation: Representation::RotationVector,
             name: "Rotation vector (axis × angle)",
             numbers: n(size_of::<RotationVector<f32>>()),
             lecture: 3,

@@ -23,7 +23,7 @@ use core::fmt;
 use core::str::FromStr;
 
 use crate::util::wrap_angle;
-use crate::{Mat3, Quat, RotationError, Scalar};
+use crate::{Mat3, Quat, RotationError, Scalar, Vec3};
 
 /// A coordinate axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -44,6 +44,16 @@ impl Axis {
             Self::X => 0,
             Self::Y => 1,
             Self::Z => 2,
+        }
+    }
+
+    /// The unit vector along this axis.
+    #[must_use]
+    pub const fn unit<S: Scalar>(self) -> Vec3<S> {
+        match self {
+            Self::X => Vec3::X,
+            Self::Y => Vec3::Y,
+            Self::Z => Vec3::Z,
         }
     }
 
@@ -96,6 +106,22 @@ pub struct EulerSequence {
 }
 
 impl EulerSequence {
+    /// Intrinsic Z–Y′–X″: yaw, pitch, roll of aeronautics, the convention most students meet first.
+    pub const ZYX: Self = Self {
+        axes: [Axis::Z, Axis::Y, Axis::X],
+        intrinsic: true,
+    };
+    /// Intrinsic X–Y′–Z″ (Cardan angles, as many CAD tools give them).
+    pub const XYZ: Self = Self {
+        axes: [Axis::X, Axis::Y, Axis::Z],
+        intrinsic: true,
+    };
+    /// Intrinsic Z–X′–Z″: the classical (proper) Euler angles of mechanics.
+    pub const ZXZ: Self = Self {
+        axes: [Axis::Z, Axis::X, Axis::Z],
+        intrinsic: true,
+    };
+
     /// Builds a sequence, checking that no two consecutive axes are equal.
     ///
     /// # Errors
@@ -135,6 +161,28 @@ impl EulerSequence {
     #[must_use]
     pub fn is_tait_bryan(&self) -> bool {
         self.axes[0] != self.axes[2]
+    }
+
+    /// The middle angle at which the first and third axes line up (gimbal lock), radians:
+    /// π/2 for Tait–Bryan sequences (also −π/2), 0 for proper Euler sequences (also π).
+    #[must_use]
+    pub fn singular_middle_angle<S: Scalar>(&self) -> S {
+        if self.is_tait_bryan() {
+            S::from_f64(core::f64::consts::FRAC_PI_2)
+        } else {
+            S::ZERO
+        }
+    }
+
+    /// How close a middle angle (radians) is to gimbal lock, in [0, 1]: 1 exactly at a
+    /// singular value, 0 farthest from it (|sin β| for Tait–Bryan, |cos β| for proper sequences).
+    #[must_use]
+    pub fn gimbal_lock_closeness<S: Scalar>(&self, middle: S) -> S {
+        if self.is_tait_bryan() {
+            middle.sin().abs()
+        } else {
+            middle.cos().abs()
+        }
     }
 
     /// The same rotation written the other way: intrinsic "ABC" ↔ extrinsic "cba" (angles reversed).

@@ -284,6 +284,19 @@ impl Method {
         }
     }
 
+    /// The method and end quaternion that go "the long way", as the lecture's "use −Q₁":
+    /// slerp takes its long arc ([`Self::SlerpLong`]), lerp runs towards −Q₁; nlerp always
+    /// picks the short arc, and Euler and matrix lerp see only the rotation, not the sign, so
+    /// they are unchanged.
+    #[must_use]
+    pub fn long_way<S: Scalar>(self, q1: Quat<S>) -> (Self, Quat<S>) {
+        match self {
+            Self::Slerp | Self::SlerpLong => (Self::SlerpLong, q1),
+            Self::Lerp => (Self::Lerp, -q1),
+            Self::Nlerp | Self::EulerLerp(_) | Self::MatrixLerp => (self, q1),
+        }
+    }
+
     /// The matrix the method produces at `t` — not always a rotation (lerp scales by ‖Q‖², matrix lerp shears).
     #[must_use]
     pub fn eval_mat3<S: Scalar>(&self, q0: Quat<S>, q1: Quat<S>, t: S) -> Mat3<S> {

@@ -99,6 +99,7 @@ pub mod euler;
 pub mod interp;
 pub mod mat;
 pub mod quat;
+pub mod rng;
 pub mod scalar;
 pub mod stability;
 mod util;

@@ -113,6 +113,18 @@ impl<S: Scalar> Vec3<S> {
         Ok(v / v.length())
     }
 
+    /// V/‖V‖ computed directly, or `fallback` when V is zero or not finite: for well-scaled
+    /// vectors such as graphics directions, where [`Self::normalize`]'s rescaling is not needed.
+    #[must_use]
+    pub fn normalize_or(self, fallback: Self) -> Self {
+        let len = self.length();
+        if len > S::ZERO && len.is_finite() {
+            self / len
+        } else {
+            fallback
+        }
+    }
+
     /// Component-wise linear interpolation (1 − t)·self + t·other.
     #[inline]
     #[must_use]

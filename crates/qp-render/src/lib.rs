@@ -12,6 +12,6 @@ pub mod scene;
 
 pub use math::Mat4;
 pub use renderer::{BLIT_WGSL, FILL_WGSL, MESH_WGSL, ViewportRenderer};
-pub use scene::{DrawItem, Label, OrbitCamera, Scene, Shape, WORLD_AXIS_COLOURS};
+pub use scene::{BACKGROUND, DrawItem, Label, OrbitCamera, Scene, Shape, WORLD_AXIS_COLOURS};
 /// The wgpu version the renderer is built on, re-exported so hosts use the same one.
 pub use wgpu;

@@ -1,7 +1,9 @@
 //! The few 4×4 transforms the renderer needs, in f32, column-major as WGSL expects.
 //!
-//! The rotation mathematics of the playground lives in `qp-core`; this module
-//! only builds camera and model matrices for the GPU.
+//! The rotation mathematics of the playground lives in `qp-core` (whose `Vec3` and `Mat3`
+//! this module takes); this module only builds camera and model matrices for the GPU.
+
+use qp_core::{Mat3, Vec3};
 
 /// A 4×4 matrix stored column by column (`cols[c][r]`), as WGSL's `mat4x4<f32>`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -21,35 +23,43 @@ impl Mat4 {
         ],
     };
 
-    /// A transform from a row-major 3×3 linear part (`m[row][col]`) and a translation.
+    /// A transform from a linear part and a translation.
     #[must_use]
-    pub fn from_linear_translation(m: [[f32; 3]; 3], t: [f32; 3]) -> Self {
+    pub fn from_linear_translation(m: &Mat3<f32>, t: Vec3<f32>) -> Self {
+        let [c0, c1, c2] = [0, 1, 2].map(|c| m.col(c));
         Self {
             cols: [
-                [m[0][0], m[1][0], m[2][0], 0.0],
-                [m[0][1], m[1][1], m[2][1], 0.0],
-                [m[0][2], m[1][2], m[2][2], 0.0],
-                [t[0], t[1], t[2], 1.0],
+                [c0.x, c0.y, c0.z, 0.0],
+                [c1.x, c1.y, c1.z, 0.0],
+                [c2.x, c2.y, c2.z, 0.0],
+                [t.x, t.y, t.z, 1.0],
             ],
         }
     }
 
-    /// A uniform or per-axis scale.
+    /// A per-axis scale.
     #[must_use]
-    pub fn from_scale(s: [f32; 3]) -> Self {
+    pub fn from_scale(s: Vec3<f32>) -> Self {
         let mut m = Self::IDENTITY;
-        m.cols[0][0] = s[0];
-        m.cols[1][1] = s[1];
-        m.cols[2][2] = s[2];
+        m.cols[0][0] = s.x;
+        m.cols[1][1] = s.y;
+        m.cols[2][2] = s.z;
         m
     }
 
     /// A translation.
     #[must_use]
-    pub fn from_translation(t: [f32; 3]) -> Self {
+    pub fn from_translation(t: Vec3<f32>) -> Self {
         let mut m = Self::IDENTITY;
-        m.cols[3] = [t[0], t[1], t[2], 1.0];
+        m.cols[3] = [t.x, t.y, t.z, 1.0];
         m
+    }
+
+    /// Column `c` of the linear part (the image of body axis `c`, scaled).
+    #[must_use]
+    pub fn linear_col(&self, c: usize) -> Vec3<f32> {
+        let [x, y, z, _] = self.cols[c];
+        Vec3::new(x, y, z)
     }
 
     /// The matrix product `self · rhs` (apply `rhs` first).
@@ -66,20 +76,16 @@ impl Mat4 {
 
     /// Transforms a point (w = 1) and returns its first three components (no perspective divide).
     #[must_use]
-    pub fn transform_point(&self, p: [f32; 3]) -> [f32; 3] {
-        let c = &self.cols;
-        [
-            c[0][0] * p[0] + c[1][0] * p[1] + c[2][0] * p[2] + c[3][0],
-            c[0][1] * p[0] + c[1][1] * p[1] + c[2][1] * p[2] + c[3][1],
-            c[0][2] * p[0] + c[1][2] * p[1] + c[2][2] * p[2] + c[3][2],
-        ]
+    pub fn transform_point(&self, p: Vec3<f32>) -> Vec3<f32> {
+        let [x, y, z, _] = self.transform_point4(p);
+        Vec3::new(x, y, z)
     }
 
     /// Transforms a point (w = 1) and returns all four homogeneous components.
     #[must_use]
-    pub fn transform_point4(&self, p: [f32; 3]) -> [f32; 4] {
+    pub fn transform_point4(&self, p: Vec3<f32>) -> [f32; 4] {
         let c = &self.cols;
-        core::array::from_fn(|r| c[0][r] * p[0] + c[1][r] * p[1] + c[2][r] * p[2] + c[3][r])
+        core::array::from_fn(|r| c[0][r] * p.x + c[1][r] * p.y + c[2][r] * p.z + c[3][r])
     }
 
     /// True when every entry is finite: the renderer refuses to send NaN to the GPU.
@@ -103,45 +109,21 @@ impl Mat4 {
         }
     }
 
-    /// A right-handed view matrix looking from `eye` to `target` with `up` roughly up.
+    /// A right-handed view matrix looking from `eye` to `target` with `up` roughly up
+    /// (a degenerate direction falls back to +z rather than producing NaN).
     #[must_use]
-    pub fn look_at(eye: [f32; 3], target: [f32; 3], up: [f32; 3]) -> Self {
-        let f = normalize(sub(target, eye));
-        let s = normalize(cross(f, up));
-        let u = cross(s, f);
+    pub fn look_at(eye: Vec3<f32>, target: Vec3<f32>, up: Vec3<f32>) -> Self {
+        let f = (target - eye).normalize_or(Vec3::Z);
+        let s = f.cross(up).normalize_or(Vec3::Z);
+        let u = s.cross(f);
         Self {
             cols: [
-                [s[0], u[0], -f[0], 0.0],
-                [s[1], u[1], -f[1], 0.0],
-                [s[2], u[2], -f[2], 0.0],
-                [-dot(s, eye), -dot(u, eye), dot(f, eye), 1.0],
+                [s.x, u.x, -f.x, 0.0],
+                [s.y, u.y, -f.y, 0.0],
+                [s.z, u.z, -f.z, 0.0],
+                [-s.dot(eye), -u.dot(eye), f.dot(eye), 1.0],
             ],
         }
-    }
-}
-
-pub(crate) fn sub(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-pub(crate) fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-pub(crate) fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-pub(crate) fn normalize(a: [f32; 3]) -> [f32; 3] {
-    let len = dot(a, a).sqrt();
-    if len > 0.0 && len.is_finite() {
-        [a[0] / len, a[1] / len, a[2] / len]
-    } else {
-        [0.0, 0.0, 1.0]
     }
 }
 
@@ -151,22 +133,19 @@ mod tests {
 
     #[test]
     fn product_applies_right_operand_first() {
-        let t = Mat4::from_translation([1.0, 0.0, 0.0]);
-        let s = Mat4::from_scale([2.0, 2.0, 2.0]);
+        let t = Mat4::from_translation(Vec3::X);
+        let s = Mat4::from_scale(Vec3::new(2.0, 2.0, 2.0));
         // Scale then translate: (1,0,0) -> (2,0,0) -> (3,0,0).
-        let p = t.mul(&s).transform_point([1.0, 0.0, 0.0]);
-        assert!(
-            (p[0] - 3.0).abs() < 1e-6 && p[1].abs() < 1e-6 && p[2].abs() < 1e-6,
-            "{p:?}"
-        );
+        let p = t.mul(&s).transform_point(Vec3::X);
+        assert!(p.max_abs_diff(Vec3::new(3.0, 0.0, 0.0)) < 1e-6, "{p:?}");
     }
 
     #[test]
     fn look_at_puts_target_in_front() {
-        let v = Mat4::look_at([0.0, -5.0, 0.0], [0.0; 3], [0.0, 0.0, 1.0]);
-        let p = v.transform_point([0.0, 0.0, 0.0]);
+        let v = Mat4::look_at(Vec3::new(0.0, -5.0, 0.0), Vec3::ZERO, Vec3::Z);
+        let p = v.transform_point(Vec3::ZERO);
         assert!(
-            (p[2] + 5.0).abs() < 1e-6,
+            (p.z + 5.0).abs() < 1e-6,
             "target is 5 units along -z in view space: {p:?}"
         );
     }

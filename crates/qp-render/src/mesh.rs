@@ -6,6 +6,7 @@
 //! mistaken for a rotation.
 
 use bytemuck::{Pod, Zeroable};
+use qp_core::Vec3;
 
 /// One mesh vertex: position and normal in body space, linear RGBA colour.
 #[repr(C)]
@@ -230,8 +231,7 @@ impl Mesh {
 }
 
 fn normalize3(v: [f32; 3]) -> [f32; 3] {
-    let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    [v[0] / len, v[1] / len, v[2] / len]
+    Vec3::from_array(v).normalize_or(Vec3::Z).to_array()
 }
 
 /// The aeroplane: nose +x (orange), left wing +y (red), right wing −y (green), fin +z (yellow).
@@ -313,9 +313,8 @@ mod tests {
                     .all(|&i| (i as usize) < mesh.vertices.len())
             );
             for v in &mesh.vertices {
-                let n = v.normal;
-                let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-                assert!((len - 1.0).abs() < 1e-4, "normal not unit: {n:?}");
+                let n = Vec3::from_array(v.normal);
+                assert!((n.length() - 1.0).abs() < 1e-4, "normal not unit: {n:?}");
             }
         }
     }

@@ -335,10 +335,13 @@ impl ViewportRenderer {
         const WARM_UP_ID: u64 = u64::MAX;
         let mut scene = Scene::default();
         scene.items.push(crate::scene::DrawItem::sphere(
-            [0.0; 3], 0.5, [1.0; 4], true,
+            qp_core::Vec3::ZERO,
+            0.5,
+            [1.0; 4],
+            true,
         ));
         scene.items.push(crate::scene::DrawItem::sphere(
-            [0.0; 3],
+            qp_core::Vec3::ZERO,
             0.5,
             [1.0, 1.0, 1.0, 0.5],
             true,
@@ -442,13 +445,8 @@ impl ViewportRenderer {
         let uniforms = FrameUniforms {
             clip_from_world: scene.camera.clip_from_world(aspect).cols,
             // The key light comes from over the viewer's shoulder, slightly from above.
-            light_dir: [
-                eye[0] * 0.6 + 1.0,
-                eye[1] * 0.6 - 1.5,
-                eye[2] * 0.6 + 3.0,
-                0.0,
-            ],
-            eye: [eye[0], eye[1], eye[2], 1.0],
+            light_dir: [eye.x * 0.6 + 1.0, eye.y * 0.6 - 1.5, eye.z * 0.6 + 3.0, 0.0],
+            eye: [eye.x, eye.y, eye.z, 1.0],
         };
         queue.write_buffer(&target.uniforms, 0, bytemuck::bytes_of(&uniforms));
 

@@ -2,7 +2,9 @@
 //!
 //! Lessons build a [`Scene`]; the renderer draws it. Nothing here knows about lessons.
 
-use crate::math::{Mat4, cross, normalize};
+use qp_core::{Mat3, Vec3};
+
+use crate::math::Mat4;
 
 /// The built-in shapes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -49,24 +51,18 @@ pub struct DrawItem {
 impl DrawItem {
     /// An arrow from `origin` along `direction` (any length > 0) with the given length and colour.
     #[must_use]
-    pub fn arrow(origin: [f32; 3], direction: [f32; 3], length: f32, tint: [f32; 4]) -> Self {
-        let z = normalize(direction);
+    pub fn arrow(origin: Vec3<f32>, direction: Vec3<f32>, length: f32, tint: [f32; 4]) -> Self {
+        let z = direction.normalize_or(Vec3::Z);
         // Any vector not parallel to z gives the other two axes of the arrow's frame.
-        let helper = if z[2].abs() < 0.9 {
-            [0.0, 0.0, 1.0]
-        } else {
-            [1.0, 0.0, 0.0]
-        };
-        let x = normalize(cross(helper, z));
-        let y = cross(z, x);
-        let linear = [
-            [x[0], y[0], z[0] * length],
-            [x[1], y[1], z[1] * length],
-            [x[2], y[2], z[2] * length],
-        ];
+        let helper = if z.z.abs() < 0.9 { Vec3::Z } else { Vec3::X };
+        let x = helper.cross(z).normalize_or(Vec3::Z);
+        let y = z.cross(x);
         Self {
             shape: Shape::Arrow,
-            world_from_body: Mat4::from_linear_translation(linear, origin),
+            world_from_body: Mat4::from_linear_translation(
+                &Mat3::from_cols(x, y, z * length),
+                origin,
+            ),
             tint,
             lit: false,
         }
@@ -76,10 +72,11 @@ impl DrawItem {
 impl DrawItem {
     /// A sphere of radius `r` centred at `center`.
     #[must_use]
-    pub fn sphere(center: [f32; 3], r: f32, tint: [f32; 4], lit: bool) -> Self {
+    pub fn sphere(center: Vec3<f32>, r: f32, tint: [f32; 4], lit: bool) -> Self {
         Self {
             shape: Shape::Sphere,
-            world_from_body: Mat4::from_translation(center).mul(&Mat4::from_scale([r, r, r])),
+            world_from_body: Mat4::from_translation(center)
+                .mul(&Mat4::from_scale(Vec3::new(r, r, r))),
             tint,
             lit,
         }
@@ -87,10 +84,9 @@ impl DrawItem {
 
     /// A cylinder of radius `r` from `a` to `b` (nothing sensible if a = b: check before calling).
     #[must_use]
-    pub fn segment(a: [f32; 3], b: [f32; 3], r: f32, tint: [f32; 4]) -> Self {
-        let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-        let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-        let mut item = Self::arrow(a, d, len, tint);
+    pub fn segment(a: Vec3<f32>, b: Vec3<f32>, r: f32, tint: [f32; 4]) -> Self {
+        let d = b - a;
+        let mut item = Self::arrow(a, d, d.length(), tint);
         item.shape = Shape::Cylinder;
         // Scale the two radial axes (columns 0 and 1) to the radius.
         for c in 0..2 {
@@ -101,6 +97,9 @@ impl DrawItem {
         item
     }
 }
+
+/// The views' background as sRGB hex (a dark blue-grey; the 2D lessons paint the same).
+pub const BACKGROUND: u32 = 0x1B1F27;
 
 /// The world axes' colours as sRGB hex: x red, y green, z blue.
 pub const WORLD_AXIS_COLOURS: [u32; 3] = [0xE5484D, 0x46A758, 0x3E7BFA];
@@ -130,14 +129,48 @@ impl Default for OrbitCamera {
 }
 
 impl OrbitCamera {
+    /// The largest |pitch|, radians: just short of the poles, where the view's "up" would flip.
+    pub const PITCH_LIMIT: f32 = 1.5;
+    /// The nearest distance, world units: the aeroplane (about 2.4 long) still fits the view.
+    pub const DISTANCE_MIN: f32 = 1.5;
+    /// The farthest distance, world units.
+    pub const DISTANCE_MAX: f32 = 30.0;
+
+    /// Turns the camera by `yaw` and `pitch` radians: yaw stays in [−π, π) (short share
+    /// links), pitch within ±[`Self::PITCH_LIMIT`]; non-finite input changes nothing.
+    pub fn orbit(&mut self, yaw: f32, pitch: f32) {
+        if yaw.is_finite() && pitch.is_finite() {
+            let pi = std::f32::consts::PI;
+            self.yaw = (self.yaw + yaw + pi).rem_euclid(std::f32::consts::TAU) - pi;
+            self.pitch = (self.pitch + pitch).clamp(-Self::PITCH_LIMIT, Self::PITCH_LIMIT);
+        }
+    }
+
+    /// Multiplies the distance by `factor`, kept in [[`Self::DISTANCE_MIN`], [`Self::DISTANCE_MAX`]];
+    /// a non-finite or non-positive factor changes nothing.
+    pub fn zoom(&mut self, factor: f32) {
+        if factor.is_finite() && factor > 0.0 {
+            self.distance = (self.distance * factor).clamp(Self::DISTANCE_MIN, Self::DISTANCE_MAX);
+        }
+    }
+
     /// The camera position in world space.
     #[must_use]
-    pub fn eye(&self) -> [f32; 3] {
-        let pitch = self.pitch.clamp(-1.55, 1.55);
+    pub fn eye(&self) -> Vec3<f32> {
+        let pitch = self.pitch.clamp(-Self::PITCH_LIMIT, Self::PITCH_LIMIT);
         let (sy, cy) = self.yaw.sin_cos();
         let (sp, cp) = pitch.sin_cos();
         let d = self.distance.max(0.1);
-        [d * cp * cy, d * cp * sy, d * sp]
+        Vec3::new(d * cp * cy, d * cp * sy, d * sp)
+    }
+
+    /// The camera's right, up and towards-viewer unit vectors in world space (z is up).
+    #[must_use]
+    pub fn view_basis(&self) -> [Vec3<f32>; 3] {
+        let back = self.eye().normalize_or(Vec3::Z);
+        // As `look_at`: right = forward × up with forward = −back, then up = right × forward.
+        let right = (-back).cross(Vec3::Z).normalize_or(Vec3::X);
+        [right, right.cross(-back), back]
     }
 
     /// Maps world coordinates to clip coordinates for a viewport of the given aspect (width / height).
@@ -148,7 +181,7 @@ impl OrbitCamera {
         } else {
             1.0
         };
-        let view = Mat4::look_at(self.eye(), [0.0; 3], [0.0, 0.0, 1.0]);
+        let view = Mat4::look_at(self.eye(), Vec3::ZERO, Vec3::Z);
         // Narrow viewports would crop the object: widen the vertical field instead.
         let fov = if aspect < 1.0 {
             2.0 * ((0.5 * self.fov_y).tan() / aspect).atan()
@@ -162,7 +195,7 @@ impl OrbitCamera {
     /// Where a world point lands in a viewport of this aspect, in normalised device coordinates
     /// (x right and y up, both in [−1, 1] when visible); `None` behind the camera.
     #[must_use]
-    pub fn project(&self, world: [f32; 3], aspect: f32) -> Option<[f32; 2]> {
+    pub fn project(&self, world: Vec3<f32>, aspect: f32) -> Option<[f32; 2]> {
         let [x, y, _, w] = self.clip_from_world(aspect).transform_point4(world);
         (w > 1e-4 && x.is_finite() && y.is_finite()).then(|| [x / w, y / w])
     }
@@ -172,7 +205,7 @@ impl OrbitCamera {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Label {
     /// Where the text is centred, world coordinates.
-    pub position: [f32; 3],
+    pub position: Vec3<f32>,
     /// The text.
     pub text: &'static str,
     /// Linear RGBA colour.
@@ -196,7 +229,7 @@ impl Default for Scene {
     fn default() -> Self {
         Self {
             camera: OrbitCamera::default(),
-            background: crate::mesh::srgb_hex(0x1B1F27),
+            background: crate::mesh::srgb_hex(BACKGROUND),
             items: Vec::new(),
             labels: Vec::new(),
         }
@@ -205,10 +238,9 @@ impl Default for Scene {
 
 impl Scene {
     /// Adds a polyline through `points` as a tube of radius `r` (joints rounded by small spheres).
-    pub fn add_polyline(&mut self, points: &[[f32; 3]], r: f32, tint: [f32; 4]) {
+    pub fn add_polyline(&mut self, points: &[Vec3<f32>], r: f32, tint: [f32; 4]) {
         for w in points.windows(2) {
-            let d = [w[1][0] - w[0][0], w[1][1] - w[0][1], w[1][2] - w[0][2]];
-            if d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > 1e-12 {
+            if (w[1] - w[0]).length_squared() > 1e-12 {
                 self.items.push(DrawItem::segment(w[0], w[1], r, tint));
                 let mut joint = DrawItem::sphere(w[1], r, tint, false);
                 joint.shape = Shape::Dot;
@@ -221,11 +253,10 @@ impl Scene {
     pub fn add_body_axes(&mut self, world_from_body: &Mat4, length: f32) {
         let colours = [0xFF9A9D, 0x9BE3A6, 0x9DBBFF].map(crate::mesh::srgb_hex);
         for (i, tint) in colours.into_iter().enumerate() {
-            let c = world_from_body.cols[i];
-            let dir = [c[0], c[1], c[2]];
-            let len = (dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]).sqrt();
+            let dir = world_from_body.linear_col(i);
+            let len = dir.length();
             if len > 1e-6 && len.is_finite() {
-                let mut item = DrawItem::arrow([0.0; 3], dir, length * len, tint);
+                let mut item = DrawItem::arrow(Vec3::ZERO, dir, length * len, tint);
                 // Thinner: scale the radial axes.
                 for col in 0..2 {
                     for row in 0..3 {
@@ -241,17 +272,59 @@ impl Scene {
     pub fn add_world_axes(&mut self, length: f32) {
         let colours = WORLD_AXIS_COLOURS.map(crate::mesh::srgb_hex);
         for (i, (tint, text)) in colours.into_iter().zip(["x", "y", "z"]).enumerate() {
-            let mut dir = [0.0; 3];
-            dir[i] = 1.0;
+            let dir = [Vec3::X, Vec3::Y, Vec3::Z][i];
             self.items
-                .push(DrawItem::arrow([0.0; 3], dir, length, tint));
-            let mut position = [0.0; 3];
-            position[i] = length * 1.1;
+                .push(DrawItem::arrow(Vec3::ZERO, dir, length, tint));
             self.labels.push(Label {
-                position,
+                position: dir * (length * 1.1),
                 text,
                 tint,
             });
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_view_basis_is_orthonormal_right_handed_and_matches_the_view_matrix() {
+        for (yaw, pitch) in [(0.6, 0.45), (-3.0, 1.5), (2.0, -1.5), (0.0, 0.0)] {
+            let camera = OrbitCamera {
+                yaw,
+                pitch,
+                ..OrbitCamera::default()
+            };
+            let [r, u, b] = camera.view_basis();
+            for v in [r, u, b] {
+                assert!((v.length() - 1.0).abs() < 1e-5, "{v:?}");
+            }
+            assert!(r.dot(u).abs() < 1e-5 && r.dot(b).abs() < 1e-5 && u.dot(b).abs() < 1e-5);
+            assert!(r.cross(u).dot(b) > 0.999, "right × up = towards the viewer");
+            // The view matrix sends the eye's right and up to view-space x and y.
+            let view = Mat4::look_at(camera.eye(), Vec3::ZERO, Vec3::Z);
+            let o = view.transform_point(Vec3::ZERO);
+            assert!((view.transform_point(r) - o).max_abs_diff(Vec3::X) < 1e-5);
+            assert!((view.transform_point(u) - o).max_abs_diff(Vec3::Y) < 1e-5);
+        }
+    }
+
+    #[test]
+    #[allow(clippy::float_cmp, reason = "a clamped value is exactly its limit")]
+    fn orbit_and_zoom_keep_the_camera_in_its_limits() {
+        let mut camera = OrbitCamera::default();
+        camera.orbit(100.0, 100.0);
+        assert!((-std::f32::consts::PI..std::f32::consts::PI).contains(&camera.yaw));
+        assert_eq!(camera.pitch, OrbitCamera::PITCH_LIMIT);
+        camera.orbit(f32::NAN, 0.0);
+        assert!(camera.yaw.is_finite());
+        camera.zoom(1e9);
+        assert_eq!(camera.distance, OrbitCamera::DISTANCE_MAX);
+        camera.zoom(1e-9);
+        assert_eq!(camera.distance, OrbitCamera::DISTANCE_MIN);
+        camera.zoom(f32::INFINITY);
+        camera.zoom(-1.0);
+        assert_eq!(camera.distance, OrbitCamera::DISTANCE_MIN);
     }
 }

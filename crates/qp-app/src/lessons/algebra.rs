@@ -87,7 +87,7 @@ fn identity_row(
     ui.monospace(fmt_q(s, left));
     ui.monospace(fmt_q(s, right));
     if d <= 1e-4 * left.max_abs().max(1.0) {
-        ui.colored_label(egui::Color32::from_rgb(90, 200, 110), s.holds);
+        ui.colored_label(crate::style::palette::HOLDS, s.holds);
     } else {
         ui.colored_label(
             ui.visuals().error_fg_color,

@@ -6,7 +6,7 @@ use qp_render::{DrawItem, Mat4, Scene, Shape};
 use crate::i18n::Strings;
 
 /// The aeroplane's nose tip in body coordinates (traced on the sphere).
-pub const NOSE: [f32; 3] = [1.18, 0.0, 0.0];
+pub const NOSE: Vec3<f32> = Vec3::new(1.18, 0.0, 0.0);
 
 /// An axis and an angle as the user types them, with the last valid quaternion.
 #[derive(Clone, Debug, PartialEq)]
@@ -25,9 +25,8 @@ impl AxisAngleInput {
     /// A valid input; a zero axis falls back to the identity.
     #[must_use]
     pub fn new(axis: [f32; 3], degrees: f32) -> Self {
-        let quat =
-            Quat::from_axis_angle(Vec3::new(axis[0], axis[1], axis[2]), degrees.to_radians())
-                .unwrap_or_else(|_| Quat::identity());
+        let quat = Quat::from_axis_angle(Vec3::from_array(axis), degrees.to_radians())
+            .unwrap_or_else(|_| Quat::identity());
         Self {
             axis,
             degrees,
@@ -38,12 +37,12 @@ impl AxisAngleInput {
 
     /// Re-validates after an edit: a zero or non-finite axis keeps the previous rotation.
     pub fn revalidate(&mut self, s: &'static Strings) {
-        let [x, y, z] = self.axis;
-        if !(x.is_finite() && y.is_finite() && z.is_finite() && self.degrees.is_finite()) {
+        let axis = Vec3::from_array(self.axis);
+        if !(axis.is_finite() && self.degrees.is_finite()) {
             self.error = Some(s.err_not_finite);
             return;
         }
-        match Quat::from_axis_angle(Vec3::new(x, y, z), self.degrees.to_radians()) {
+        match Quat::from_axis_angle(axis, self.degrees.to_radians()) {
             Ok(q) => {
                 self.quat = q;
                 self.error = None;
@@ -54,18 +53,14 @@ impl AxisAngleInput {
 
     /// The unit axis of the last valid rotation (z for the identity).
     #[must_use]
-    pub fn unit_axis(&self) -> [f32; 3] {
-        let [x, y, z] = self.axis;
-        Vec3::new(x, y, z)
-            .normalize()
-            .map_or([0.0, 0.0, 1.0], |n| [n.x, n.y, n.z])
+    pub fn unit_axis(&self) -> Vec3<f32> {
+        Vec3::from_array(self.axis).normalize().unwrap_or(Vec3::Z)
     }
 
     /// The rotation by `fraction` of this angle about the same axis.
     #[must_use]
     pub fn partial(&self, fraction: f32) -> Quat<f32> {
-        let [x, y, z] = self.unit_axis();
-        Quat::from_axis_angle(Vec3::new(x, y, z), fraction * self.degrees.to_radians())
+        Quat::from_axis_angle(self.unit_axis(), fraction * self.degrees.to_radians())
             .unwrap_or_else(|_| Quat::identity())
     }
 
@@ -125,13 +120,13 @@ pub fn format_quat(s: &Strings, q: Quat<f32>) -> String {
 /// The transform of a unit quaternion's rotation as a GPU matrix.
 #[must_use]
 pub fn world_from_body(q: Quat<f32>) -> Mat4 {
-    Mat4::from_linear_translation(q.to_mat3().m, [0.0; 3])
+    Mat4::from_linear_translation(&q.to_mat3(), Vec3::ZERO)
 }
 
 /// The transform of any 3×3 matrix (possibly not a rotation) as a GPU matrix.
 #[must_use]
 pub fn world_from_matrix(m: &Mat3<f32>) -> Mat4 {
-    Mat4::from_linear_translation(m.m, [0.0; 3])
+    Mat4::from_linear_translation(m, Vec3::ZERO)
 }
 
 /// The aeroplane drawn with `world_from_body`, with an opacity (1 = solid, less = ghost).
@@ -173,9 +168,8 @@ pub fn rgba(color: egui::Color32) -> [f32; 4] {
 ///
 /// A third thicker than the world axes: when N lies along one of them, the two coincide and
 /// would z-fight in stripes; the thicker one covers the other instead.
-pub fn add_axis(scene: &mut Scene, axis: [f32; 3], color: egui::Color32) {
-    let n = axis;
-    let mut item = DrawItem::arrow([-n[0] * 1.6, -n[1] * 1.6, -n[2] * 1.6], n, 3.2, rgba(color));
+pub fn add_axis(scene: &mut Scene, axis: Vec3<f32>, color: egui::Color32) {
+    let mut item = DrawItem::arrow(axis * -1.6, axis, 3.2, rgba(color));
     for col in 0..2 {
         for row in 0..3 {
             item.world_from_body.cols[col][row] *= 1.35;
@@ -188,13 +182,13 @@ pub fn add_axis(scene: &mut Scene, axis: [f32; 3], color: egui::Color32) {
 ///
 /// Sampled by angle, not by a fixed count: two full turns stay as smooth as a quarter turn.
 #[must_use]
-pub fn swept_arc(axis: Vec3<f32>, angle: f32, u: Vec3<f32>) -> Vec<[f32; 3]> {
+pub fn swept_arc(axis: Vec3<f32>, angle: f32, u: Vec3<f32>) -> Vec<Vec3<f32>> {
     let steps = ((angle.abs() / 5_f32.to_radians()).ceil() as usize).max(8);
     (0..=steps)
         .map(|i| {
             let f = i as f32 / steps as f32;
             let q = Quat::from_axis_angle(axis, f * angle).unwrap_or_else(|_| Quat::identity());
-            q.mul_vec3(u).to_array()
+            q.mul_vec3(u)
         })
         .collect()
 }
@@ -202,8 +196,8 @@ pub fn swept_arc(axis: Vec3<f32>, angle: f32, u: Vec3<f32>) -> Vec<[f32; 3]> {
 /// The faint unit-sphere shell (radius of the nose) that traces are drawn on.
 pub fn add_sphere_shell(scene: &mut Scene) {
     scene.items.push(DrawItem::sphere(
-        [0.0; 3],
-        NOSE[0],
+        Vec3::ZERO,
+        NOSE.x,
         [0.55, 0.6, 0.7, 0.12],
         true,
     ));
@@ -211,7 +205,7 @@ pub fn add_sphere_shell(scene: &mut Scene) {
 
 /// The nose of the aeroplane after `world_from_body`.
 #[must_use]
-pub fn nose(world_from_body: &Mat4) -> [f32; 3] {
+pub fn nose(world_from_body: &Mat4) -> Vec3<f32> {
     world_from_body.transform_point(NOSE)
 }
 
@@ -250,11 +244,8 @@ mod tests {
     fn a_rotation_axis_along_a_world_axis_covers_it_instead_of_z_fighting() {
         let mut scene = Scene::default();
         scene.add_world_axes(1.7);
-        add_axis(&mut scene, [0.0, 0.0, 1.0], egui::Color32::YELLOW);
-        let radius = |item: &DrawItem| {
-            let c = item.world_from_body.cols[0];
-            (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt()
-        };
+        add_axis(&mut scene, Vec3::Z, egui::Color32::YELLOW);
+        let radius = |item: &DrawItem| item.world_from_body.linear_col(0).length();
         let (world_z, n) = (&scene.items[2], &scene.items[3]);
         assert!(
             radius(n) > 1.3 * radius(world_z),
@@ -271,13 +262,7 @@ mod tests {
             let arc = swept_arc(Vec3::Z, degrees.to_radians(), u);
             let widest = arc
                 .windows(2)
-                .map(|w| {
-                    let v = |p: [f32; 3]| Vec3::new(p[0], p[1], p[2]);
-                    let (a, b) = (v(w[0]), v(w[1]));
-                    (a.dot(b) / (a.length() * b.length()))
-                        .clamp(-1.0, 1.0)
-                        .acos()
-                })
+                .map(|w| w[0].angle_between(w[1]))
                 .fold(0.0_f32, f32::max);
             assert!(widest <= 5.01_f32.to_radians(), "{degrees}°: {widest}");
         }

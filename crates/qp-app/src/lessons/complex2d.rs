@@ -149,7 +149,7 @@ impl Lesson for ComplexLesson {
         let painter = ui.painter_at(rect);
         painter.add(crate::viewport::background(
             rect,
-            egui::Color32::from_rgb(27, 31, 39),
+            crate::style::palette::BACKGROUND,
             cx.has_renderer,
         ));
         let center = rect.center();
@@ -229,7 +229,7 @@ impl Lesson for ComplexLesson {
         let (z1, z2, p) = (self.z1(), self.z2(), self.product());
         let c1 = egui::Color32::from_rgb(80, 160, 255);
         let c2 = egui::Color32::from_rgb(255, 160, 60);
-        let cp = egui::Color32::from_rgb(230, 90, 230);
+        let cp = crate::style::palette::COMPOSED;
         shape(z1, c1, false);
         shape(p, cp, true);
         // Arcs from 1 to z1 (blue) and from z1 on to z1·z2 (orange): the angles add.

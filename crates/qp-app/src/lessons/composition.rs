@@ -1,6 +1,6 @@
 //! Composition: applying R1 (Q1) then R2 (Q2) is the single rotation Q2·Q1 — and order matters.
 
-use qp_core::Quat;
+use qp_core::{Quat, Vec3};
 use qp_render::{OrbitCamera, Scene};
 
 use super::common::{self, AxisAngleInput, format_quat};
@@ -80,7 +80,7 @@ impl CompositionLesson {
 
     /// Orientation at time `t` when the chain is applied in `order` (indices into the chain),
     /// and the axis currently turning about.
-    fn orientation_at(&self, order: &[usize], t: f32) -> (Quat<f32>, [f32; 3], bool) {
+    fn orientation_at(&self, order: &[usize], t: f32) -> (Quat<f32>, Vec3<f32>, bool) {
         let n = order.len();
         let phase = (t.floor() as usize).min(n);
         let f = (t - phase as f32).clamp(0.0, 1.0);
@@ -101,10 +101,9 @@ impl CompositionLesson {
                     .collect::<Vec<_>>(),
             );
             let aa = total.to_axis_angle();
-            let axis = [aa.axis.x, aa.axis.y, aa.axis.z];
             let q =
                 Quat::from_axis_angle(aa.axis, f * aa.angle).unwrap_or_else(|_| Quat::identity());
-            (q, axis, true)
+            (q, aa.axis, true)
         }
     }
 
@@ -114,7 +113,7 @@ impl CompositionLesson {
         common::add_sphere_shell(&mut scene);
         // The nose's path up to now, phase by phase.
         let samples = 48 * (order.len() + 1);
-        let path: Vec<[f32; 3]> = (0..=samples)
+        let path: Vec<Vec3<f32>> = (0..=samples)
             .map(|i| i as f32 / samples as f32 * t)
             .map(|u| common::nose(&common::world_from_body(self.orientation_at(order, u).0)))
             .collect();
@@ -133,9 +132,9 @@ impl CompositionLesson {
         scene.items.push(common::aeroplane(m, 1.0));
         scene.add_body_axes(&m, 1.3);
         let colour = if single {
-            egui::Color32::from_rgb(230, 90, 230)
+            crate::style::palette::COMPOSED
         } else {
-            egui::Color32::from_rgb(255, 210, 63)
+            crate::style::palette::AXIS_N
         };
         common::add_axis(&mut scene, axis, colour);
         scene

@@ -3,7 +3,7 @@
 
 use std::hint::black_box;
 
-use qp_core::cost::{self, CostGroup, CostRow, Standing};
+use qp_core::cost::{self, CostGroup, CostRow, Representation, Standing};
 use qp_core::{Mat3, Quat, Vec3};
 
 use super::{Lesson, LessonContext};
@@ -17,8 +17,16 @@ const BATCH: usize = 200_000;
 #[derive(Clone, Debug)]
 struct Timing {
     name: &'static str,
+    /// The core function timed, as the cost table names it.
+    function: &'static str,
     ns: f64,
 }
+
+/// The pairs of timings the page compares with their operation counts: composition, rotation.
+const COMPARED: [(&str, &str); 2] = [
+    (cost::MAT3_MUL_MAT3, cost::QUAT_MUL_QUAT),
+    (cost::QUAT_MUL_VEC3, cost::MAT3_MUL_VEC3),
+];
 
 /// State of the cost lesson.
 #[derive(Default)]
@@ -77,18 +85,22 @@ fn run_benchmark(s: &'static Strings) -> Vec<Timing> {
     vec![
         Timing {
             name: s.bench_compose_m,
+            function: COMPARED[0].0,
             ns: compose_m,
         },
         Timing {
             name: s.bench_compose_q,
+            function: COMPARED[0].1,
             ns: compose_q,
         },
         Timing {
             name: s.bench_rotate_m,
+            function: COMPARED[1].1,
             ns: rotate_m,
         },
         Timing {
             name: s.bench_rotate_q,
+            function: COMPARED[1].0,
             ns: rotate_q,
         },
     ]
@@ -132,14 +144,18 @@ impl Lesson for CostLesson {
         ui.label(s.cost_intro);
         ui.separator();
         ui.strong(s.memory_title);
-        let names = [s.mem_matrix, s.mem_quat, s.mem_axis_angle, s.mem_rotvec];
         egui::Grid::new("memory").striped(true).show(ui, |ui| {
             ui.label("");
             ui.label(s.measured);
             ui.label(s.lecture);
             ui.end_row();
-            for (row, name) in cost::memory_table().iter().zip(names) {
-                ui.label(name);
+            for row in cost::memory_table() {
+                ui.label(match row.representation {
+                    Representation::Matrix => s.mem_matrix,
+                    Representation::Quaternion => s.mem_quat,
+                    Representation::AxisAngle => s.mem_axis_angle,
+                    Representation::RotationVector => s.mem_rotvec,
+                });
                 ui.monospace(row.numbers.to_string());
                 ui.monospace(row.lecture.to_string());
                 ui.end_row();
@@ -195,7 +211,7 @@ impl Lesson for CostLesson {
                                     match r.lecture {
                                         Some(l) if r.matches_lecture() => {
                                             ui.colored_label(
-                                                egui::Color32::from_rgb(90, 200, 110),
+                                                crate::style::palette::HOLDS,
                                                 format!(
                                                     "{} ({})",
                                                     s.same_as_lecture,
@@ -239,7 +255,7 @@ impl Lesson for CostLesson {
                         s.many_vectors_formula
                     ));
                     ui.separator();
-                    timings_ui(&self.timings, ui, s);
+                    timings_ui(&self.timings, rows, ui, s);
                 });
             });
     }
@@ -272,7 +288,7 @@ fn standing_label(ui: &mut egui::Ui, s: &'static Strings, row: &CostRow, rows: &
     }
 }
 
-fn timings_ui(timings: &[Timing], ui: &mut egui::Ui, s: &'static Strings) {
+fn timings_ui(timings: &[Timing], rows: &[CostRow], ui: &mut egui::Ui, s: &'static Strings) {
     {
         ui.heading(s.benchmark_title);
         if timings.is_empty() {
@@ -291,28 +307,72 @@ fn timings_ui(timings: &[Timing], ui: &mut egui::Ui, s: &'static Strings) {
                 ui.monospace(format!("{} ns", crate::num::fixed(s, t.ns, 2)));
             });
         }
-        let ratio = |a: usize, b: usize| timings[a].ns / timings[b].ns.max(1e-12);
-        ui.label(format!(
-            "{} {} ({} 45 / 28 = {})",
-            s.tag(s.ratio_compose),
-            crate::num::fixed(s, ratio(0, 1), 2),
-            s.op_ratio,
-            crate::num::fixed(s, 45.0 / 28.0, 2)
-        ));
-        ui.label(format!(
-            "{} {} ({} 30 / 15 = {})",
-            s.tag(s.ratio_rotate),
-            crate::num::fixed(s, ratio(3, 2), 2),
-            s.op_ratio,
-            crate::num::fixed(s, 2.0, 2)
-        ));
+        for ((slower, faster), what) in COMPARED.into_iter().zip([s.ratio_compose, s.ratio_rotate])
+        {
+            if let Some(line) = ratio_line(timings, rows, slower, faster, s) {
+                ui.label(format!("{} {line}", s.tag(what)));
+            }
+        }
         ui.label(s.why_times_differ);
     }
+}
+
+/// "measured (operations a / b = r)" for two timed functions, the operation totals from the counted table.
+fn ratio_line(
+    timings: &[Timing],
+    rows: &[CostRow],
+    slower: &str,
+    faster: &str,
+    s: &Strings,
+) -> Option<String> {
+    let time = |f: &str| timings.iter().find(|t| t.function == f).map(|t| t.ns);
+    let ops = |f: &str| cost::counts_of(rows, f).map(|c| c.total());
+    let (a, b) = (ops(slower)?, ops(faster)?);
+    let measured = time(slower)? / time(faster)?.max(1e-12);
+    let counted = a as f64 / b as f64;
+    Some(format!(
+        "{} ({} {a} / {b} = {})",
+        crate::num::fixed(s, measured, 2),
+        s.op_ratio,
+        crate::num::fixed(s, counted, 2)
+    ))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_compared_ratios_are_the_counted_ones() {
+        let rows = cost::cost_table();
+        let timings: Vec<Timing> = [
+            ("Mat3 * Mat3", 3.0),
+            ("Quat * Quat", 2.0),
+            ("Mat3::mul_vec3", 1.0),
+            ("Quat::mul_vec3", 2.0),
+        ]
+        .into_iter()
+        .map(|(function, ns)| Timing {
+            name: "",
+            function,
+            ns,
+        })
+        .collect();
+        let s = crate::i18n::Lang::En.strings();
+        // The lecture's counts: 27 + 18 = 45 against 16 + 12 = 28 for a composition.
+        let compose = ratio_line(&timings, &rows, COMPARED[0].0, COMPARED[0].1, s).unwrap();
+        assert_eq!(compose, format!("1.50 ({} 45 / 28 = 1.61)", s.op_ratio));
+        let rotate = ratio_line(&timings, &rows, COMPARED[1].0, COMPARED[1].1, s).unwrap();
+        let (q, m) = (
+            cost::counts_of(&rows, "Quat::mul_vec3").unwrap().total(),
+            cost::counts_of(&rows, "Mat3::mul_vec3").unwrap().total(),
+        );
+        assert_eq!(m, 15);
+        assert!(
+            rotate.starts_with("2.00 (") && rotate.contains(&format!("{q} / 15 =")),
+            "{rotate}"
+        );
+    }
 
     #[test]
     fn formulas_are_spelled_in_characters_the_fonts_have() {

@@ -2,7 +2,7 @@
 //! squad through keyframes.
 
 use qp_core::interp::{self, Method};
-use qp_core::{EulerSequence, Mat3, Quat, Squad};
+use qp_core::{EulerSequence, Mat3, Quat, Squad, Vec3};
 use qp_render::{DrawItem, OrbitCamera, Scene};
 
 use super::common::{self, AxisAngleInput};
@@ -14,7 +14,7 @@ use crate::timeline::Timeline;
 use crate::viewport;
 
 /// Euler convention used by the naive Euler-angle lerp (aerospace yaw–pitch–roll).
-const EULER: &str = "ZYX";
+const EULER: EulerSequence = EulerSequence::ZYX;
 /// Samples of each curve (paths and plots).
 const SAMPLES: usize = 64;
 
@@ -63,14 +63,12 @@ impl Shown {
         }
     }
 
-    fn method(self, long_path: bool) -> Method {
-        let seq: EulerSequence = EULER.parse().unwrap_or_else(|_| EulerSequence::all()[0]);
+    fn method(self) -> Method {
         match self {
-            Self::Slerp if long_path => Method::SlerpLong,
             Self::Slerp => Method::Slerp,
             Self::Nlerp => Method::Nlerp,
             Self::Lerp => Method::Lerp,
-            Self::Euler => Method::EulerLerp(seq),
+            Self::Euler => Method::EulerLerp(EULER),
             Self::Matrix => Method::MatrixLerp,
         }
     }
@@ -159,29 +157,27 @@ impl InterpolationLesson {
         (self.start.quat.cast(), self.end.quat.cast())
     }
 
+    /// The core's method for `shown`, with the endpoints it runs between (the long way when asked).
+    fn method_between(&self, shown: Shown) -> (Method, Quat<f64>, Quat<f64>) {
+        let (q0, q1) = self.endpoints();
+        let (method, q1) = if self.long_path {
+            shown.method().long_way(q1)
+        } else {
+            (shown.method(), q1)
+        };
+        (method, q0, q1)
+    }
+
     /// The matrix of `shown` at `t` (not always a rotation: that is the point).
     fn matrix_at(&self, shown: Shown, t: f64) -> Mat3<f32> {
-        let (q0, q1) = self.endpoints();
-        let q1 = if self.long_path && shown == Shown::Lerp {
-            -q1
-        } else {
-            q1
-        };
-        let m = shown
-            .method(self.long_path)
-            .eval_mat3(q0, q1, t)
-            .cast::<f32>();
+        let (method, q0, q1) = self.method_between(shown);
+        let m = method.eval_mat3(q0, q1, t).cast::<f32>();
         if m.is_finite() { m } else { Mat3::identity() }
     }
 
     fn rotation_at(&self, shown: Shown, t: f64) -> Quat<f64> {
-        let (q0, q1) = self.endpoints();
-        let q1 = if self.long_path && shown == Shown::Lerp {
-            -q1
-        } else {
-            q1
-        };
-        shown.method(self.long_path).eval(q0, q1, t)
+        let (method, q0, q1) = self.method_between(shown);
+        method.eval(q0, q1, t)
     }
 
     fn squad(&self) -> Option<Squad<f64>> {
@@ -202,7 +198,7 @@ impl InterpolationLesson {
             ..Curves::default()
         };
         for m in Shown::ALL {
-            let nose: Vec<[f32; 3]> = (0..=SAMPLES)
+            let nose: Vec<Vec3<f32>> = (0..=SAMPLES)
                 .map(|i| common::nose(&common::world_from_matrix(&self.matrix_at(m, at(i)))))
                 .collect();
             let mut path = Scene::default();
@@ -217,14 +213,8 @@ impl InterpolationLesson {
                     ]
                 })
                 .collect();
-            let (a, b) = self.endpoints();
-            let b = if self.long_path && m == Shown::Lerp {
-                -b
-            } else {
-                b
-            };
-            curves.speeds[m as usize] = m
-                .method(self.long_path)
+            let (method, a, b) = self.method_between(m);
+            curves.speeds[m as usize] = method
                 .speed_profile(a, b, SAMPLES + 1)
                 .iter()
                 .enumerate()
@@ -285,14 +275,14 @@ impl InterpolationLesson {
                 .push(common::aeroplane(common::world_from_body(k.cast()), 0.18));
         }
         let n = SAMPLES * self.keys.len();
-        let squad_path: Vec<[f32; 3]> = (0..=n)
+        let squad_path: Vec<Vec3<f32>> = (0..=n)
             .map(|i| spline.eval(i as f64 / n as f64 * last))
             .map(|q| common::nose(&common::world_from_body(q.cast())))
             .collect();
         scene.add_polyline(&squad_path, 0.016, common::rgba(Shown::Slerp.color()));
         // Piecewise slerp through the same keys: continuous, but with a kink at every key.
         let keys = spline.keys();
-        let piecewise: Vec<[f32; 3]> = (0..=n)
+        let piecewise: Vec<Vec3<f32>> = (0..=n)
             .map(|i| {
                 let u = i as f64 / n as f64 * last;
                 let j = (u.floor() as usize).min(keys.len() - 2);

@@ -12,6 +12,8 @@ mod sphere3;
 mod stability;
 
 pub use crate::command::Command;
+use qp_render::OrbitCamera;
+
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::timeline::Timeline;
@@ -100,13 +102,13 @@ pub trait Lesson {
 }
 
 /// The camera of a viewport as a link stores it (`key` = yaw, pitch, distance).
-pub fn visit_camera(v: &mut dyn Visitor, key: &'static str, camera: &mut qp_render::OrbitCamera) {
+pub fn visit_camera(v: &mut dyn Visitor, key: &'static str, camera: &mut OrbitCamera) {
     let mut c = [camera.yaw, camera.pitch, camera.distance];
-    v.floats(key, &mut c, -7.0..=30.0);
-    // Ranges per component: the viewport keeps pitch in ±1.5 and distance in [1.5, 30].
+    v.floats(key, &mut c, -7.0..=OrbitCamera::DISTANCE_MAX);
+    // Per component, the viewport's own limits (a yaw beyond ±2π is still the same view).
     camera.yaw = c[0].clamp(-7.0, 7.0);
-    camera.pitch = c[1].clamp(-1.5, 1.5);
-    camera.distance = c[2].clamp(1.5, 30.0);
+    camera.pitch = c[1].clamp(-OrbitCamera::PITCH_LIMIT, OrbitCamera::PITCH_LIMIT);
+    camera.distance = c[2].clamp(OrbitCamera::DISTANCE_MIN, OrbitCamera::DISTANCE_MAX);
 }
 
 /// Every lesson, in the order the side panel lists them. Adding a lesson is one line here.

@@ -73,7 +73,7 @@ impl Default for RepresentLesson {
         // Yaw, pitch, roll (intrinsic ZYX): the convention most students meet first.
         let seq = EulerSequence::all()
             .iter()
-            .position(|q| q.to_string() == "ZYX")
+            .position(|q| *q == EulerSequence::ZYX)
             .unwrap_or(0) as u64;
         let q = Quat::from_euler(
             sequence(seq),
@@ -294,15 +294,6 @@ impl RepresentLesson {
         }
     }
 
-    /// How close the middle angle is to its singular value (1: locked).
-    fn lock_closeness(seq: EulerSequence, middle: f64) -> f64 {
-        if seq.is_tait_bryan() {
-            middle.sin().abs()
-        } else {
-            middle.cos().abs()
-        }
-    }
-
     /// The angles drawn: during the demonstration, angle 1 then angle 3 swing by 40°.
     fn drawn_angles(&self, s: &Strings) -> [f64; 3] {
         let mut a = self.euler_angles(s).angles;
@@ -336,16 +327,14 @@ impl RepresentLesson {
         };
         let mut carried = Quat::<f64>::identity();
         for (k, (axis, angle)) in axes.iter().zip(angles).enumerate() {
-            let mut e = [0.0; 3];
-            e[axis.index()] = 1.0;
-            let d = carried.mul_vec3(Vec3::new(e[0], e[1], e[2]));
+            let e = axis.unit();
+            let d = carried.mul_vec3(e);
             let radius = 1.75 - 0.2 * k as f64;
             // Coloured by their place in the sequence, not by axis: red, green and blue are the world's.
             let color = crate::style::palette::GIMBALS[k];
             scene.add_polyline(&ring(d, carried, radius), 0.022, common::rgba(color));
-            common::add_axis(&mut scene, [d.x as f32, d.y as f32, d.z as f32], color);
-            let turn = Quat::from_axis_angle(Vec3::new(e[0], e[1], e[2]), angle)
-                .unwrap_or_else(|_| Quat::identity());
+            common::add_axis(&mut scene, d.cast(), color);
+            let turn = Quat::from_axis_angle(e, angle).unwrap_or_else(|_| Quat::identity());
             carried *= turn;
         }
         scene
@@ -353,7 +342,7 @@ impl RepresentLesson {
 }
 
 /// A circle of `radius` about direction `d`, turning with `frame` (so it shows the gimbal's angle).
-fn ring(d: Vec3<f64>, frame: Quat<f64>, radius: f64) -> Vec<[f32; 3]> {
+fn ring(d: Vec3<f64>, frame: Quat<f64>, radius: f64) -> Vec<Vec3<f32>> {
     let helper = if d.x.abs() < 0.9 {
         Vec3::new(1.0, 0.0, 0.0)
     } else {
@@ -367,8 +356,7 @@ fn ring(d: Vec3<f64>, frame: Quat<f64>, radius: f64) -> Vec<[f32; 3]> {
     (0..=72)
         .map(|i| {
             let a = f64::from(i) / 72.0 * std::f64::consts::TAU;
-            let p = (u * a.cos() + v * a.sin()) * radius;
-            [p.x as f32, p.y as f32, p.z as f32]
+            ((u * a.cos() + v * a.sin()) * radius).cast()
         })
         .collect()
 }
@@ -553,7 +541,7 @@ impl Lesson for RepresentLesson {
         }
         self.refusal_ui(ui, s, Group::Euler);
         let angles = self.euler_angles(s).angles;
-        let closeness = Self::lock_closeness(seq, angles[1]);
+        let closeness = seq.gimbal_lock_closeness(angles[1]);
         if closeness > 0.995 {
             ui.colored_label(ui.visuals().warn_fg_color, s.gimbal_locked);
         } else {
@@ -562,9 +550,9 @@ impl Lesson for RepresentLesson {
         ui.horizontal(|ui| {
             if ui.button(s.gimbal_demo).clicked() {
                 // Put the middle angle at its singular value, then swing angle 1, then angle 3.
-                let middle = if seq.is_tait_bryan() { 90.0_f64 } else { 0.0 };
+                let middle: f64 = seq.singular_middle_angle();
                 let u = self.unit();
-                self.fields.euler[1] = show(self.decimal_comma, middle.to_radians() / u);
+                self.fields.euler[1] = show(self.decimal_comma, middle / u);
                 self.edited(Group::Euler, s);
                 self.timeline.t = 0.0;
                 self.timeline.playing = true;
@@ -747,7 +735,7 @@ mod tests {
 
     #[test]
     fn every_convention_reads_back_the_same_rotation_for_random_rotations() {
-        let mut rng = qp_core::stability::SplitMix64::new(11);
+        let mut rng = qp_core::rng::SplitMix64::new(11);
         for _ in 0..200 {
             let mut l = lesson();
             let axis = rng.unit_vec3();
@@ -786,7 +774,7 @@ mod tests {
             l.fields.euler[1] = show(false, middle);
             l.edited(Group::Euler, &EN);
             let a = l.euler_angles(&EN).angles;
-            assert!(RepresentLesson::lock_closeness(seq, a[1]) > 0.999, "{seq}");
+            assert!(seq.gimbal_lock_closeness(a[1]) > 0.999, "{seq}");
         }
     }
 }

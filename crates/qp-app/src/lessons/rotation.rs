@@ -1,7 +1,7 @@
 //! Rotation by a quaternion: Q = cos Φ + sin Φ N turns space by 2Φ about N.
 
 use qp_core::{Quat, Vec3};
-use qp_render::{DrawItem, Mat4, OrbitCamera, Scene, Shape};
+use qp_render::{DrawItem, OrbitCamera, Scene};
 
 use super::common;
 use super::{Lesson, LessonContext};
@@ -62,45 +62,33 @@ impl RotationLesson {
 
     /// U' = Q(0+U)Q*, computed with the lecture's sandwich.
     fn u_image(&self) -> Vec3<f32> {
-        self.quat()
-            .rotate_sandwich(Vec3::new(self.u[0], self.u[1], self.u[2]))
+        self.quat().rotate_sandwich(Vec3::from_array(self.u))
     }
 
     fn scene(&self) -> Scene {
         let mut scene = Scene::default();
         scene.add_world_axes(1.7);
         let q = self.quat();
-        let m = q.to_mat3().m;
-        scene.items.push(DrawItem {
-            shape: Shape::Aeroplane,
-            world_from_body: Mat4::from_linear_translation(m, [0.0; 3]),
-            tint: [1.0; 4],
-            lit: true,
-        });
-        common::add_axis(
-            &mut scene,
-            self.axis.to_array(),
-            egui::Color32::from_rgb(0xFF, 0xD2, 0x3F),
-        );
+        scene
+            .items
+            .push(common::aeroplane(common::world_from_body(q), 1.0));
+        common::add_axis(&mut scene, self.axis, crate::style::palette::AXIS_N);
         // U (white) and its image U' (cyan), with the arc U' sweeps about N.
-        let u = Vec3::new(self.u[0], self.u[1], self.u[2]);
+        let u = Vec3::from_array(self.u);
         let u_len = u.length();
         if u_len > 1e-3 {
-            scene.items.push(DrawItem::arrow(
-                [0.0; 3],
-                self.u,
-                u_len,
-                [1.0, 1.0, 1.0, 1.0],
-            ));
+            scene
+                .items
+                .push(DrawItem::arrow(Vec3::ZERO, u, u_len, [1.0, 1.0, 1.0, 1.0]));
             let v = self.u_image();
             scene.items.push(DrawItem::arrow(
-                [0.0; 3],
-                [v.x, v.y, v.z],
+                Vec3::ZERO,
+                v,
                 u_len,
-                qp_render::mesh::srgb_hex(0x35D0E0),
+                common::rgba(crate::style::palette::IMAGE),
             ));
             let arc = common::swept_arc(self.axis, self.angle(), u);
-            scene.add_polyline(&arc, 0.012, qp_render::mesh::srgb_hex(0x35D0E0));
+            scene.add_polyline(&arc, 0.012, common::rgba(crate::style::palette::IMAGE));
         }
         scene
     }

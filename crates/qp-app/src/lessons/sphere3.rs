@@ -5,7 +5,7 @@
 //! great circle) is an arc of a circle, and the rotations about one axis,
 //! cos(θ/2) + sin(θ/2) N, trace a great circle through 1 and −1.
 
-use qp_core::{Path, Quat, interp};
+use qp_core::{Path, Quat, Vec3, interp};
 use qp_render::{DrawItem, OrbitCamera, Scene};
 
 use super::common::{self, AxisAngleInput, format_quat};
@@ -46,15 +46,15 @@ impl Default for Sphere3Lesson {
 
 impl Sphere3Lesson {
     /// Stereographic projection of a unit quaternion from the chosen pole; `None` near the pole.
-    fn project(&self, q: Quat<f32>) -> Option<[f32; 3]> {
+    fn project(&self, q: Quat<f32>) -> Option<Vec3<f32>> {
         // From P = −1: (x, y, z)/(1 + w). From P = −k: (w, x, y)/(1 + z).
         let (coords, d) = if self.from_minus_k {
-            ([q.w, q.x, q.y], 1.0 + q.z)
+            (Vec3::new(q.w, q.x, q.y), 1.0 + q.z)
         } else {
-            ([q.x, q.y, q.z], 1.0 + q.w)
+            (Vec3::new(q.x, q.y, q.z), 1.0 + q.w)
         };
-        let p = coords.map(|c| c / d);
-        (d > 1e-4 && p.iter().map(|c| c * c).sum::<f32>().sqrt() < FAR).then_some(p)
+        let p = coords / d;
+        (d > 1e-4 && p.length() < FAR).then_some(p)
     }
 
     /// A curve on S³, projected, cut where it runs off to infinity.
@@ -65,7 +65,7 @@ impl Sphere3Lesson {
         r: f32,
         color: egui::Color32,
     ) {
-        let mut run: Vec<[f32; 3]> = Vec::new();
+        let mut run: Vec<Vec3<f32>> = Vec::new();
         for q in points {
             if let Some(p) = self.project(q) {
                 run.push(p);
@@ -100,12 +100,7 @@ impl Sphere3Lesson {
             let h = i as f32 / 400.0 * std::f32::consts::TAU;
             Quat::new(h.cos(), h.sin() * n[0], h.sin() * n[1], h.sin() * n[2])
         });
-        self.add_curve(
-            &mut scene,
-            family,
-            0.012,
-            egui::Color32::from_rgb(255, 210, 63),
-        );
+        self.add_curve(&mut scene, family, 0.012, crate::style::palette::AXIS_N);
         // The whole great circle through q0 and q1 (dim), and the slerp arc (bright).
         let (a, b) = (q0.cast::<f64>(), q1.cast::<f64>());
         let b = if a.dot(b) < 0.0 { -b } else { b };
@@ -227,10 +222,9 @@ mod tests {
             let h = i as f32 / 50.0 * std::f32::consts::TAU;
             let q = Quat::new(h.cos(), h.sin() * n[0], h.sin() * n[1], h.sin() * n[2]);
             let p = lesson.project(q).expect("finite");
-            let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-            assert!((r - 1.0).abs() < 1e-5 && p[2].abs() < 1e-6, "{p:?}");
+            assert!((p.length() - 1.0).abs() < 1e-5 && p.z.abs() < 1e-6, "{p:?}");
         }
-        assert_eq!(lesson.project(Quat::identity()), Some([1.0, 0.0, 0.0]));
+        assert_eq!(lesson.project(Quat::identity()), Some(Vec3::X));
     }
 
     #[test]
@@ -239,10 +233,10 @@ mod tests {
             from_minus_k: false,
             ..Sphere3Lesson::default()
         };
-        assert_eq!(lesson.project(Quat::identity()), Some([0.0; 3]));
+        assert_eq!(lesson.project(Quat::identity()), Some(Vec3::ZERO));
         assert_eq!(lesson.project(-Quat::identity()), None);
         let half = Quat::new(0.0, 0.6, 0.0, 0.8);
         let p = lesson.project(half).expect("finite");
-        assert!(((p[0] * p[0] + p[2] * p[2]).sqrt() - 1.0).abs() < 1e-6);
+        assert!((p.length() - 1.0).abs() < 1e-6 && p.y == 0.0, "{p:?}");
     }
 }

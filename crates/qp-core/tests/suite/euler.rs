@@ -134,3 +134,37 @@ fn gimbal_lock_of_yaw_pitch_roll() {
     assert!(e.gimbal_lock && e.angles == [0.0, 0.0, 0.0]);
     let _ = Vec3::<f64>::X;
 }
+
+#[test]
+fn named_conventions_are_their_names() {
+    for (seq, name) in [
+        (EulerSequence::ZYX, "ZYX"),
+        (EulerSequence::XYZ, "XYZ"),
+        (EulerSequence::ZXZ, "ZXZ"),
+    ] {
+        assert_eq!(seq.to_string(), name);
+        assert_eq!(name.parse::<EulerSequence>().unwrap(), seq);
+        assert!(EulerSequence::all().contains(&seq), "{name}");
+    }
+}
+
+#[test]
+fn the_singular_middle_angle_is_where_the_conversion_reports_gimbal_lock() {
+    for seq in EulerSequence::all() {
+        let singular: f64 = seq.singular_middle_angle();
+        assert!(
+            (seq.gimbal_lock_closeness(singular) - 1.0).abs() < 1e-15,
+            "{seq}"
+        );
+        // Exactly there, the conversion flags the lock; a degree away it does not.
+        let locked = Quat::from_euler(seq, [0.4, singular, -0.7]).to_euler(seq);
+        assert!(locked.gimbal_lock, "{seq}");
+        let free = Quat::from_euler(seq, [0.4, singular + 1_f64.to_radians(), -0.7]).to_euler(seq);
+        assert!(!free.gimbal_lock, "{seq}");
+        let closeness = seq.gimbal_lock_closeness(free.angles[1]);
+        assert!(closeness > 0.999 && closeness < 1.0, "{seq}: {closeness}");
+        // Farthest from the lock, the closeness is 0.
+        let far = singular + FRAC_PI_2;
+        assert!(seq.gimbal_lock_closeness(far) < 1e-15, "{seq}");
+    }
+}

@@ -238,3 +238,26 @@ fn nearest_rotation_refuses_what_has_no_rotation_part() {
         .unwrap();
     assert!(r.orthogonality_error() < 1e-6 && (r.determinant() - 1.0).abs() < 1e-6);
 }
+
+proptest! {
+    #![proptest_config(cases(64))]
+
+    #[test]
+    fn the_long_way_is_the_other_arc_for_slerp_and_lerp_and_changes_nothing_else(
+        a in unit_quat(), b in unit_quat(), t in 0.05f64..0.95
+    ) {
+        let b = if a.dot(b) < 0.0 { -b } else { b };
+        let (m, end) = Method::Slerp.long_way(b);
+        prop_assert_eq!(m, Method::SlerpLong);
+        prop_assert!(qclose(m.eval(a, end, t), slerp(a, b, t, Path::Long), 1e-12));
+        // Lerp towards −Q₁ passes nearer the origin than towards Q₁: the longer chord.
+        let (m, end) = Method::Lerp.long_way(b);
+        prop_assert!(m.eval(a, end, 0.5).norm() <= Method::Lerp.eval(a, b, 0.5).norm() + 1e-12);
+        prop_assert!(qclose(end, -b, 0.0));
+        for m in [Method::Nlerp, Method::EulerLerp(qp_core::EulerSequence::ZYX), Method::MatrixLerp] {
+            let (same, end) = m.long_way(b);
+            prop_assert_eq!(same, m);
+            prop_assert!(qclose(end, b, 0.0));
+        }
+    }
+}

@@ -259,3 +259,46 @@ fn a_power_belongs_to_the_quaternion_not_to_its_rotation() {
     // The canonical sign gives the rotation's power, whichever sign one starts from.
     assert!((-q).canonical().powf(0.5).same_rotation(a, 1e-12));
 }
+
+proptest! {
+    #![proptest_config(cases(256))]
+
+    #[test]
+    fn the_axis_and_angle_as_written_keep_the_sign_and_the_rotation(q in unit_quat(), scale in 0.01f64..100.0) {
+        let (axis, angle) = qp_core::AxisAngle::as_written(q * scale);
+        let axis = axis.expect("a random quaternion has a vector part");
+        prop_assert!((0.0..=2.0 * PI).contains(&angle));
+        // The same quaternion back, sign included (not only the same rotation).
+        let back = Quat::from_axis_angle(axis, angle).unwrap();
+        prop_assert!(qclose(back, q, 1e-12), "{back:?} vs {q:?}");
+        // −Q: the other way round, 2π − θ about −N.
+        let (minus_axis, minus_angle) = qp_core::AxisAngle::as_written(-q);
+        prop_assert!(vclose(minus_axis.unwrap(), -axis, 1e-12));
+        prop_assert!((minus_angle - (2.0 * PI - angle)).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn the_identity_as_written_has_no_axis_and_its_negative_is_a_full_turn() {
+    assert_eq!(
+        qp_core::AxisAngle::as_written(Quat::<f64>::IDENTITY),
+        (None, 0.0)
+    );
+    assert_eq!(
+        qp_core::AxisAngle::as_written(-Quat::<f64>::IDENTITY),
+        (None, 2.0 * PI)
+    );
+}
+
+#[test]
+fn normalize_or_falls_back_only_without_a_direction() {
+    let v = Vec3::new(3.0_f32, 0.0, 4.0);
+    assert_eq!(v.normalize_or(Vec3::Z), Vec3::new(0.6, 0.0, 0.8));
+    for bad in [
+        Vec3::ZERO,
+        Vec3::new(f32::NAN, 1.0, 0.0),
+        Vec3::new(f32::INFINITY, 0.0, 0.0),
+    ] {
+        assert_eq!(bad.normalize_or(Vec3::Y), Vec3::Y, "{bad:?}");
+    }
+}

@@ -1,8 +1,9 @@
 //! The lecture's stability claim, tested honestly on a deterministic f32 experiment.
 
 use qp_core::Mat3;
+use qp_core::rng::SplitMix64;
 use qp_core::stability::{
-    SplitMix64, StabilityConfig, StabilityStep, compose_random_rotations, reorthonormalize_report,
+    StabilityConfig, StabilityStep, compose_random_rotations, reorthonormalize_report,
 };
 
 fn max_of(run: &[StabilityStep], f: impl Fn(&StabilityStep) -> f64) -> f64 {
