@@ -55,15 +55,25 @@ fn every_lesson_in_its_default_state() {
 }
 
 #[test]
-fn the_chrome_with_the_lesson_list() {
+fn the_chrome_and_every_lesson_listed() {
+    // The list names every registered lesson (the layout test checks none is cut).
     let render_state = qp_tests::lavapipe_render_state();
     let app = PlaygroundApp::new(Lang::En, GpuInfo::install(&render_state));
-    let mut h = qp_tests::app_harness(app, (1000.0, 640.0), render_state);
-    h.run();
-    for id in h.state().lesson_ids() {
-        let title = h.state().lesson_title(id).expect("a registered lesson");
-        let _ = h.get_by_label(title);
+    let mut listed = qp_tests::app_harness(app, (1000.0, 640.0), render_state);
+    listed.run();
+    for id in listed.state().lesson_ids() {
+        let title = listed.state().lesson_title(id).expect("a registered lesson");
+        let _ = listed.get_by_label(title);
     }
+    drop(listed);
+    // The snapshot: the whole side panel around a lesson, down to the GPU line (language,
+    // help, text size, reset, share), but not the list, so that a new lesson changes no PNG.
+    let render_state = qp_tests::lavapipe_render_state();
+    let mut app = PlaygroundApp::new(Lang::En, GpuInfo::install(&render_state));
+    app.set_lesson_list(false);
+    let mut h = qp_tests::app_harness(app, (1000.0, 820.0), render_state);
+    h.run();
+    let _ = h.get_by_label("Copy embed code");
     h.snapshot_options("chrome", &qp_tests::snapshot_options());
 }
 
