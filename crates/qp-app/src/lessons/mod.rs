@@ -1,15 +1,6 @@
 //! Lessons: one file each, implementing [`Lesson`], registered once in [`registry`].
 
-mod algebra;
 mod common;
-mod complex2d;
-mod composition;
-mod cost;
-mod interpolation;
-mod represent;
-mod rotation;
-mod sphere3;
-mod stability;
 
 pub use crate::command::Command;
 use qp_render::OrbitCamera;
@@ -111,18 +102,28 @@ pub fn visit_camera(v: &mut dyn Visitor, key: &'static str, camera: &mut OrbitCa
     camera.distance = c[2].clamp(OrbitCamera::DISTANCE_MIN, OrbitCamera::DISTANCE_MAX);
 }
 
-/// Every lesson, in the order the side panel lists them. Adding a lesson is one line here.
-#[must_use]
-pub fn registry() -> Vec<Box<dyn Lesson>> {
-    vec![
-        Box::new(complex2d::ComplexLesson::default()),
-        Box::new(algebra::AlgebraLesson::default()),
-        Box::new(rotation::RotationLesson::default()),
-        Box::new(composition::CompositionLesson::default()),
-        Box::new(interpolation::InterpolationLesson::default()),
-        Box::new(represent::RepresentLesson::default()),
-        Box::new(sphere3::Sphere3Lesson::default()),
-        Box::new(cost::CostLesson::default()),
-        Box::new(stability::StabilityLesson::default()),
-    ]
+/// Declares each lesson's module and lists the lessons in `registry()`: one line per lesson.
+macro_rules! lessons {
+    ($($module:ident::$lesson:ident),+ $(,)?) => {
+        $(mod $module;)+
+
+        /// Every lesson, in the order the side panel lists them.
+        #[must_use]
+        pub fn registry() -> Vec<Box<dyn Lesson>> {
+            vec![$(Box::new($module::$lesson::default())),+]
+        }
+    };
+}
+
+// Adding a lesson is one line here (its file `lessons/<module>.rs`, its strings in i18n.rs).
+lessons! {
+    complex2d::ComplexLesson,
+    algebra::AlgebraLesson,
+    rotation::RotationLesson,
+    composition::CompositionLesson,
+    interpolation::InterpolationLesson,
+    represent::RepresentLesson,
+    sphere3::Sphere3Lesson,
+    cost::CostLesson,
+    stability::StabilityLesson,
 }
