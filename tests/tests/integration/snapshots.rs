@@ -62,7 +62,10 @@ fn the_chrome_and_every_lesson_listed() {
     let mut listed = qp_tests::app_harness(app, (1000.0, 640.0), render_state);
     listed.run();
     for id in listed.state().lesson_ids() {
-        let title = listed.state().lesson_title(id).expect("a registered lesson");
+        let title = listed
+            .state()
+            .lesson_title(id)
+            .expect("a registered lesson");
         let _ = listed.get_by_label(title);
     }
     drop(listed);
