@@ -79,6 +79,16 @@ export async function waitForFrames(page, n, timeout = 60000) {
   }
 }
 
+/** Clicks the middle of the page's button (or the view) with this label, where the page last drew it. */
+export async function press(page, label, timeout = 30000) {
+  const handle = await page.waitForFunction((label) => {
+    const widgets = JSON.parse(document.getElementById("qp-canvas").dataset.widgets || "{}");
+    return widgets[label] || null;
+  }, label, { timeout });
+  const [x, y, w, h] = await handle.jsonValue();
+  await page.mouse.click(x + w / 2, y + h / 2);
+}
+
 export async function frameCount(page) {
   return Number(await page.getAttribute("#qp-canvas", "data-frames"));
 }

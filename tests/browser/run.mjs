@@ -75,7 +75,7 @@ async function suite(backend, expectedName) {
       assert(c > 0.03, `only ${(c * 100).toFixed(2)}% of the viewport's middle differs from the background ${bg}`);
     });
     await check(`${backend}: play (space) turns the aeroplane`, async () => {
-      await page.mouse.click(1200, 780);
+      await page.focus("#qp-canvas");
       await playFor(page, 800);
       const after = await stillShot(page);
       const n = changedPixels(first, after);

@@ -2,7 +2,7 @@
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, stillShot, quiet } from "./lib.mjs";
+import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, stillShot, quiet, press } from "./lib.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const DIST = process.env.QP_DIST || path.resolve(here, "../../dist");
@@ -104,8 +104,8 @@ export async function shareSuite(URL_BASE, check) {
         await page.setViewportSize({ width: 900, height: 560 });
         await page.goto(URL_BASE + `#v=1&l=${id}&${fields}`);
         await waitForFrames(page, 2);
-        // Focus the page on the panel's title (no widget there), step with the arrow key, copy the address.
-        await page.mouse.click(100, 14);
+        // Give the canvas the keyboard (as a click would, without touching a widget), step with the arrow key, copy the address.
+        await page.focus("#qp-canvas");
         await page.keyboard.press("ArrowRight");
         const before = await still(page);
         const link = await page.evaluate(() => location.href);
@@ -127,7 +127,7 @@ export async function shareSuite(URL_BASE, check) {
       await waitForFrames(page, 2);
       const before = await still(page);
       const length = await page.evaluate(() => history.length);
-      await page.mouse.click(900, 780);
+      await page.focus("#qp-canvas");
       await page.waitForTimeout(1100);
       await page.keyboard.press("ArrowRight");
       await page.waitForTimeout(300);
@@ -251,16 +251,15 @@ export async function shareSuite(URL_BASE, check) {
       await page.setViewportSize({ width: 1280, height: 1000 });
       await page.goto(URL_BASE + "#v=1&l=rotate&a=90");
       await waitForFrames(page, 2);
-      // The buttons under "Share" at the foot of the rotation lesson's panel (egui draws them;
-      // they move down 23 px with every lesson added to the list, and with the panel's rows).
+      // The buttons under "Share" at the foot of the rotation lesson's panel, found by label.
       let download = page.waitForEvent("download", { timeout: 15000 });
-      await page.mouse.click(42, 769);
+      await press(page, "Save PNG");
       const png = decode(fs.readFileSync(await (await download).path()));
       // The view right of the side panel (32 % of the window's width).
       assert(png.width > 820 && png.width < 900 && png.height === 1000, `PNG is ${png.width}x${png.height}, not the view`);
       assert(coverage(png, [0.2, 0.2, 0.8, 0.8], pixel(png, 2, png.height - 2)) > 0.03, "the PNG is blank");
       download = page.waitForEvent("download", { timeout: 20000 });
-      await page.mouse.click(145, 769);
+      await press(page, "Record WebM (4 s)");
       const webm = fs.readFileSync(await (await download).path());
       assert(webm.length > 2000 && webm.readUInt32BE(0) === 0x1a45dfa3, `not a WebM file (${webm.length} bytes)`);
       await page.close();

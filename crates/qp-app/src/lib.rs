@@ -104,6 +104,8 @@ pub struct PlaygroundApp {
     export: Option<Export>,
     /// Where the central view was drawn last frame (points), to crop screenshots.
     central_rect: egui::Rect,
+    /// The page's buttons drawn this frame, by label, for tests that press them by meaning.
+    buttons: Vec<(&'static str, egui::Rect)>,
     /// When a recording started (seconds of egui time).
     recording_since: Option<f64>,
     /// The lesson a link opened and that link's fragment: what Reset returns to.
@@ -150,6 +152,7 @@ impl PlaygroundApp {
             screenshot: ScreenshotSlot::default(),
             export: None,
             central_rect: egui::Rect::NOTHING,
+            buttons: Vec::new(),
             recording_since: None,
             opened: None,
             open_full_link: true,
@@ -413,6 +416,7 @@ impl PlaygroundApp {
     /// Draws one frame of the whole app into `ui`.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         let s = self.lang.strings();
+        self.buttons.clear();
         let keys = shortcuts(ui.ctx());
         for (presses, command) in [
             (keys.reset, Command::Reset),
@@ -589,17 +593,34 @@ impl PlaygroundApp {
     }
 
     /// Copy link, copy embed code.
+    /// A button of the page's own (share, export) that tests may press by its label.
+    fn button(&mut self, ui: &mut egui::Ui, label: &'static str) -> egui::Response {
+        let response = ui.button(label);
+        self.buttons.push((label, response.rect));
+        response
+    }
+
+    /// Where the page's share and export buttons and the central view were last drawn, by
+    /// label (the view by [`Strings::viewport`]), in points: the browser tests press them
+    /// through the page, where there is no accessibility tree to find them by.
+    #[must_use]
+    pub fn labelled_rects(&self) -> Vec<(&'static str, egui::Rect)> {
+        let mut out = self.buttons.clone();
+        out.push((self.lang.strings().viewport, self.central_rect));
+        out
+    }
+
     fn share_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
         ui.strong(s.share);
         ui.small(s.share_hint);
         let now = ui.input(|i| i.time);
         ui.horizontal(|ui| {
-            if ui.button(s.copy_link).clicked() {
+            if self.button(ui, s.copy_link).clicked() {
                 let url = self.share_url();
                 ui.ctx().copy_text(url);
                 self.copied_at = Some(now);
             }
-            if ui.button(s.copy_embed).clicked() {
+            if self.button(ui, s.copy_embed).clicked() {
                 let code = self.embed_code();
                 ui.ctx().copy_text(code);
                 self.copied_at = Some(now);
@@ -617,7 +638,7 @@ impl PlaygroundApp {
         }
         if self.export_supported {
             ui.horizontal(|ui| {
-                if ui.button(s.save_png).clicked() {
+                if self.button(ui, s.save_png).clicked() {
                     let slot = self.screenshot.clone();
                     let ctx = ui.ctx().clone();
                     ui.ctx().request_screenshot(move |image| {
@@ -627,7 +648,7 @@ impl PlaygroundApp {
                         ctx.request_repaint();
                     });
                 }
-                if ui.button(s.record_video).clicked() {
+                if self.button(ui, s.record_video).clicked() {
                     self.lessons[self.current].set_playing(true);
                     self.export = Some(Export::Video { seconds: 4.0 });
                     self.recording_since = Some(now);

@@ -84,10 +84,31 @@ struct WebApp {
     ctx: egui::Context,
     /// The lesson last written to the canvas's `data-lesson` (tests switch lessons by link and read it).
     lesson_shown: &'static str,
+    /// The JSON last written to the canvas's `data-widgets`.
+    widgets_shown: String,
 }
 
 /// The frame at which `?panic-test` panics: the second, after the page has started and drawn.
 const PANIC_TEST_FRAME: u64 = 1;
+
+/// `{"label": [x, y, width, height], …}` in CSS pixels of the full-window canvas (egui points).
+fn widgets_json(rects: &[(&str, egui::Rect)]) -> String {
+    let entries: Vec<String> = rects
+        .iter()
+        .filter(|(_, r)| r.is_positive() && r.is_finite())
+        .map(|(label, r)| {
+            let label = label.replace('\\', "\\\\").replace('"', "\\\"");
+            format!(
+                "\"{label}\":[{:.1},{:.1},{:.1},{:.1}]",
+                r.min.x,
+                r.min.y,
+                r.width(),
+                r.height()
+            )
+        })
+        .collect();
+    format!("{{{}}}", entries.join(","))
+}
 
 fn now_ms() -> f64 {
     web_sys::window()
@@ -142,6 +163,11 @@ impl eframe::App for WebApp {
         if lesson != self.lesson_shown {
             let _ = self.canvas.set_attribute("data-lesson", lesson);
             self.lesson_shown = lesson;
+        }
+        let widgets = widgets_json(&self.inner.labelled_rects());
+        if widgets != self.widgets_shown {
+            let _ = self.canvas.set_attribute("data-widgets", &widgets);
+            self.widgets_shown = widgets;
         }
         if let Some(bench) = &mut self.bench
             && let Some(report) = bench.after_frame(
@@ -368,6 +394,7 @@ impl WebHandle {
                         history,
                         ctx: cc.egui_ctx.clone(),
                         lesson_shown: "",
+                        widgets_shown: String::new(),
                     }))
                 }),
             )
