@@ -1,39 +1,16 @@
 // Page shell loader: fetches the wasm with a progress bar, starts the app,
 // and replaces a blank or frozen canvas by a readable message on failure.
 // The offline single-file page carries the bindings and the wasm inline (see `cargo xtask dist`).
+// Its messages are generated from the app's translation tables (crates/qp-app/src/i18n.rs).
+import { loaderText } from "./strings.js";
+
 const inlineBindings = document.getElementById("qp-inline-bindings");
 const inlineWasm = document.getElementById("qp-inline-wasm");
 let init;
 let WebHandle;
 
 const fr = (navigator.language || "en").toLowerCase().startsWith("fr");
-const text = fr
-  ? {
-      loading: "Chargement",
-      starting: "Démarrage…",
-      noGpuTitle: "Le dessin 3D est indisponible",
-      noGpuWhat: "Ce navigateur n'a pu créer ni un périphérique WebGPU ni un contexte WebGL2.",
-      noGpuTry: "Essayez un navigateur récent (Chrome, Edge, Firefox, Safari), activez l'accélération matérielle, ou mettez à jour les pilotes graphiques.",
-      crashTitle: "L'application s'est arrêtée",
-      crashWhat: "Une erreur interne a arrêté le playground.",
-      crashTry: "Rechargez la page. Si le problème revient, signalez-le avec le détail ci-dessous.",
-      loadTitle: "Le chargement a échoué",
-      loadWhat: "Le module WebAssembly n'a pas pu être téléchargé ou compilé.",
-      loadTry: "Vérifiez la connexion et rechargez la page ; un navigateur récent est nécessaire.",
-    }
-  : {
-      loading: "Loading",
-      starting: "Starting…",
-      noGpuTitle: "3D drawing is unavailable",
-      noGpuWhat: "This browser could create neither a WebGPU device nor a WebGL2 context.",
-      noGpuTry: "Try a recent browser (Chrome, Edge, Firefox, Safari), turn on hardware acceleration, or update your graphics drivers.",
-      crashTitle: "The app stopped",
-      crashWhat: "An internal error stopped the playground.",
-      crashTry: "Reload the page. If it happens again, please report it with the detail below.",
-      loadTitle: "Loading failed",
-      loadWhat: "The WebAssembly module could not be downloaded or compiled.",
-      loadTry: "Check the connection and reload the page; a recent browser is required.",
-    };
+const text = fr ? loaderText.fr : loaderText.en;
 
 const $ = (id) => document.getElementById(id);
 let handle = null;

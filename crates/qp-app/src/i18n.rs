@@ -125,6 +125,23 @@ pub struct Strings {
     pub record_video: &'static str,
     pub recording: &'static str,
 
+    // Page loader (web/loader.js, through the generated web/strings.js): before the app runs.
+    /// Before the bytes loaded so far: "Loading 1.2 MB / 3.4 MB".
+    pub loader_loading: &'static str,
+    pub loader_starting: &'static str,
+    /// The error screen when no WebGPU or WebGL2 device starts: title, what happened, what to try.
+    pub loader_no_gpu_title: &'static str,
+    pub loader_no_gpu_what: &'static str,
+    pub loader_no_gpu_try: &'static str,
+    /// The error screen after a panic or an uncaught error.
+    pub loader_crash_title: &'static str,
+    pub loader_crash_what: &'static str,
+    pub loader_crash_try: &'static str,
+    /// The error screen when the wasm cannot be fetched or compiled.
+    pub loader_load_title: &'static str,
+    pub loader_load_what: &'static str,
+    pub loader_load_try: &'static str,
+
     // Shared by several lessons: timeline.rs, lessons/common.rs, and what two lessons use.
     pub play: &'static str,
     pub pause: &'static str,
@@ -392,6 +409,66 @@ impl Strings {
     pub fn quote(&self, text: &str) -> String {
         format!("{}{text}{}", self.quote_open, self.quote_close)
     }
+
+    /// The page loader's messages, under the names `web/loader.js` reads them by.
+    #[must_use]
+    pub fn loader_text(&self) -> [(&'static str, &'static str); 11] {
+        [
+            ("loading", self.loader_loading),
+            ("starting", self.loader_starting),
+            ("noGpuTitle", self.loader_no_gpu_title),
+            ("noGpuWhat", self.loader_no_gpu_what),
+            ("noGpuTry", self.loader_no_gpu_try),
+            ("crashTitle", self.loader_crash_title),
+            ("crashWhat", self.loader_crash_what),
+            ("crashTry", self.loader_crash_try),
+            ("loadTitle", self.loader_load_title),
+            ("loadWhat", self.loader_load_what),
+            ("loadTry", self.loader_load_try),
+        ]
+    }
+}
+
+/// The JS module `web/strings.js`: the page loader's messages in every language, so that
+/// the page shows the app's own texts before the app runs. The page shell has no build
+/// step, so the file is committed; a unit test checks that it matches (and rewrites it
+/// with `UPDATE_SNAPSHOTS=1`).
+#[must_use]
+pub fn loader_strings_js() -> String {
+    let mut lines = vec![
+        "// Generated from crates/qp-app/src/i18n.rs (Strings::loader_text): do not edit."
+            .to_owned(),
+        "// Refresh it with `UPDATE_SNAPSHOTS=1 cargo test -p qp-app --lib i18n`.".to_owned(),
+        "export const loaderText = {".to_owned(),
+    ];
+    for lang in Lang::ALL {
+        lines.push(format!("  {}: {{", lang.code()));
+        for (key, text) in lang.strings().loader_text() {
+            lines.push(format!("    {key}: {},", js_string(text)));
+        }
+        lines.push("  },".to_owned());
+    }
+    lines.push("};\n".to_owned());
+    lines.join("\n")
+}
+
+/// `text` as a JS string literal: backslash, double quote and control characters escaped,
+/// everything else (non-ASCII included) kept as it is, in UTF-8.
+fn js_string(text: &str) -> String {
+    let mut out = String::with_capacity(text.len() + 2);
+    out.push('"');
+    for c in text.chars() {
+        match c {
+            '\\' => out.push_str("\\\\"),
+            '"' => out.push_str("\\\""),
+            '\n' => out.push_str("\\n"),
+            // `\u{7}`: JS reads the same code point escape as Rust.
+            c if c.is_control() => out.extend(c.escape_unicode()),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
 }
 
 /// English.
@@ -447,6 +524,19 @@ pub const EN: Strings = Strings {
     save_png: "Save PNG",
     record_video: "Record WebM (4 s)",
     recording: "Recording… the file downloads when done.",
+
+    // Page loader (web/loader.js, through the generated web/strings.js): before the app runs.
+    loader_loading: "Loading",
+    loader_starting: "Starting…",
+    loader_no_gpu_title: "3D drawing is unavailable",
+    loader_no_gpu_what: "This browser could create neither a WebGPU device nor a WebGL2 context.",
+    loader_no_gpu_try: "Try a recent browser (Chrome, Edge, Firefox, Safari), turn on hardware acceleration, or update your graphics drivers.",
+    loader_crash_title: "The app stopped",
+    loader_crash_what: "An internal error stopped the playground.",
+    loader_crash_try: "Reload the page. If it happens again, please report it with the detail below.",
+    loader_load_title: "Loading failed",
+    loader_load_what: "The WebAssembly module could not be downloaded or compiled.",
+    loader_load_try: "Check the connection and reload the page; a recent browser is required.",
 
     // Shared by several lessons: timeline.rs, lessons/common.rs, and what two lessons use.
     play: "Play",
@@ -740,6 +830,19 @@ pub const FR: Strings = Strings {
     record_video: "Vidéo WebM (4 s)",
     recording: "Enregistrement… le fichier se télécharge à la fin.",
 
+    // Page loader (web/loader.js, through the generated web/strings.js): before the app runs.
+    loader_loading: "Chargement",
+    loader_starting: "Démarrage…",
+    loader_no_gpu_title: "Le dessin 3D est indisponible",
+    loader_no_gpu_what: "Ce navigateur n'a pu créer ni un périphérique WebGPU ni un contexte WebGL2.",
+    loader_no_gpu_try: "Essayez un navigateur récent (Chrome, Edge, Firefox, Safari), activez l'accélération matérielle, ou mettez à jour les pilotes graphiques.",
+    loader_crash_title: "L'application s'est arrêtée",
+    loader_crash_what: "Une erreur interne a arrêté le playground.",
+    loader_crash_try: "Rechargez la page. Si le problème revient, signalez-le avec le détail ci-dessous.",
+    loader_load_title: "Le chargement a échoué",
+    loader_load_what: "Le module WebAssembly n'a pas pu être téléchargé ou compilé.",
+    loader_load_try: "Vérifiez la connexion et rechargez la page\u{a0}; un navigateur récent est nécessaire.",
+
     // Shared by several lessons: timeline.rs, lessons/common.rs, and what two lessons use.
     play: "Lecture",
     pause: "Pause",
@@ -977,3 +1080,104 @@ pub const FR: Strings = Strings {
     stab_claim_contradicted: "Le cours dit les quaternions plus stables numériquement. Pour rester une rotation, ils le sont (graphique du haut). Pour l'angle, ce calcul dit le contraire\u{a0}: après N = {n} compositions, l'erreur d'angle du quaternion vaut {ratio} fois celle de la matrice.",
     stab_claim_holds: "Le cours dit les quaternions plus stables numériquement. Pour rester une rotation, ils le sont (graphique du haut)\u{a0}; ici l'angle va dans le même sens\u{a0}: après N = {n} compositions, l'erreur d'angle du quaternion vaut {ratio} fois celle de la matrice.",
 };
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::PathBuf;
+
+    /// The repository's root, two levels above this crate.
+    fn root() -> PathBuf {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+    }
+
+    /// Whether the run rewrites generated files (the snapshot tests' convention).
+    fn update_snapshots() -> bool {
+        std::env::var("UPDATE_SNAPSHOTS")
+            .is_ok_and(|v| matches!(v.as_str(), "1" | "true" | "yes" | "on" | "force"))
+    }
+
+    #[test]
+    fn web_strings_js_is_what_the_tables_render() {
+        let path = root().join("web/strings.js");
+        let rendered = loader_strings_js();
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        if committed == rendered {
+            return;
+        }
+        if update_snapshots() {
+            std::fs::write(&path, &rendered)
+                .unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display()));
+            return;
+        }
+        panic!(
+            "web/strings.js is not what i18n.rs renders: refresh it with \
+             `UPDATE_SNAPSHOTS=1 cargo test -p qp-app --lib i18n`\n--- committed\n{committed}\n--- rendered\n{rendered}"
+        );
+    }
+
+    #[test]
+    fn the_loader_reads_only_rendered_messages() {
+        let loader = std::fs::read_to_string(root().join("web/loader.js")).expect("web/loader.js");
+        assert!(
+            loader.contains("import { loaderText } from \"./strings.js\";\n"),
+            "web/loader.js no longer imports loaderText from ./strings.js"
+        );
+        let keys: Vec<&str> = EN.loader_text().iter().map(|(k, _)| *k).collect();
+        let mut read = Vec::new();
+        for (i, _) in loader.match_indices("text.") {
+            // `text.` as a whole word: not `textContent` nor `.text.`
+            if loader[..i].ends_with(|c: char| c.is_alphanumeric() || c == '_' || c == '.') {
+                continue;
+            }
+            let key: String = loader[i + 5..]
+                .chars()
+                .take_while(char::is_ascii_alphanumeric)
+                .collect();
+            // A method of another `text` (the shader source's `text.replace(…)`) is no message.
+            if loader[i + 5 + key.len()..].starts_with('(') {
+                continue;
+            }
+            read.push(key);
+        }
+        assert!(read.len() >= keys.len(), "only {read:?} read");
+        for key in &read {
+            assert!(
+                keys.contains(&key.as_str()),
+                "loader.js reads text.{key}, which i18n.rs does not render"
+            );
+        }
+        for key in keys {
+            assert!(read.iter().any(|k| k == key), "loader.js never shows {key}");
+        }
+    }
+
+    #[test]
+    fn js_strings_escape_backslash_quote_and_controls_only() {
+        assert_eq!(js_string("plain"), "\"plain\"");
+        assert_eq!(js_string("a\"b\\c"), "\"a\\\"b\\\\c\"");
+        assert_eq!(
+            js_string("page\u{a0}; Démarrage…"),
+            "\"page\u{a0}; Démarrage…\""
+        );
+        assert_eq!(js_string("1\n2\u{7}"), "\"1\\n2\\u{7}\"");
+    }
+
+    #[test]
+    fn both_languages_render_every_loader_message() {
+        let js = loader_strings_js();
+        for lang in Lang::ALL {
+            for (key, text) in lang.strings().loader_text() {
+                assert!(!text.trim().is_empty(), "{key} is empty in {}", lang.code());
+                assert!(js.contains(&format!("    {key}: {},\n", js_string(text))));
+            }
+        }
+        assert!(js.contains("\nexport const loaderText = {\n  en: {\n"));
+        assert!(js.contains("\n  },\n  fr: {\n"));
+        assert!(js.ends_with("\n  },\n};\n"));
+        assert!(
+            !js.contains("</script"),
+            "the offline page inlines this module"
+        );
+    }
+}

@@ -110,15 +110,29 @@ fn write_offline_page(root: &Path, dist: &Path) -> Result<(), String> {
     let index = read_text(&root.join("index.html"))?;
     let style = read_text(&root.join("web/style.css"))?;
     let loader = read_text(&root.join("web/loader.js"))?;
+    let strings = read_text(&root.join("web/strings.js"))?;
     let bindings = read_text(&dist.join("pkg/qp_web.js"))?;
     let icon = read_text(&root.join("web/favicon.svg"))?;
     let wasm = std::fs::read(dist.join("pkg/qp_web_bg.wasm"))
         .map_err(|e| format!("cannot read the wasm: {e}"))?;
-    for (name, text) in [("loader.js", &loader), ("qp_web.js", &bindings)] {
+    for (name, text) in [
+        ("loader.js", &loader),
+        ("strings.js", &strings),
+        ("qp_web.js", &bindings),
+    ] {
         if text.contains("</script") {
             return Err(format!("{name} contains </script and cannot be inlined"));
         }
     }
+    // An inline module has no URL to import `./strings.js` from: its text takes the
+    // import's place, a plain `const` in the loader's own scope.
+    let strings =
+        splice(&strings, "export const loaderText", "const loaderText").map_err(|_| {
+            "web/strings.js no longer exports `const loaderText`: update write_offline_page"
+                .to_owned()
+        })?;
+    let loader = splice(&loader, "import { loaderText } from \"./strings.js\";\n", &strings)
+        .map_err(|_| "web/loader.js no longer imports loaderText from \"./strings.js\": update write_offline_page".to_owned())?;
     let mut page = splice(
         &index,
         "<link rel=\"stylesheet\" href=\"web/style.css\">",
