@@ -21,7 +21,7 @@ fn usage() -> &'static str {
      \x20 dist                 build the deployable static site into dist/\n\
      \x20 test                 every test, fmt and clippy; ends with `N passed, N failed`\n\
      \x20 bench-web            bundle size and time to first frame in headless Chromium\n\
-     \x20 update-snapshots     re-render the golden snapshot PNGs on lavapipe\n\
+     \x20 update-snapshots     re-render the golden snapshot PNGs on lavapipe and web/strings.js\n\
      \x20 render LINK --out D  render a share link to PNG frames (or a GIF) on lavapipe\n\
      \x20 fuzz-links [N]       the link decoder's garbage test with N cases (default 10^6)\n"
 }

@@ -206,7 +206,13 @@ pub fn update_snapshots() -> Result<(), String> {
         cargo()
             .args(["test", "--workspace", "--test", "integration"])
             .env("UPDATE_SNAPSHOTS", "1"),
-    ))
+    ))?;
+    // The page loader's messages (web/strings.js), generated from the app's string table.
+    crate::run(
+        cargo()
+            .args(["test", "-p", "qp-app", "--lib", "i18n"])
+            .env("UPDATE_SNAPSHOTS", "1"),
+    )
 }
 
 #[cfg(test)]
