@@ -1,6 +1,6 @@
 //! Build helper for Quaternion Playground (the cargo-xtask pattern).
 //!
-//! `cargo xtask serve | dist | test | bench-web | update-snapshots`. Each command
+//! `cargo xtask serve | dist | test | bench-web | update-snapshots | render | fuzz-links`. Each command
 //! installs what it lacks (rustup target, wasm-bindgen CLI at the locked version,
 //! Debian packages, npm packages from the lock file) and skips that quickly when present.
 
