@@ -201,14 +201,12 @@ impl PlaygroundApp {
         let lesson = &mut self.lessons[self.current];
         let mut state = link::Collector::default();
         lesson.visit_link(&mut state);
-        format!(
-            "v={}&l={}&lang={}{}{}",
-            link::VERSION,
-            lesson.id(),
-            self.lang.code(),
-            if self.large_text { "&big=1" } else { "" },
-            link::encode_changes(&self.defaults[self.current], &state)
-        )
+        let envelope = link::Envelope {
+            lesson: lesson.id(),
+            lang: self.lang,
+            large_text: self.large_text,
+        };
+        link::write(&envelope, &self.defaults[self.current], &state)
     }
 
     /// The full share link of the current state.
@@ -235,42 +233,17 @@ impl PlaygroundApp {
     pub fn apply_link(&mut self, fragment: &str) -> &[link::Note] {
         let mut reader = link::Reader::parse(fragment);
         if !reader.is_empty() {
-            if let Some(v) = reader.take("v") {
-                match v.parse::<u32>() {
-                    Ok(v) if v > link::VERSION => {
-                        reader.notes.push(link::Note::FutureVersion(v.to_string()));
-                    }
-                    Ok(_) => {}
-                    Err(_) => reader
-                        .notes
-                        .push(link::Note::BadVersion(link::printable(&v))),
-                }
+            let envelope = reader.take_envelope(|id| self.lessons.iter().any(|l| l.id() == id));
+            if let Some(large) = envelope.large_text {
+                self.large_text = large;
             }
-            self.large_text = match reader.take("big").as_deref() {
-                None | Some("0") => false,
-                Some("1") => true,
-                Some(_) => {
-                    reader.notes.push(link::Note::Unreadable("big".to_owned()));
-                    self.large_text
-                }
-            };
-            if let Some(code) = reader.take("lang") {
-                match Lang::from_code(&code) {
-                    Some(lang) => self.lang = lang,
-                    None => reader.notes.push(link::Note::Unreadable("lang".to_owned())),
-                }
+            if let Some(lang) = envelope.lang {
+                self.lang = lang;
             }
-            let target = match reader.take("l") {
-                None => Some(self.current),
-                Some(id) => {
-                    let found = self.lessons.iter().position(|l| l.id() == id);
-                    if found.is_none() {
-                        reader
-                            .notes
-                            .push(link::Note::UnknownLesson(link::printable(&id)));
-                    }
-                    found
-                }
+            let target = match envelope.lesson {
+                link::LinkLesson::Unnamed => Some(self.current),
+                link::LinkLesson::Named(id) => self.lessons.iter().position(|l| l.id() == id),
+                link::LinkLesson::Unknown => None,
             };
             if let Some(i) = target {
                 self.opened = Some((i, fragment.to_owned()));

@@ -6,7 +6,8 @@
 //! #v=1&l=compose&r=1,0,0,90;0,0,1,90&t=1.5
 //! ```
 //!
-//! - `v` — the format version ([`VERSION`]); `l` — the lesson id; `lang` — `en` or `fr`.
+//! - `v` — the format version ([`VERSION`]); `l` — the lesson id; `lang` — `en` or `fr`;
+//!   `big=1` — large text. These are the [`Envelope`], the same for every lesson.
 //! - Every other key belongs to the lesson named by `l`; lessons declare their keys by
 //!   visiting their state with a [`Visitor`] (see `Lesson::visit_link`), so one method per
 //!   lesson serves writing, reading and the property tests alike.
@@ -25,6 +26,8 @@
 use std::ops::RangeInclusive;
 
 use qp_core::{AxisAngle, Quat};
+
+use crate::i18n::Lang;
 
 /// The version this build writes; links with a higher version are read as far as possible.
 pub const VERSION: u32 = 1;
@@ -193,6 +196,52 @@ impl Visitor for Collector {
     }
 }
 
+/// The app-wide part of a link: which lesson, in which language, at which text size.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Envelope<'a> {
+    /// The lesson's id (`l`).
+    pub lesson: &'a str,
+    /// The language (`lang`).
+    pub lang: Lang,
+    /// Large text (`big=1`, written only when on).
+    pub large_text: bool,
+}
+
+/// What a link says about the lesson it is for.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum LinkLesson {
+    /// No `l`: the link is for the lesson already shown.
+    Unnamed,
+    /// A registered lesson's id.
+    Named(String),
+    /// An id no lesson has (a [`Note`] says so); the lessons' keys are not read.
+    Unknown,
+}
+
+/// What [`Reader::take_envelope`] found; an absent or unreadable field is `None`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct EnvelopeRead {
+    /// The lesson the link is for.
+    pub lesson: LinkLesson,
+    /// The language, when the link names a known one.
+    pub lang: Option<Lang>,
+    /// The text size, when the link says (`big` absent means normal text).
+    pub large_text: Option<bool>,
+}
+
+/// The whole fragment (without `#`): the envelope, then the lesson's fields that differ
+/// from its defaults (see [`encode_changes`]).
+#[must_use]
+pub fn write(envelope: &Envelope<'_>, default: &Collector, state: &Collector) -> String {
+    format!(
+        "v={VERSION}&l={}&lang={}{}{}",
+        envelope.lesson,
+        envelope.lang.code(),
+        if envelope.large_text { "&big=1" } else { "" },
+        encode_changes(default, state)
+    )
+}
+
 /// Writes the fields of `state` that differ from `default` as `&key=value` pairs.
 #[must_use]
 pub fn encode_changes(default: &Collector, state: &Collector) -> String {
@@ -241,6 +290,47 @@ impl Reader {
             }
         }
         reader
+    }
+
+    /// Reads the app-wide fields (`v`, `big`, `lang`, `l`), noting what is wrong with them;
+    /// `is_lesson` tells which ids are registered lessons.
+    pub fn take_envelope(&mut self, is_lesson: impl Fn(&str) -> bool) -> EnvelopeRead {
+        if let Some(v) = self.take("v") {
+            match v.parse::<u32>() {
+                Ok(v) if v > VERSION => self.notes.push(Note::FutureVersion(v.to_string())),
+                Ok(_) => {}
+                Err(_) => self.notes.push(Note::BadVersion(printable(&v))),
+            }
+        }
+        // An absent `big` is normal text: a link without it asks for it.
+        let large_text = match self.take("big").as_deref() {
+            None | Some("0") => Some(false),
+            Some("1") => Some(true),
+            Some(_) => {
+                self.notes.push(Note::Unreadable("big".to_owned()));
+                None
+            }
+        };
+        let lang = self.take("lang").and_then(|code| {
+            let lang = Lang::from_code(&code);
+            if lang.is_none() {
+                self.notes.push(Note::Unreadable("lang".to_owned()));
+            }
+            lang
+        });
+        let lesson = match self.take("l") {
+            None => LinkLesson::Unnamed,
+            Some(id) if is_lesson(&id) => LinkLesson::Named(id),
+            Some(id) => {
+                self.notes.push(Note::UnknownLesson(printable(&id)));
+                LinkLesson::Unknown
+            }
+        };
+        EnvelopeRead {
+            lesson,
+            lang,
+            large_text,
+        }
     }
 
     /// Takes the raw value of `key` (marking it used).
@@ -549,6 +639,44 @@ impl Visitor for Randomizer {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_envelope_reads_back_what_it_wrote_and_notes_what_is_wrong() {
+        for (lang, large_text) in [(Lang::En, false), (Lang::Fr, true)] {
+            let envelope = Envelope {
+                lesson: "rotate",
+                lang,
+                large_text,
+            };
+            let fragment = write(&envelope, &Collector::default(), &Collector::default());
+            let mut reader = Reader::parse(&fragment);
+            let read = reader.take_envelope(|id| id == "rotate");
+            assert_eq!(read.lesson, LinkLesson::Named("rotate".to_owned()));
+            assert_eq!((read.lang, read.large_text), (Some(lang), Some(large_text)));
+            assert!(reader.notes.is_empty(), "{fragment}: {:?}", reader.notes);
+        }
+        let mut reader = Reader::parse("v=9&l=nope&lang=xx&big=2");
+        let read = reader.take_envelope(|id| id == "rotate");
+        assert_eq!(
+            read,
+            EnvelopeRead {
+                lesson: LinkLesson::Unknown,
+                lang: None,
+                large_text: None
+            }
+        );
+        assert_eq!(
+            reader.notes,
+            [
+                Note::FutureVersion("9".to_owned()),
+                Note::Unreadable("big".to_owned()),
+                Note::Unreadable("lang".to_owned()),
+                Note::UnknownLesson("nope".to_owned()),
+            ]
+        );
+        let read = Reader::parse("t=1").take_envelope(|_| true);
+        assert_eq!(read.lesson, LinkLesson::Unnamed);
+    }
 
     #[test]
     fn numbers_use_only_the_digits_they_need_and_read_back_exactly() {
