@@ -331,6 +331,25 @@ impl<S: Scalar> Quat<S> {
         Ok(q / q.norm())
     }
 
+    /// Stereographic projection of a unit quaternion to 3D from the pole −1: V/(1 + w).
+    ///
+    /// It maps the 3-sphere minus −1 onto all of space and circles to circles (or lines):
+    /// 1 goes to the origin, the w = 0 half-turns to the unit sphere. `None` within
+    /// `min_gap` of the pole (1 + w ≤ `min_gap`), where the image runs off to infinity.
+    #[must_use]
+    pub fn stereographic(self, min_gap: S) -> Option<Vec3<S>> {
+        let d = S::ONE + self.w;
+        (d > min_gap).then(|| self.vector() / d)
+    }
+
+    /// Stereographic projection from the pole −k instead: (w, x, y)/(1 + z), which keeps the
+    /// identity and its rotations about z on a visible circle.
+    #[must_use]
+    pub fn stereographic_from_minus_k(self, min_gap: S) -> Option<Vec3<S>> {
+        let d = S::ONE + self.z;
+        (d > min_gap).then(|| Vec3::new(self.w, self.x, self.y) / d)
+    }
+
     /// Canonical representative of the rotation: w > 0, or on the w = 0 great sphere the first non-zero of x, y, z positive.
     ///
     /// Q and −Q are the same rotation; this picks one so that equal rotations compare equal.

@@ -47,14 +47,12 @@ impl Default for Sphere3Lesson {
 impl Sphere3Lesson {
     /// Stereographic projection of a unit quaternion from the chosen pole; `None` near the pole.
     fn project(&self, q: Quat<f32>) -> Option<Vec3<f32>> {
-        // From P = −1: (x, y, z)/(1 + w). From P = −k: (w, x, y)/(1 + z).
-        let (coords, d) = if self.from_minus_k {
-            (Vec3::new(q.w, q.x, q.y), 1.0 + q.z)
+        let p = if self.from_minus_k {
+            q.stereographic_from_minus_k(1e-4)
         } else {
-            (Vec3::new(q.x, q.y, q.z), 1.0 + q.w)
+            q.stereographic(1e-4)
         };
-        let p = coords / d;
-        (d > 1e-4 && p.length() < FAR).then_some(p)
+        p.filter(|p| p.length() < FAR)
     }
 
     /// A curve on S³, projected, cut where it runs off to infinity.

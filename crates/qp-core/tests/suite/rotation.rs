@@ -302,3 +302,37 @@ fn normalize_or_falls_back_only_without_a_direction() {
         assert_eq!(bad.normalize_or(Vec3::Y), Vec3::Y, "{bad:?}");
     }
 }
+
+proptest! {
+    #![proptest_config(cases(256))]
+
+    #[test]
+    fn stereographic_images_lie_at_the_distance_the_pole_gives(q in unit_quat()) {
+        // From −1: ‖p‖² = (1 − w)/(1 + w); from −k the same with z. Both invert exactly.
+        if let Some(p) = q.stereographic(1e-6) {
+            prop_assert!((p.length_squared() - (1.0 - q.w) / (1.0 + q.w)).abs() < 1e-9 * (1.0 + p.length_squared()));
+            let r2 = p.length_squared();
+            let back = Quat::from_scalar_vector((1.0 - r2) / (1.0 + r2), p * (2.0 / (1.0 + r2)));
+            prop_assert!(qclose(back, q, 1e-9));
+        }
+        if let Some(p) = q.stereographic_from_minus_k(1e-6) {
+            prop_assert!((p.length_squared() - (1.0 - q.z) / (1.0 + q.z)).abs() < 1e-9 * (1.0 + p.length_squared()));
+        }
+    }
+}
+
+#[test]
+fn stereographic_poles_and_half_turns() {
+    assert_eq!(Quat::<f64>::IDENTITY.stereographic(1e-9), Some(Vec3::ZERO));
+    assert_eq!((-Quat::<f64>::IDENTITY).stereographic(1e-9), None);
+    let half_turn = Quat::new(0.0_f64, 0.6, 0.0, 0.8);
+    assert!((half_turn.stereographic(1e-9).unwrap().length() - 1.0).abs() < 1e-15);
+    assert_eq!(
+        Quat::<f64>::IDENTITY.stereographic_from_minus_k(1e-9),
+        Some(Vec3::X)
+    );
+    assert_eq!(
+        Quat::new(0.0, 0.0, 0.0, -1.0).stereographic_from_minus_k(1e-9),
+        None
+    );
+}
