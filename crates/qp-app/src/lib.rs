@@ -11,28 +11,20 @@ pub mod lessons;
 pub mod link;
 pub mod num;
 pub mod plot;
+mod share;
+mod shortcuts;
 pub mod snippets;
 pub mod style;
 pub mod timeline;
 pub mod viewport;
 
+pub use share::Export;
 pub use style::setup_context;
 
 use i18n::{Lang, Strings};
-use lessons::{Command, Lesson, LessonContext, Shortcuts};
-
-/// A file the platform layer should save for the user (the page downloads it).
-pub enum Export {
-    /// The 3D view as it is on screen.
-    Png(egui::ColorImage),
-    /// The animation, recorded for this many seconds from the screen.
-    Video {
-        /// Length of the recording, seconds.
-        seconds: f32,
-    },
-}
-
-type ScreenshotSlot = std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>;
+use lessons::{Command, Lesson, LessonContext};
+use share::{ScreenshotSlot, crop};
+use shortcuts::shortcuts;
 
 /// What the app knows about the GPU it draws with.
 #[derive(Clone, Debug, Default)]
@@ -207,23 +199,6 @@ impl PlaygroundApp {
             large_text: self.large_text,
         };
         link::write(&envelope, &self.defaults[self.current], &state)
-    }
-
-    /// The full share link of the current state.
-    #[must_use]
-    pub fn share_url(&mut self) -> String {
-        let fragment = self.link();
-        format!("{}#{fragment}", self.page_url)
-    }
-
-    /// The `<iframe>` code that shows the current state in a slide.
-    #[must_use]
-    pub fn embed_code(&mut self) -> String {
-        let fragment = self.link();
-        format!(
-            "<iframe src=\"{}?embed#{fragment}\" width=\"960\" height=\"540\" style=\"border:0\" allow=\"fullscreen\" title=\"Quaternion Playground\"></iframe>",
-            self.page_url
-        )
     }
 
     /// Restores the state a link fragment describes; returns what could not be read.
@@ -565,91 +540,6 @@ impl PlaygroundApp {
         });
     }
 
-    /// Copy link, copy embed code.
-    /// A button of the page's own (share, export) that tests may press by its label.
-    fn button(&mut self, ui: &mut egui::Ui, label: &'static str) -> egui::Response {
-        let response = ui.button(label);
-        self.buttons.push((label, response.rect));
-        response
-    }
-
-    /// Where the page's share and export buttons and the central view were last drawn, by
-    /// label (the view by [`Strings::viewport`]), in points: the browser tests press them
-    /// through the page, where there is no accessibility tree to find them by.
-    #[must_use]
-    pub fn labelled_rects(&self) -> Vec<(&'static str, egui::Rect)> {
-        let mut out = self.buttons.clone();
-        out.push((self.lang.strings().viewport, self.central_rect));
-        out
-    }
-
-    fn share_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
-        ui.strong(s.share);
-        ui.small(s.share_hint);
-        let now = ui.input(|i| i.time);
-        ui.horizontal(|ui| {
-            if self.button(ui, s.copy_link).clicked() {
-                let url = self.share_url();
-                ui.ctx().copy_text(url);
-                self.copied_at = Some(now);
-            }
-            if self.button(ui, s.copy_embed).clicked() {
-                let code = self.embed_code();
-                ui.ctx().copy_text(code);
-                self.copied_at = Some(now);
-                self.show_embed_code = true;
-            }
-        });
-        if let Some(at) = self.copied_at {
-            if now - at < 2.0 {
-                ui.small(s.copied);
-                ui.ctx()
-                    .request_repaint_after(std::time::Duration::from_millis(500));
-            } else {
-                self.copied_at = None;
-            }
-        }
-        if self.export_supported {
-            ui.horizontal(|ui| {
-                if self.button(ui, s.save_png).clicked() {
-                    let slot = self.screenshot.clone();
-                    let ctx = ui.ctx().clone();
-                    ui.ctx().request_screenshot(move |image| {
-                        if let Ok(mut s) = slot.lock() {
-                            *s = Some(image);
-                        }
-                        ctx.request_repaint();
-                    });
-                }
-                if self.button(ui, s.record_video).clicked() {
-                    self.lessons[self.current].set_playing(true);
-                    self.export = Some(Export::Video { seconds: 4.0 });
-                    self.recording_since = Some(now);
-                }
-            });
-            if let Some(at) = self.recording_since {
-                if now - at < 4.5 {
-                    ui.small(s.recording);
-                    ui.ctx()
-                        .request_repaint_after(std::time::Duration::from_millis(250));
-                } else {
-                    self.recording_since = None;
-                }
-            }
-        }
-        if self.show_embed_code {
-            let label = ui.small(s.embed_code);
-            let mut code = self.embed_code();
-            ui.add(
-                egui::TextEdit::multiline(&mut code)
-                    .font(egui::TextStyle::Monospace)
-                    .desired_rows(3)
-                    .desired_width(f32::INFINITY),
-            )
-            .labelled_by(label.id);
-        }
-    }
-
     /// The notice listing what a link could not read.
     fn notes_ui(&mut self, ctx: &egui::Context, s: &'static Strings) {
         if self.link_notes.is_empty() {
@@ -692,46 +582,6 @@ impl PlaygroundApp {
 #[must_use]
 pub fn side_panel_width(window: f32) -> f32 {
     (window * 0.32).clamp(320.0, 440.0).min(window * 0.5)
-}
-
-/// The part of a screenshot inside `rect` (points), clamped to the image.
-fn crop(image: &egui::ColorImage, rect: egui::Rect, pixels_per_point: f32) -> egui::ColorImage {
-    let full = egui::Rect::from_min_size(
-        egui::Pos2::ZERO,
-        egui::vec2(image.size[0] as f32, image.size[1] as f32) / pixels_per_point,
-    );
-    let rect = rect.intersect(full);
-    if rect.is_positive() {
-        image.region(&rect, Some(pixels_per_point))
-    } else {
-        image.clone()
-    }
-}
-
-/// Presses of `key` this frame, counting key-repeat events only if `with_repeats`.
-fn presses(input: &egui::InputState, key: egui::Key, with_repeats: bool) -> usize {
-    input
-        .events
-        .iter()
-        .filter(|e| {
-            matches!(e, egui::Event::Key { key: k, pressed: true, repeat, .. }
-                if *k == key && (with_repeats || !*repeat))
-        })
-        .count()
-}
-
-fn shortcuts(ctx: &egui::Context) -> Shortcuts {
-    // Typing a number in a field must not trigger shortcuts.
-    if ctx.egui_wants_keyboard_input() {
-        return Shortcuts::default();
-    }
-    ctx.input(|i| Shortcuts {
-        // Holding Space or R must not flicker; holding an arrow steps on (key repeat).
-        toggle_play: presses(i, egui::Key::Space, false),
-        step_forward: presses(i, egui::Key::ArrowRight, true),
-        step_back: presses(i, egui::Key::ArrowLeft, true),
-        reset: presses(i, egui::Key::R, false),
-    })
 }
 
 impl eframe::App for PlaygroundApp {

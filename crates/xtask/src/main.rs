@@ -41,7 +41,7 @@ fn main() -> ExitCode {
                         "run",
                         "--quiet",
                         "-p",
-                        "qp-tests",
+                        "qp-render-link",
                         "--bin",
                         "render-link",
                         "--",

@@ -30,9 +30,15 @@ fn render_matches_the_browser() {
             .to_rgba8();
         let (before, fragment) = link.split_once('#').expect("a fragment");
         let embed = before.contains("embed");
-        let frames =
-            qp_tests::render_link(fragment, (shot.width(), shot.height()), embed, 1, 25, false)
-                .expect("render");
+        let frames = qp_render_link::render_link(
+            fragment,
+            (shot.width(), shot.height()),
+            embed,
+            1,
+            25,
+            false,
+        )
+        .expect("render");
         // Two rasterisers (Chromium's SwiftShader, Mesa's llvmpipe) antialias edges and blend
         // overlapping translucent ghosts differently (measured: 0.07% of the pixels for the
         // rotation view, 0.6% for composition, 1.7% for five interpolation views): the same

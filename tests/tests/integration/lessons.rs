@@ -269,7 +269,7 @@ fn no_label_shows_a_negative_zero_nan_infinity_or_a_french_decimal_point_in_rand
 #[test]
 fn rendering_several_frames_of_a_paused_link_plays_it_without_the_page_link() {
     let link = "v=1&l=compose&t=0.5";
-    let frames = qp_tests::render_link(link, (320, 200), true, 3, 10, true).expect("render");
+    let frames = qp_render_link::render_link(link, (320, 200), true, 3, 10, true).expect("render");
     assert!(
         frames[0].1.iter().any(|n| n.contains("p=1")),
         "{:?}",
@@ -280,15 +280,56 @@ fn rendering_several_frames_of_a_paused_link_plays_it_without_the_page_link() {
         "the frames of a paused link did not move"
     );
     // One frame is a still: no note, no animation.
-    let still = qp_tests::render_link(link, (320, 200), true, 1, 10, true).expect("render");
+    let still = qp_render_link::render_link(link, (320, 200), true, 1, 10, true).expect("render");
     assert!(still[0].1.is_empty());
     // The "open in the full playground" link is in the page's picture, not in a file's.
-    let page = qp_tests::render_link(link, (320, 200), true, 1, 10, false).expect("render");
+    let page = qp_render_link::render_link(link, (320, 200), true, 1, 10, false).expect("render");
     let changed = viewport_pixels_changed(&page[0].0, &still[0].0, 0);
     assert!(
         changed > 50,
         "only {changed} pixels differ without the page link"
     );
+}
+
+#[test]
+fn a_rendered_link_is_the_picture_the_app_draws_in_the_tests() {
+    // render-link steps the app itself, without the test harness: the two must agree
+    // (three passes each: the harness's first one runs when it is built).
+    for link in [
+        "v=1&l=rotate&a=90",
+        "v=1&l=interpolate&t=0.5",
+        "v=1&l=algebra&lang=fr",
+    ] {
+        let rendered = qp_render_link::render_link(link, (900, 560), false, 1, 25, false)
+            .expect("render")
+            .remove(0)
+            .0;
+        // kittest running the app as eframe does on the page (full-window root, no margin).
+        let rs = qp_tests::lavapipe_render_state();
+        let mut h = Harness::builder()
+            .with_size(egui::vec2(900.0, 560.0))
+            .with_step_dt(1.0 / 25.0)
+            .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
+            .build_eframe(|cc| {
+                let mut app = qp_app::create(cc, Lang::En);
+                assert!(app.apply_link(link).is_empty(), "{link}");
+                app
+            });
+        h.step();
+        h.step();
+        let drawn = h.render().expect("render");
+        assert_eq!(rendered.dimensions(), drawn.dimensions(), "{link}");
+        let changed = viewport_pixels_changed(&rendered, &drawn, 0);
+        if changed > 40 {
+            let dir = std::env::temp_dir();
+            let _ = rendered.save(dir.join("qp-render-link.png"));
+            let _ = drawn.save(dir.join("qp-harness.png"));
+        }
+        assert!(
+            changed <= 40,
+            "{link}: {changed} pixels differ between render-link and the test harness"
+        );
+    }
 }
 
 /// Drags the pointer from `from` to `to` in a few frames, as a hand does.

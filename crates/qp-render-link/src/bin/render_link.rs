@@ -84,7 +84,7 @@ fn parse(args: &[String]) -> Result<Options, String> {
 }
 
 fn render(o: &Options) -> Result<(), String> {
-    let frames = qp_tests::render_link(&o.link, o.size, o.embed, o.frames, o.fps, true)?;
+    let frames = qp_render_link::render_link(&o.link, o.size, o.embed, o.frames, o.fps, true)?;
     std::fs::create_dir_all(&o.out)
         .map_err(|e| format!("cannot create {}: {e}", o.out.display()))?;
     for (i, (image, notes)) in frames.iter().enumerate() {
