@@ -85,44 +85,34 @@ async function fetchWithProgress(url) {
 // the uniform at 0 (eframe's web painter never asks for the second). A software GPU such as
 // SwiftShader (Chromium without a usable GPU, and headless) runs both sides of a branch
 // under a lane mask, so every pixel of the interface paid for four texel fetches and integer
-// modulos it threw away: measured here, half of SwiftShader's time per frame. So the page
-// hands the browser egui's shader with the hardware-filtering call in place of the choice:
-// the same picture, as the browser tests check. The rewrite matches egui's text exactly
-// (its WGSL for WebGPU; naga's GLSL of it for WebGL2) and records on the canvas how many
-// shaders it changed, so that a dependency update which no longer matches fails the tests
-// instead of silently losing the speed.
+// modulos it threw away. So the page hands the browser egui's shader with that uniform's
+// reads replaced by its value, 0: the browser's shader compiler then drops the unused side.
+// Only egui's field name is matched (naga keeps struct member names in its GLSL), and the
+// canvas records how many shaders changed, so a dependency update that renames the field
+// fails the tests instead of silently losing the speed. Why here: ARCHITECTURE.md.
 function filterEguiTexturesInHardware() {
   const canvas = $("qp-canvas");
   const changed = () => (canvas.dataset.eguiShaderRewrites = Number(canvas.dataset.eguiShaderRewrites || 0) + 1);
-  // WGSL: `let tex_gamma = sample_texture(in);` in both fragment entry points.
-  const wgslCall = "sample_texture(in)";
+  // `<uniform block>.predictable_texture_filtering`, in egui's WGSL and in naga's GLSL of it.
+  const read = /\b[A-Za-z_]\w*\.predictable_texture_filtering\b/g;
+  const withValue = (text) => {
+    if (typeof text !== "string" || !text.match(read)) return text;
+    changed();
+    return text.replace(read, "0u");
+  };
   if (window.GPUDevice) {
     const create = GPUDevice.prototype.createShaderModule;
     GPUDevice.prototype.createShaderModule = function (descriptor) {
-      const code = descriptor && descriptor.code;
-      if (typeof code === "string" && code.includes("fn sample_texture(in: VertexOutput)") && code.includes(wgslCall)) {
-        changed();
-        const hardware = "textureSample(r_tex_color, r_tex_sampler, in.tex_coord)";
-        descriptor = { ...descriptor, code: code.replaceAll(wgslCall, hardware) };
+      if (descriptor && typeof descriptor.code === "string") {
+        descriptor = { ...descriptor, code: withValue(descriptor.code) };
       }
       return create.call(this, descriptor);
     };
   }
-  // GLSL from naga: the function keeps its name, its hardware side reads
-  // `texture(<sampler>, vec2(<arg>.tex_coord))`, and main calls it with one variable.
   if (window.WebGL2RenderingContext) {
     const source = WebGL2RenderingContext.prototype.shaderSource;
-    const definition = /vec4 sample_texture\(VertexOutput (\w+)\) \{[^}]*?texture\((\w+), vec2\(\1\.tex_coord\)\)/;
     WebGL2RenderingContext.prototype.shaderSource = function (shader, text) {
-      const found = typeof text === "string" && definition.exec(text);
-      if (found) {
-        const calls = /\bsample_texture\((\w+)\)/g;
-        if (calls.test(text)) {
-          changed();
-          text = text.replace(calls, (_, arg) => `texture(${found[2]}, vec2(${arg}.tex_coord))`);
-        }
-      }
-      return source.call(this, shader, text);
+      return source.call(this, shader, withValue(text));
     };
   }
 }
