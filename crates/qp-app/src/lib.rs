@@ -7,6 +7,7 @@
 pub mod command;
 pub mod gizmo;
 pub mod i18n;
+pub mod layout;
 pub mod lessons;
 pub mod link;
 pub mod num;
@@ -22,6 +23,7 @@ pub use share::Export;
 pub use style::setup_context;
 
 use i18n::{Lang, Strings};
+pub use layout::Layout;
 use lessons::{Command, Lesson, LessonContext};
 use share::{ScreenshotSlot, crop};
 use shortcuts::shortcuts;
@@ -106,10 +108,30 @@ pub struct PlaygroundApp {
     open_full_link: bool,
     /// Every text larger, for projection (link flag `big=1`).
     large_text: bool,
-    /// The text size last given to egui's style (`None`: not yet).
-    text_style_applied: Option<bool>,
+    /// The text size and touch sizes last given to egui's style (`None`: not yet).
+    text_style_applied: Option<(bool, bool)>,
     /// Whether the side panel lists the lessons (a lesson's own snapshot leaves the list out).
     lesson_list: bool,
+    /// How the window was divided last frame.
+    layout: Layout,
+    /// Where the side panel or the phone's controls sheet was drawn last frame (points).
+    panel_rect: egui::Rect,
+    /// Whether the phone's controls sheet is open.
+    sheet_open: bool,
+    /// Whether the compact layout's side panel is folded away.
+    panel_folded: bool,
+    /// Whether the screen is a touch screen (the platform says; a first touch says too).
+    touch: bool,
+    /// Whether the reader's system asks for reduced motion (`prefers-reduced-motion`).
+    reduced_motion: bool,
+    /// Whether a playing link was held paused for reduced motion, until the reader plays it.
+    motion_held: bool,
+    /// The window and the focused widget last frame: when either changes (an on-screen
+    /// keyboard opens, a field is tapped), the focused field is scrolled into view.
+    last_screen: egui::Rect,
+    last_focus: Option<egui::Id>,
+    /// The focused field's rectangle, to scroll into view this frame.
+    scroll_to: Option<egui::Rect>,
 }
 
 impl PlaygroundApp {
@@ -151,6 +173,16 @@ impl PlaygroundApp {
             large_text: false,
             text_style_applied: None,
             lesson_list: true,
+            layout: Layout::Desktop,
+            panel_rect: egui::Rect::NOTHING,
+            sheet_open: true,
+            panel_folded: false,
+            touch: false,
+            reduced_motion: false,
+            motion_held: false,
+            last_screen: egui::Rect::NOTHING,
+            last_focus: None,
+            scroll_to: None,
         }
     }
 
@@ -168,6 +200,35 @@ impl PlaygroundApp {
     /// Whether the embed shows its link to the full page (frames rendered to a file leave it out).
     pub fn set_open_full_link(&mut self, shown: bool) {
         self.open_full_link = shown;
+    }
+
+    /// Whether the screen is a touch screen: larger text and finger-sized controls.
+    pub fn set_touch_screen(&mut self, touch: bool) {
+        self.touch = touch;
+    }
+
+    /// Whether the reader's system asks for reduced motion: a link that plays opens paused,
+    /// with a note, until the reader presses Play.
+    pub fn set_reduced_motion(&mut self, reduced: bool) {
+        self.reduced_motion = reduced;
+    }
+
+    /// How the window was divided in the last frame.
+    #[must_use]
+    pub fn layout(&self) -> Layout {
+        self.layout
+    }
+
+    /// Where the side panel (or the phone's controls sheet) and the picture were drawn in the
+    /// last frame, in points.
+    #[must_use]
+    pub fn regions(&self) -> (egui::Rect, egui::Rect) {
+        (self.panel_rect, self.central_rect)
+    }
+
+    /// Opens or closes the phone's controls sheet.
+    pub fn set_sheet_open(&mut self, open: bool) {
+        self.sheet_open = open;
     }
 
     /// Whether the app is in embed mode.
@@ -229,6 +290,10 @@ impl PlaygroundApp {
                 }
                 self.lessons[i].visit_link(&mut reader);
                 reader.finish();
+                if self.reduced_motion && self.lessons[i].timeline().is_some_and(|t| t.playing) {
+                    self.lessons[i].set_playing(false);
+                    self.motion_held = true;
+                }
             }
         }
         self.link_notes = reader.notes;
@@ -376,11 +441,23 @@ impl PlaygroundApp {
                 self.command(command);
             }
         }
-        if self.text_style_applied != Some(self.large_text) {
-            style::set_text_style(ui.ctx(), self.large_text);
-            self.text_style_applied = Some(self.large_text);
+        self.touch |= ui.input(egui::InputState::has_touch_screen);
+        let text_style = (self.large_text, self.touch);
+        if self.text_style_applied != Some(text_style) {
+            style::set_text_style(ui.ctx(), self.large_text, self.touch);
+            self.text_style_applied = Some(text_style);
             ui.ctx().request_repaint();
         }
+        let screen = ui.ctx().content_rect();
+        let focus = ui.ctx().memory(egui::Memory::focused);
+        if (screen != self.last_screen || focus != self.last_focus)
+            && let Some(field) = focus.and_then(|id| ui.ctx().read_response(id))
+        {
+            // A phone's keyboard takes the lower half of the screen: the field stays above it
+            // (scrolled from inside the controls' scroll area, the one that holds it).
+            self.scroll_to = Some(field.rect);
+        }
+        (self.last_screen, self.last_focus) = (screen, focus);
         // Clamp dt: after a background tab or a breakpoint, jump at most one frame's worth.
         let dt = ui.input(|i| i.stable_dt).min(0.1);
         let cx = LessonContext {
@@ -414,67 +491,46 @@ impl PlaygroundApp {
             return;
         }
 
-        egui::Panel::left("side_panel")
-            .frame(egui::Frame::side_top_panel(ui.style()).fill(egui::Color32::TRANSPARENT))
-            .exact_size(side_panel_width(ui.max_rect().width()))
-            .resizable(false)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.heading(s.app_title);
-                    ui.horizontal_wrapped(|ui| {
-                        let label = ui.label(s.language);
-                        egui::ComboBox::from_id_salt("language")
-                            .selected_text(self.lang.native_name())
-                            .show_ui(ui, |ui| {
-                                for lang in Lang::ALL {
-                                    ui.selectable_value(&mut self.lang, lang, lang.native_name());
-                                }
-                            })
-                            .response
-                            .labelled_by(label.id);
-                        if ui.button(s.help).clicked() {
-                            self.help_open = !self.help_open;
+        let window = ui.max_rect().size();
+        self.layout = Layout::for_window(window);
+        match self.layout {
+            Layout::Phone => self.phone_ui(ui, &cx, window),
+            Layout::Compact if self.panel_folded => {
+                self.panel_rect = egui::Rect::NOTHING;
+                self.central_ui(ui, &cx);
+                let label = s.panel_show;
+                egui::Area::new(egui::Id::unique("unfold_panel"))
+                    .anchor(egui::Align2::LEFT_BOTTOM, [8.0, -8.0])
+                    .show(ui.ctx(), |ui| {
+                        if self.button(ui, label).clicked() {
+                            self.panel_folded = false;
                         }
-                        ui.checkbox(&mut self.large_text, s.large_text)
-                            .on_hover_text(s.large_text_hint);
                     });
-                    ui.separator();
-                    if self.lesson_list {
-                        ui.strong(s.lessons);
-                        for (i, lesson) in self.lessons.iter().enumerate() {
-                            ui.selectable_value(&mut self.current, i, lesson.title(s));
-                        }
-                    } else {
-                        ui.strong(self.lessons[self.current].title(s));
-                    }
-                    ui.separator();
-                    self.lessons[self.current].side_panel(ui, &cx);
-                    ui.separator();
-                    self.reset_ui(ui, s);
-                    ui.separator();
-                    self.share_ui(ui, s);
-                    ui.separator();
-                    match &self.gpu.backend {
-                        Some(backend) => {
-                            ui.label(format!("{} {backend}", s.tag(s.backend)));
-                            // WebGPU does not name its adapter to pages.
-                            if !self.gpu.adapter.is_empty() {
-                                ui.small(&self.gpu.adapter);
+            }
+            layout => {
+                let width = layout.side_panel_width(window.x);
+                let panel = egui::Panel::left("side_panel")
+                    .frame(egui::Frame::side_top_panel(ui.style()).fill(egui::Color32::TRANSPARENT))
+                    .exact_size(width)
+                    .resizable(false)
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical().show(ui, |ui| {
+                            ui.heading(s.app_title);
+                            if layout == Layout::Compact && self.button(ui, s.panel_hide).clicked()
+                            {
+                                self.panel_folded = true;
                             }
-                            ui.small(format!("{} {}×", s.tag(s.msaa), self.gpu.msaa));
-                        }
-                        None => {
-                            ui.colored_label(ui.visuals().error_fg_color, s.no_gpu);
-                        }
-                    }
-                });
-            });
-        egui::CentralPanel::default()
-            .frame(egui::Frame::NONE)
-            .show(ui, |ui| {
-                self.central_rect = ui.max_rect();
-                self.lessons[self.current].central(ui, &cx);
-            });
+                            self.settings_ui(ui, s);
+                            ui.separator();
+                            self.lesson_list_ui(ui, s);
+                            ui.separator();
+                            self.controls_ui(ui, &cx);
+                        });
+                    });
+                self.panel_rect = panel.response.rect;
+                self.central_ui(ui, &cx);
+            }
+        }
         self.notes_ui(ui.ctx(), s);
         if self.help_open {
             let mut open = true;
@@ -490,6 +546,7 @@ impl PlaygroundApp {
                         s.help_drag,
                         s.help_wheel,
                         s.help_double_click,
+                        s.help_touch,
                     ] {
                         ui.label(line);
                     }
@@ -504,6 +561,144 @@ impl PlaygroundApp {
 }
 
 impl PlaygroundApp {
+    /// Language, help and text size: the page's settings, the same in every lesson.
+    fn settings_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
+        ui.horizontal_wrapped(|ui| {
+            let label = ui.label(s.language);
+            egui::ComboBox::from_id_salt("language")
+                .selected_text(self.lang.native_name())
+                .show_ui(ui, |ui| {
+                    for lang in Lang::ALL {
+                        ui.selectable_value(&mut self.lang, lang, lang.native_name());
+                    }
+                })
+                .response
+                .labelled_by(label.id);
+            if ui.button(s.help).clicked() {
+                self.help_open = !self.help_open;
+            }
+            ui.checkbox(&mut self.large_text, s.large_text)
+                .on_hover_text(s.large_text_hint);
+        });
+    }
+
+    /// The list of lessons (or, in a lesson's own snapshot, its title alone).
+    fn lesson_list_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
+        if self.lesson_list {
+            ui.strong(s.lessons);
+            for (i, lesson) in self.lessons.iter().enumerate() {
+                ui.selectable_value(&mut self.current, i, lesson.title(s));
+            }
+        } else {
+            ui.strong(self.lessons[self.current].title(s));
+        }
+    }
+
+    /// The lesson's controls, Reset, Share and the GPU line: the side panel below the list,
+    /// the sheet on a phone.
+    fn controls_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
+        let s = cx.s;
+        if self.motion_held {
+            if self.is_playing() {
+                self.motion_held = false;
+            } else {
+                ui.label(egui::RichText::new(s.reduced_motion_paused).strong());
+            }
+        }
+        self.lessons[self.current].side_panel(ui, cx);
+        ui.separator();
+        self.reset_ui(ui, s);
+        ui.separator();
+        self.share_ui(ui, s);
+        ui.separator();
+        match &self.gpu.backend {
+            Some(backend) => {
+                ui.label(format!("{} {backend}", s.tag(s.backend)));
+                // WebGPU does not name its adapter to pages.
+                if !self.gpu.adapter.is_empty() {
+                    ui.small(&self.gpu.adapter);
+                }
+                ui.small(format!("{} {}×", s.tag(s.msaa), self.gpu.msaa));
+            }
+            None => {
+                ui.colored_label(ui.visuals().error_fg_color, s.no_gpu);
+            }
+        }
+        if let Some(rect) = self.scroll_to.take() {
+            ui.scroll_to_rect(rect, Some(egui::Align::Center));
+        }
+    }
+
+    /// The lesson's picture in what is left of the window.
+    fn central_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
+        egui::CentralPanel::default()
+            .frame(egui::Frame::NONE)
+            .show(ui, |ui| {
+                self.central_rect = ui.max_rect();
+                self.lessons[self.current].central(ui, cx);
+            });
+    }
+
+    /// A phone held upright: a bar with the menu and the lesson's title, the picture, and the
+    /// controls in a sheet below it that opens and closes.
+    fn phone_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>, window: egui::Vec2) {
+        let s = cx.s;
+        let margin = egui::Margin::symmetric(8, 6);
+        let bar = egui::Frame::side_top_panel(ui.style())
+            .fill(egui::Color32::TRANSPARENT)
+            .inner_margin(margin);
+        egui::Panel::top("phone_bar").frame(bar).show(ui, |ui| {
+            ui.horizontal(|ui| {
+                let menu = ui.menu_button(s.menu, |ui| {
+                    ui.set_max_width(window.x - 40.0);
+                    self.settings_ui(ui, s);
+                    ui.separator();
+                    let before = self.current;
+                    self.lesson_list_ui(ui, s);
+                    if self.current != before {
+                        ui.close();
+                    }
+                });
+                self.buttons.push((s.menu, menu.response.rect));
+                ui.add(
+                    egui::Label::new(
+                        egui::RichText::new(self.lessons[self.current].title(s)).strong(),
+                    )
+                    .wrap(),
+                );
+            });
+        });
+        let toggle = if self.sheet_open {
+            s.controls_hide
+        } else {
+            s.controls_show
+        };
+        let open_height = (window.y * Layout::SHEET_SHARE).round();
+        let sheet = egui::Panel::bottom("controls_sheet")
+            .frame(bar)
+            .resizable(false);
+        let sheet = if self.sheet_open {
+            sheet.exact_size(open_height)
+        } else {
+            sheet
+        };
+        let panel = sheet.show(ui, |ui| {
+            let full = egui::Button::new(toggle).min_size(egui::vec2(ui.available_width(), 0.0));
+            let response = ui.add(full);
+            self.buttons.push((toggle, response.rect));
+            if response.clicked() {
+                self.sheet_open = !self.sheet_open;
+            }
+            if self.sheet_open {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    self.controls_ui(ui, cx);
+                });
+            }
+        });
+        self.panel_rect = panel.response.rect;
+        self.central_ui(ui, cx);
+    }
+
     /// Embed mode: the lesson's view fills the frame; a small link opens the full page.
     fn embed_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         egui::CentralPanel::default()
@@ -511,6 +706,15 @@ impl PlaygroundApp {
             .show(ui, |ui| {
                 self.lessons[self.current].central(ui, cx);
             });
+        if self.motion_held && !self.is_playing() {
+            egui::Area::new(egui::Id::unique("embed_motion_note"))
+                .anchor(egui::Align2::CENTER_BOTTOM, [0.0, -30.0])
+                .show(ui.ctx(), |ui| {
+                    egui::Frame::popup(ui.style()).show(ui, |ui| {
+                        ui.label(cx.s.reduced_motion_paused);
+                    });
+                });
+        }
         if self.open_full_link {
             let full = self.share_url();
             egui::Area::new(egui::Id::unique("embed_open_full"))
@@ -553,7 +757,7 @@ impl PlaygroundApp {
             .id(egui::Id::unique("link_notes"))
             .title_bar(false)
             .anchor(egui::Align2::RIGHT_BOTTOM, [-12.0, -32.0])
-            .max_width(420.0)
+            .max_width(420.0_f32.min(ctx.content_rect().width() - 40.0))
             .collapsible(false)
             .resizable(false)
             .show(ctx, |ui| {
@@ -574,14 +778,6 @@ impl PlaygroundApp {
             self.close_link_notes();
         }
     }
-}
-
-/// The side panel's width (points) in a window `window` points wide: a function of the window
-/// alone, so a share link opened anywhere at the same size shows the same picture, whatever
-/// lessons were visited before (a panel that grows with its content would not).
-#[must_use]
-pub fn side_panel_width(window: f32) -> f32 {
-    (window * 0.32).clamp(320.0, 440.0).min(window * 0.5)
 }
 
 impl eframe::App for PlaygroundApp {

@@ -55,7 +55,7 @@ impl PlaygroundApp {
     }
 
     /// A button of the page's own (share, export) that tests may press by its label.
-    fn button(&mut self, ui: &mut egui::Ui, label: &'static str) -> egui::Response {
+    pub(crate) fn button(&mut self, ui: &mut egui::Ui, label: &'static str) -> egui::Response {
         let response = ui.button(label);
         self.buttons.push((label, response.rect));
         response
@@ -76,7 +76,7 @@ impl PlaygroundApp {
         ui.strong(s.share);
         ui.small(s.share_hint);
         let now = ui.input(|i| i.time);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if self.button(ui, s.copy_link).clicked() {
                 let url = self.share_url();
                 ui.ctx().copy_text(url);
@@ -99,7 +99,7 @@ impl PlaygroundApp {
             }
         }
         if self.export_supported {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 if self.button(ui, s.save_png).clicked() {
                     let slot = self.screenshot.clone();
                     let ctx = ui.ctx().clone();

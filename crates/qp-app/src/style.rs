@@ -6,6 +6,10 @@ pub const BODY_SIZE: f32 = 12.5;
 pub const HEADING_SIZE: f32 = 18.0;
 /// How much larger every text is with "Large text" (for projection), a share-link flag.
 pub const LARGE_TEXT_SCALE: f32 = 1.35;
+/// How much larger every text is on a touch screen, read at arm's length.
+pub const TOUCH_TEXT_SCALE: f32 = 1.15;
+/// The least height of a button, field or slider on a touch screen (points): a fingertip.
+pub const TOUCH_TARGET: f32 = 36.0;
 /// The name of the project's font of missing mathematical glyphs.
 const MATH_FONT: &str = "qp-math";
 /// Text on the dark panels: 10.7:1 against them (WCAG AAA asks 7:1 for body text).
@@ -94,15 +98,28 @@ pub fn setup_context(ctx: &egui::Context) {
         family.push(MATH_FONT.to_owned());
     }
     ctx.set_fonts(fonts);
-    set_text_style(ctx, false);
+    set_text_style(ctx, false, false);
 }
 
 /// Text sizes and colours: every style at least the body size (egui's small text is 9 points,
-/// unreadable on a projector), `large` scales them all by [`LARGE_TEXT_SCALE`].
-pub fn set_text_style(ctx: &egui::Context, large: bool) {
-    let k = if large { LARGE_TEXT_SCALE } else { 1.0 };
+/// unreadable on a projector), `large` scales them all by [`LARGE_TEXT_SCALE`]; `touch` scales
+/// them by [`TOUCH_TEXT_SCALE`] too and makes every control at least [`TOUCH_TARGET`] high.
+pub fn set_text_style(ctx: &egui::Context, large: bool, touch: bool) {
+    use egui::{FontFamily, FontId, TextStyle};
+    let k = if large { LARGE_TEXT_SCALE } else { 1.0 } * if touch { TOUCH_TEXT_SCALE } else { 1.0 };
+    let spacing = egui::style::Spacing::default();
     ctx.all_styles_mut(|style| {
-        use egui::{FontFamily, FontId, TextStyle};
+        style.spacing = spacing.clone();
+        if touch {
+            let s = &mut style.spacing;
+            s.interact_size.y = TOUCH_TARGET;
+            s.button_padding = egui::vec2(10.0, 8.0);
+            s.item_spacing = egui::vec2(10.0, 8.0);
+            s.icon_width = 20.0;
+            s.icon_width_inner = 10.0;
+            s.slider_rail_height = 10.0;
+            s.combo_height = 400.0;
+        }
         let body = FontId::new(BODY_SIZE * k, FontFamily::Proportional);
         style.text_styles = [
             (TextStyle::Small, body.clone()),
@@ -150,7 +167,7 @@ mod tests {
     fn styled(large: bool) -> egui::Style {
         let ctx = egui::Context::default();
         setup_context(&ctx);
-        set_text_style(&ctx, large);
+        set_text_style(&ctx, large, false);
         (*ctx.style_of(egui::Theme::Dark)).clone()
     }
 
@@ -191,6 +208,24 @@ mod tests {
                 assert!(font.size >= body, "{name:?}: {} < {body}", font.size);
             }
         }
+    }
+
+    #[test]
+    fn touch_screens_get_larger_text_and_finger_sized_controls_and_lose_them_again() {
+        let ctx = egui::Context::default();
+        setup_context(&ctx);
+        set_text_style(&ctx, false, true);
+        let touch = (*ctx.style_of(egui::Theme::Dark)).clone();
+        assert!(touch.spacing.interact_size.y >= TOUCH_TARGET);
+        let body = touch.text_styles[&egui::TextStyle::Body].size;
+        assert!((body - BODY_SIZE * TOUCH_TEXT_SCALE).abs() < 1e-4, "{body}");
+        set_text_style(&ctx, false, false);
+        let mouse = (*ctx.style_of(egui::Theme::Dark)).clone();
+        assert_eq!(
+            mouse.spacing.interact_size,
+            egui::style::Spacing::default().interact_size
+        );
+        assert!((mouse.text_styles[&egui::TextStyle::Body].size - BODY_SIZE).abs() < 1e-4);
     }
 
     #[test]

@@ -118,7 +118,7 @@ impl Timeline {
 
     /// The play/pause, step, scrub, speed and loop controls.
     pub fn ui(&mut self, ui: &mut egui::Ui, s: &Strings, t_label: &str) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = if self.playing { s.pause } else { s.play };
             if ui.button(label).clicked() {
                 self.toggle();

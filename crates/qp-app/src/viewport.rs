@@ -107,7 +107,9 @@ pub fn show(
     let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
     let label = s.viewport;
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, label));
-    if response.dragged() {
+    // Two fingers zoom: the first finger's drag is not also an orbit.
+    let pinching = ui.input(|i| i.multi_touch().is_some());
+    if response.dragged() && !pinching {
         let delta = response.drag_delta();
         camera.orbit(-delta.x * 0.01, delta.y * 0.01);
     }

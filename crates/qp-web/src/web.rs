@@ -110,6 +110,13 @@ fn widgets_json(rects: &[(&str, egui::Rect)]) -> String {
     format!("{{{}}}", entries.join(","))
 }
 
+/// Whether the page matches a CSS media query (false where the browser cannot say).
+fn media_matches(query: &str) -> bool {
+    web_sys::window()
+        .and_then(|w| w.match_media(query).ok().flatten())
+        .is_some_and(|m| m.matches())
+}
+
 fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())
@@ -164,7 +171,19 @@ impl eframe::App for WebApp {
             let _ = self.canvas.set_attribute("data-lesson", lesson);
             self.lesson_shown = lesson;
         }
-        let widgets = widgets_json(&self.inner.labelled_rects());
+        // The layout's regions too, for the tests of phones and tablets.
+        let mut rects = self.inner.labelled_rects();
+        let (panel, picture) = self.inner.regions();
+        rects.extend([("qp:panel", panel), ("qp:picture", picture)]);
+        let layout = match self.inner.layout() {
+            qp_app::Layout::Desktop => "desktop",
+            qp_app::Layout::Compact => "compact",
+            qp_app::Layout::Phone => "phone",
+        };
+        if self.canvas.get_attribute("data-layout").as_deref() != Some(layout) {
+            let _ = self.canvas.set_attribute("data-layout", layout);
+        }
+        let widgets = widgets_json(&rects);
         if widgets != self.widgets_shown {
             let _ = self.canvas.set_attribute("data-widgets", &widgets);
             self.widgets_shown = widgets;
@@ -372,6 +391,9 @@ impl WebHandle {
                         &app.animated_lesson_ids().join(","),
                     );
                     app.set_embed(query_flag("embed"));
+                    // Before the link is read: a link that plays opens paused for reduced motion.
+                    app.set_touch_screen(media_matches("(pointer: coarse)"));
+                    app.set_reduced_motion(media_matches("(prefers-reduced-motion: reduce)"));
                     app.set_export_supported(true);
                     app.set_page_url(&page_url());
                     let fragment = current_fragment();

@@ -1,5 +1,6 @@
 //! Text that a reader cannot read whole: labels cut at the edge of their panel or window, in
-//! every lesson, both languages, at the page's common sizes (a laptop and the slide embed).
+//! every lesson, both languages, on every screen the page is made for (phones, a tablet, a
+//! laptop) and in the slide embed.
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
@@ -13,9 +14,9 @@ fn clipped_texts(
     embed: bool,
 ) -> Vec<String> {
     let panel = if embed {
-        0.0
+        egui::Rect::NOTHING
     } else {
-        qp_app::side_panel_width(window.x)
+        h.state().regions().0
     };
     let mut out = Vec::new();
     for node in h.query_all(egui_kittest::kittest::by()) {
@@ -45,9 +46,10 @@ fn clipped_texts(
             continue;
         }
         let text = format!("{role:?} {text}");
-        // Which container holds it: the side panel or the central area (the window's right).
-        let right = if (bounds.x0 as f32) < panel - 1.0 {
-            panel
+        // Which container holds it: the side panel (or sheet) or the central area.
+        let at = egui::pos2(bounds.x0 as f32 + 1.0, bounds.y0 as f32 + 1.0);
+        let right = if panel.contains(at) {
+            panel.max.x
         } else {
             window.x
         };
@@ -66,12 +68,17 @@ fn clipped_texts(
 fn no_text_is_cut_at_the_edge_of_its_panel_and_no_embed_is_blank_in_any_lesson_or_language() {
     let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
     let mut found = Vec::new();
-    for (size, embed) in [((1280.0, 800.0), false), ((960.0, 540.0), true)] {
+    let screens = super::devices::SCREENS
+        .map(|(_, size, touch)| (size, false, touch))
+        .into_iter()
+        .chain([((960.0, 540.0), true, false), ((390.0, 844.0), true, true)]);
+    for (size, embed, touch) in screens {
         for lang in Lang::ALL {
             for id in &ids {
                 let rs = qp_tests::lavapipe_render_state();
                 let mut app = PlaygroundApp::new(lang, GpuInfo::install(&rs));
                 app.set_embed(embed);
+                app.set_touch_screen(touch);
                 assert!(app.select_lesson(id));
                 let mut h = qp_tests::app_harness(app, size, rs);
                 h.run_steps(3);

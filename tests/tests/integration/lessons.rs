@@ -83,7 +83,7 @@ fn minus_q_draws_the_same_picture() {
     assert!(!q_text(&h, qp_app::i18n::EN.quaternion));
     let after = h.render().expect("render");
     // …but the viewport (right of the side panel) is pixel-identical.
-    let panel = qp_app::side_panel_width(1000.0) as u32;
+    let panel = qp_app::Layout::Desktop.side_panel_width(1000.0) as u32;
     let changed = viewport_pixels_changed(&before, &after, panel);
     assert_eq!(changed, 0, "−Q must draw exactly the same rotation");
 }
@@ -130,8 +130,11 @@ fn play_moves_every_lesson_that_animates_and_space_is_play() {
         h.run_steps(15);
         assert!(h.state().is_playing(), "{id}: Space did not play");
         let after = h.render().expect("render");
-        let changed =
-            viewport_pixels_changed(&before, &after, qp_app::side_panel_width(1000.0) as u32);
+        let changed = viewport_pixels_changed(
+            &before,
+            &after,
+            qp_app::Layout::Desktop.side_panel_width(1000.0) as u32,
+        );
         assert!(changed > 300, "{id}: play changed only {changed} pixels");
     }
     assert!(
@@ -202,8 +205,15 @@ fn every_key_press_counts_even_when_one_slow_frame_holds_several() {
 fn all_texts(h: &Harness<'static, PlaygroundApp>) -> Vec<(egui::Role, String)> {
     h.query_all(egui_kittest::kittest::by())
         .flat_map(|n| {
-            let node = egui_kittest::kittest::NodeT::accesskit_node(&n);
-            let role = node.role();
+            use egui_kittest::kittest::NodeT as _;
+            let node = n.accesskit_node();
+            // A line of a text field speaks for its field (a code editor's lines are code).
+            let role = match node.role() {
+                egui::Role::TextRun => n
+                    .parent()
+                    .map_or(egui::Role::TextRun, |p| p.accesskit_node().role()),
+                role => role,
+            };
             [node.label(), node.value()]
                 .into_iter()
                 .flatten()

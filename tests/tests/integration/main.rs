@@ -2,6 +2,7 @@
 //! linking them once instead of six times is minutes off a clean CI run.
 
 mod browser_match;
+mod devices;
 mod layout;
 mod lessons;
 mod represent;

@@ -75,17 +75,12 @@ fn why(s: &'static Strings, r: usize, c: usize) -> String {
 }
 
 /// One identity of the lecture, both sides, and whether they agree to 1e-4.
-fn identity_row(
-    ui: &mut egui::Ui,
-    s: &'static Strings,
-    name: &str,
-    left: Quat<f32>,
-    right: Quat<f32>,
-) {
+/// Below this width (points) the identities are listed one after another, not as a grid.
+const NARROW_GRID: f32 = 560.0;
+
+/// "holds", or "fails" with the largest difference of the two sides.
+fn verdict(ui: &mut egui::Ui, s: &'static Strings, left: Quat<f32>, right: Quat<f32>) {
     let d = (left - right).max_abs();
-    ui.monospace(name);
-    ui.monospace(fmt_q(s, left));
-    ui.monospace(fmt_q(s, right));
     if d <= 1e-4 * left.max_abs().max(1.0) {
         ui.colored_label(crate::style::palette::HOLDS, s.holds);
     } else {
@@ -94,7 +89,6 @@ fn identity_row(
             format!("{} ({})", s.fails, num::scientific(s, d, 1)),
         );
     }
-    ui.end_row();
 }
 
 impl Lesson for AlgebraLesson {
@@ -114,7 +108,7 @@ impl Lesson for AlgebraLesson {
             ("Q′ = a′ + b′i + c′j + d′k", &mut self.q2),
         ] {
             ui.strong(name);
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 for (x, label) in v.iter_mut().zip(["1", "i", "j", "k"]) {
                     let l = ui.label(label);
                     ui.add(
@@ -261,42 +255,66 @@ impl AlgebraLesson {
 
     fn identities(&self, ui: &mut egui::Ui, s: &'static Strings) {
         let (q, q2) = (quat(self.q), quat(self.q2));
+        let inverse = match ((q * q2).inverse(), q.inverse(), q2.inverse()) {
+            (Ok(l), Ok(qi), Ok(q2i)) => Some((l, q2i * qi)),
+            _ => None,
+        };
+        let rows = [
+            ("Q** = Q", Some((q.conjugate().conjugate(), q))),
+            (
+                "(Q+Q′)* = Q*+Q′*",
+                Some(((q + q2).conjugate(), q.conjugate() + q2.conjugate())),
+            ),
+            (
+                "(Q·Q′)* = Q′*·Q*",
+                Some(((q * q2).conjugate(), q2.conjugate() * q.conjugate())),
+            ),
+            ("(Q·Q′)⁻¹ = Q′⁻¹·Q⁻¹", inverse),
+            (
+                "Q·Q* = ‖Q‖²",
+                Some((q * q.conjugate(), Quat::new(q.norm_squared(), 0.0, 0.0, 0.0))),
+            ),
+        ];
         ui.heading(s.identities_title);
+        if ui.available_width() < NARROW_GRID {
+            // One identity after another, its sides on their own lines: a phone or a tablet's
+            // central view is narrower than the four columns.
+            for (name, sides) in rows {
+                ui.monospace(name);
+                match sides {
+                    Some((left, right)) => {
+                        ui.monospace(format!("{} {}", s.tag(s.left_side), fmt_q(s, left)));
+                        ui.monospace(format!("{} {}", s.tag(s.right_side), fmt_q(s, right)));
+                        verdict(ui, s, left, right);
+                    }
+                    None => {
+                        ui.colored_label(ui.visuals().error_fg_color, s.no_inverse);
+                    }
+                }
+                ui.add_space(6.0);
+            }
+            return;
+        }
         egui::Grid::new("identities").striped(true).show(ui, |ui| {
             ui.strong(s.identity);
             ui.strong(s.left_side);
             ui.strong(s.right_side);
             ui.strong("");
             ui.end_row();
-            identity_row(ui, s, "Q** = Q", q.conjugate().conjugate(), q);
-            identity_row(
-                ui,
-                s,
-                "(Q+Q′)* = Q*+Q′*",
-                (q + q2).conjugate(),
-                q.conjugate() + q2.conjugate(),
-            );
-            identity_row(
-                ui,
-                s,
-                "(Q·Q′)* = Q′*·Q*",
-                (q * q2).conjugate(),
-                q2.conjugate() * q.conjugate(),
-            );
-            if let (Ok(l), Ok(qi), Ok(q2i)) = ((q * q2).inverse(), q.inverse(), q2.inverse()) {
-                identity_row(ui, s, "(Q·Q′)⁻¹ = Q′⁻¹·Q⁻¹", l, q2i * qi);
-            } else {
-                ui.monospace("(Q·Q′)⁻¹ = Q′⁻¹·Q⁻¹");
-                ui.colored_label(ui.visuals().error_fg_color, s.no_inverse);
+            for (name, sides) in rows {
+                ui.monospace(name);
+                match sides {
+                    Some((left, right)) => {
+                        ui.monospace(fmt_q(s, left));
+                        ui.monospace(fmt_q(s, right));
+                        verdict(ui, s, left, right);
+                    }
+                    None => {
+                        ui.colored_label(ui.visuals().error_fg_color, s.no_inverse);
+                    }
+                }
                 ui.end_row();
             }
-            identity_row(
-                ui,
-                s,
-                "Q·Q* = ‖Q‖²",
-                q * q.conjugate(),
-                Quat::new(q.norm_squared(), 0.0, 0.0, 0.0),
-            );
         });
     }
 }

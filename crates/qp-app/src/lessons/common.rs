@@ -74,7 +74,7 @@ impl AxisAngleInput {
     ) -> bool {
         let mut changed = false;
         ui.push_id(id, |ui| {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 if crate::gizmo::direction_gizmo(ui, s.axis_gizmo, 44.0, camera, &mut self.axis) {
                     self.axis = self.axis.map(|v| (v * 1000.0).round() / 1000.0);
                     changed = true;

@@ -260,11 +260,16 @@ impl Lesson for ComplexLesson {
                 color,
             );
         }
-        painter.text(
-            rect.left_top() + egui::vec2(12.0, 10.0),
-            egui::Align2::LEFT_TOP,
-            s.complex_canvas_hint,
+        // Wrapped at the view's width: a phone is narrower than the hint.
+        let hint = painter.layout(
+            s.complex_canvas_hint.to_owned(),
             egui::FontId::proportional(14.0),
+            egui::Color32::from_gray(190),
+            rect.width() - 24.0,
+        );
+        painter.galley(
+            rect.left_top() + egui::vec2(12.0, 10.0),
+            hint,
             egui::Color32::from_gray(190),
         );
     }

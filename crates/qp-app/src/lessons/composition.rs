@@ -199,7 +199,7 @@ impl Lesson for CompositionLesson {
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.composition_intro);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label(s.presets);
             egui::ComboBox::from_id_salt("composition_presets")
                 .selected_text(s.choose)
@@ -221,7 +221,7 @@ impl Lesson for CompositionLesson {
             ui.strong(format!("R{} (Q{})", i + 1, i + 1));
             self.chain[i].ui(ui, s, &format!("r{i}"), &self.cameras[0]);
         }
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if ui
                 .add_enabled(
                     self.chain.len() < MAX_CHAIN,

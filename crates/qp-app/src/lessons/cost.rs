@@ -144,23 +144,40 @@ impl Lesson for CostLesson {
         ui.label(s.cost_intro);
         ui.separator();
         ui.strong(s.memory_title);
-        egui::Grid::new("memory").striped(true).show(ui, |ui| {
-            ui.label("");
-            ui.label(s.measured);
-            ui.label(s.lecture);
-            ui.end_row();
+        let name = |row: &cost::MemoryRow| match row.representation {
+            Representation::Matrix => s.mem_matrix,
+            Representation::Quaternion => s.mem_quat,
+            Representation::AxisAngle => s.mem_axis_angle,
+            Representation::RotationVector => s.mem_rotvec,
+        };
+        let body = egui::TextStyle::Body.resolve(ui.style()).size;
+        if ui.available_width() < NARROW_MEMORY * body {
             for row in cost::memory_table() {
-                ui.label(match row.representation {
-                    Representation::Matrix => s.mem_matrix,
-                    Representation::Quaternion => s.mem_quat,
-                    Representation::AxisAngle => s.mem_axis_angle,
-                    Representation::RotationVector => s.mem_rotvec,
-                });
-                ui.monospace(row.numbers.to_string());
-                ui.monospace(row.lecture.to_string());
-                ui.end_row();
+                ui.label(format!(
+                    "{} {}{} {}, {}{} {}",
+                    s.tag(name(&row)),
+                    s.measured,
+                    s.colon,
+                    row.numbers,
+                    s.lecture,
+                    s.colon,
+                    row.lecture
+                ));
             }
-        });
+        } else {
+            egui::Grid::new("memory").striped(true).show(ui, |ui| {
+                ui.label("");
+                ui.label(s.measured);
+                ui.label(s.lecture);
+                ui.end_row();
+                for row in cost::memory_table() {
+                    ui.label(name(&row));
+                    ui.monospace(row.numbers.to_string());
+                    ui.monospace(row.lecture.to_string());
+                    ui.end_row();
+                }
+            });
+        }
         ui.small(s.memory_note);
         ui.separator();
         if ui.button(s.run_benchmark).clicked() {
@@ -185,55 +202,39 @@ impl Lesson for CostLesson {
                         CostGroup::Conversion,
                     ] {
                         ui.heading(group_title(s, group));
+                        if ui.available_width() < NARROW_TABLE {
+                            for r in rows.iter().filter(|r| r.group == group) {
+                                row_card(ui, s, r, rows);
+                            }
+                        } else {
                         egui::Grid::new(format!("cost_{group:?}"))
-                            .striped(true)
-                            .show(ui, |ui| {
-                                for h in [
-                                    s.col_code,
-                                    "×",
-                                    "+ −",
-                                    "sin cos",
-                                    "÷ sqrt",
-                                    s.col_total,
-                                    s.lecture,
-                                ] {
-                                    ui.strong(h);
-                                }
-                                ui.end_row();
-                                for r in rows.iter().filter(|r| r.group == group) {
-                                    let c = r.counts;
-                                    ui.monospace(r.function);
-                                    ui.monospace(c.mul.to_string());
-                                    ui.monospace(c.add.to_string());
-                                    ui.monospace(c.trig.to_string());
-                                    ui.monospace((c.div + c.sqrt).to_string());
-                                    ui.monospace(c.total().to_string());
-                                    match r.lecture {
-                                        Some(l) if r.matches_lecture() => {
-                                            ui.colored_label(
-                                                crate::style::palette::HOLDS,
-                                                format!(
-                                                    "{} ({})",
-                                                    s.same_as_lecture,
-                                                    l.mul + l.add + l.trig
-                                                ),
-                                            );
-                                        }
-                                        Some(l) => {
-                                            ui.colored_label(
-                                                ui.visuals().error_fg_color,
-                                                format!(
-                                                    "{} {}",
-                                                    s.lecture_says,
-                                                    l.mul + l.add + l.trig
-                                                ),
-                                            );
-                                        }
-                                        None => standing_label(ui, s, r, rows),
+                                .striped(true)
+                                .show(ui, |ui| {
+                                    for h in [
+                                        s.col_code,
+                                        "×",
+                                        "+ −",
+                                        "sin cos",
+                                        "÷ sqrt",
+                                        s.col_total,
+                                        s.lecture,
+                                    ] {
+                                        ui.strong(h);
                                     }
                                     ui.end_row();
-                                }
-                            });
+                                    for r in rows.iter().filter(|r| r.group == group) {
+                                        let c = r.counts;
+                                        ui.monospace(r.function);
+                                        ui.monospace(c.mul.to_string());
+                                        ui.monospace(c.add.to_string());
+                                        ui.monospace(c.trig.to_string());
+                                        ui.monospace((c.div + c.sqrt).to_string());
+                                        ui.monospace(c.total().to_string());
+                                        verdict(ui, s, r, rows);
+                                        ui.end_row();
+                                    }
+                                });
+                        }
                         // Formulas under the table, one a line, wrapping at the panel's edge:
                         // as a grid column they ran past it.
                         ui.strong(s.col_formula);
@@ -262,6 +263,53 @@ impl Lesson for CostLesson {
 
     fn visit_link(&mut self, _v: &mut dyn Visitor) {
         // The tables are computed and the timings measured: a link has nothing to carry.
+    }
+}
+
+/// Below this width (in body text sizes) the memory table is one line per representation:
+/// its longest name and two columns need about 24 of them.
+const NARROW_MEMORY: f32 = 24.0;
+
+/// Below this width (points) the tables become one card per function: seven columns do not
+/// fit a phone.
+const NARROW_TABLE: f32 = 620.0;
+
+/// One function's counts as a few wrapping lines, for a narrow screen.
+fn row_card(ui: &mut egui::Ui, s: &'static Strings, r: &CostRow, rows: &[CostRow]) {
+    let c = r.counts;
+    ui.monospace(r.function);
+    ui.horizontal_wrapped(|ui| {
+        for (what, n) in [
+            ("×", c.mul),
+            ("+ −", c.add),
+            ("sin cos", c.trig),
+            ("÷ sqrt", c.div + c.sqrt),
+            (s.col_total, c.total()),
+        ] {
+            ui.label(format!("{what} {n}"));
+        }
+        verdict(ui, s, r, rows);
+    });
+    ui.add_space(4.0);
+}
+
+/// The row against the lecture's count: the same, the lecture's different figure, or (an
+/// extra row) how it stands against the lecture's nearest row.
+fn verdict(ui: &mut egui::Ui, s: &'static Strings, r: &CostRow, rows: &[CostRow]) {
+    match r.lecture {
+        Some(l) if r.matches_lecture() => {
+            ui.colored_label(
+                crate::style::palette::HOLDS,
+                format!("{} ({})", s.same_as_lecture, l.mul + l.add + l.trig),
+            );
+        }
+        Some(l) => {
+            ui.colored_label(
+                ui.visuals().error_fg_color,
+                format!("{} {}", s.lecture_says, l.mul + l.add + l.trig),
+            );
+        }
+        None => standing_label(ui, s, r, rows),
     }
 }
 
@@ -297,9 +345,10 @@ fn timings_ui(timings: &[Timing], rows: &[CostRow], ui: &mut egui::Ui, s: &'stat
         }
         let max = timings.iter().map(|t| t.ns).fold(0.0, f64::max).max(1e-9);
         for t in timings {
-            ui.horizontal(|ui| {
-                ui.add_sized([260.0, 18.0], egui::Label::new(t.name));
-                let w = (t.ns / max * 300.0) as f32;
+            ui.horizontal_wrapped(|ui| {
+                let room = ui.available_width();
+                ui.add_sized([260.0_f32.min(room), 18.0], egui::Label::new(t.name));
+                let w = (t.ns / max) as f32 * 300.0_f32.min(room - 90.0);
                 let (rect, _) =
                     ui.allocate_exact_size(egui::vec2(w.max(1.0), 14.0), egui::Sense::hover());
                 ui.painter()

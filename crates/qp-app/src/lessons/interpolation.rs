@@ -17,6 +17,9 @@ use crate::viewport;
 const EULER: EulerSequence = EulerSequence::ZYX;
 /// Samples of each curve (paths and plots).
 const SAMPLES: usize = 64;
+/// The least width and height of one view of the grid (points): smaller, and the lesson
+/// shows one view at a time with a selector (a phone held upright).
+const MIN_VIEW: f32 = 160.0;
 
 /// One method shown by the lesson.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -118,6 +121,8 @@ struct Curves {
 
 /// State of the interpolation lesson.
 pub struct InterpolationLesson {
+    /// The one method shown where the grid would be too small (not in the link: the layout's).
+    page: Shown,
     start: AxisAngleInput,
     end: AxisAngleInput,
     shown: [bool; 5],
@@ -148,11 +153,30 @@ impl Default for InterpolationLesson {
             timeline: Timeline::new(1.0, 0.25, 0.05),
             camera: OrbitCamera::default(),
             curves: Curves::default(),
+            page: Shown::Slerp,
         }
     }
 }
 
 impl InterpolationLesson {
+    /// One method's view under a row of buttons choosing which, filling the lesson's area.
+    fn one_view_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>, methods: &[Shown], t: f32) {
+        if !methods.contains(&self.page) {
+            self.page = methods[0];
+        }
+        ui.horizontal_wrapped(|ui| {
+            for &m in methods {
+                let text = egui::RichText::new(m.name(cx.s)).color(m.color());
+                if ui.selectable_label(self.page == m, text).clicked() {
+                    self.page = m;
+                }
+            }
+        });
+        let size = ui.available_size();
+        let scene = self.method_scene(&[self.page], t);
+        viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+    }
+
     fn endpoints(&self) -> (Quat<f64>, Quat<f64>) {
         (self.start.quat.cast(), self.end.quat.cast())
     }
@@ -398,7 +422,7 @@ impl Lesson for InterpolationLesson {
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.interpolation_intro);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.selectable_value(&mut self.keyframe_mode, false, s.two_orientations);
             ui.selectable_value(&mut self.keyframe_mode, true, s.keyframes);
         });
@@ -431,11 +455,23 @@ impl Lesson for InterpolationLesson {
             viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
             return;
         }
-        // Side by side: a grid with one viewport per method, sharing one camera.
+        // Side by side: a grid with one viewport per method, sharing one camera; upright
+        // views stack. Where the grid's cells would be thumbnails, one view at a time and a
+        // selector of the methods instead.
         let n = methods.len();
-        let cols = if size.x >= size.y { n.min(3) } else { n.min(2) };
+        let cols = if size.x >= size.y {
+            n.min(3)
+        } else if n <= 3 {
+            1
+        } else {
+            2
+        };
         let rows = n.div_ceil(cols);
         let cell = egui::vec2(size.x / cols as f32, size.y / rows as f32);
+        if cell.min_elem() < MIN_VIEW {
+            self.one_view_ui(ui, cx, &methods, t);
+            return;
+        }
         let origin = ui.cursor().min;
         let mut camera = self.camera;
         for (k, &m) in methods.iter().enumerate() {
@@ -474,7 +510,7 @@ impl Lesson for InterpolationLesson {
 
 impl InterpolationLesson {
     fn two_panel(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label(s.presets);
             egui::ComboBox::from_id_salt("interp_presets")
                 .selected_text(s.choose)
@@ -502,7 +538,7 @@ impl InterpolationLesson {
         ));
         ui.separator();
         for (i, m) in Shown::ALL.into_iter().enumerate() {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 ui.checkbox(&mut self.shown[i], m.name(s));
                 let (rect, _) =
                     ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
@@ -531,7 +567,7 @@ impl InterpolationLesson {
         let mut swap = None;
         let n = self.keys.len();
         for i in 0..n {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 ui.strong(format!("{} {}", s.key, i + 1));
                 if ui
                     .add_enabled(i > 0, egui::Button::new(s.move_up))

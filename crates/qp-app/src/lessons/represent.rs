@@ -361,24 +361,36 @@ fn ring(d: Vec3<f64>, frame: Quat<f64>, radius: f64) -> Vec<Vec3<f32>> {
         .collect()
 }
 
-/// A row of named number fields, the names above the fields: the row's whole width goes to
-/// the fields, so a value such as −0.123456 shows whole.
+/// Rows of named number fields, the names above the fields: the row's whole width goes to
+/// the fields, so a value such as −0.123456 shows whole; where the panel is too narrow for
+/// all of them side by side (a tablet, large text), they take two rows or more.
 fn number_fields(ui: &mut egui::Ui, id: &str, texts: &mut [String], names: &[&str]) -> bool {
     let mut changed = false;
-    let n = texts.len().max(1) as f32;
+    let n = texts.len().max(1);
     let gap = ui.spacing().item_spacing.x;
-    let each = ((ui.available_width() - n * 2.0 * gap) / n).max(62.0);
+    let body = egui::TextStyle::Body.resolve(ui.style()).size;
+    // Nine characters ("−0.123456") and the field's margins.
+    let least = 5.8 * body;
+    let room = ui.available_width();
+    let fit = ((room + gap) / (least + gap)).floor() as usize;
+    // As many rows as needed, filled evenly (two and two, not three and one).
+    let rows = n.div_ceil(fit.clamp(1, n));
+    let per_row = n.div_ceil(rows);
+    let each = ((room - per_row as f32 * 2.0 * gap) / per_row as f32).max(least);
     egui::Grid::new(id).show(ui, |ui| {
-        let labels: Vec<egui::Response> = names.iter().map(|name| ui.label(*name)).collect();
-        ui.end_row();
-        for (text, label) in texts.iter_mut().zip(labels) {
-            let height = ui.spacing().interact_size.y;
-            changed |= ui
-                .add_sized([each, height], egui::TextEdit::singleline(text))
-                .labelled_by(label.id)
-                .changed();
+        for (texts, names) in texts.chunks_mut(per_row).zip(names.chunks(per_row)) {
+            let labels: Vec<egui::Response> =
+                names.iter().map(|name| ui.label(*name)).collect();
+            ui.end_row();
+            for (text, label) in texts.iter_mut().zip(labels) {
+                let height = ui.spacing().interact_size.y;
+                changed |= ui
+                    .add_sized([each, height], egui::TextEdit::singleline(text))
+                    .labelled_by(label.id)
+                    .changed();
+            }
+            ui.end_row();
         }
-        ui.end_row();
     });
     changed
 }
@@ -407,7 +419,7 @@ impl Lesson for RepresentLesson {
             self.refresh(None);
         }
         ui.label(s.represent_intro);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let mut changed = ui
                 .radio_value(&mut self.degrees, true, s.unit_degrees)
                 .changed();
@@ -428,7 +440,7 @@ impl Lesson for RepresentLesson {
         };
 
         ui.separator();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.strong(s.quaternion);
             if ui.checkbox(&mut self.xyzw, s.order_xyzw).changed() {
                 self.refresh(None);
@@ -441,7 +453,7 @@ impl Lesson for RepresentLesson {
 
         ui.strong(s.matrix_title);
         for r in 0..3 {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 let label = ui.small(format!("{} {}", s.row, r + 1));
                 let gap = ui.spacing().item_spacing.x;
                 let each = ((ui.available_width() - 3.0 * 3.0 * gap) / 3.0).max(78.0);
@@ -464,7 +476,7 @@ impl Lesson for RepresentLesson {
         if number_fields(ui, "axis_fields", &mut self.fields.axis, &axis_names) {
             edited = Some(Group::AxisAngle);
         }
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label(s.angle_short);
             if ui
                 .add(egui::TextEdit::singleline(&mut self.fields.angle).desired_width(80.0))
@@ -497,7 +509,7 @@ impl Lesson for RepresentLesson {
                 }
             )
         };
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label(s.convention);
             // The box shows the sequence alone; what it means is written below, wrapping.
             egui::ComboBox::from_id_salt("represent_sequence")
@@ -524,7 +536,7 @@ impl Lesson for RepresentLesson {
             s.about_fixed
         };
         for (k, ordinal) in [s.first, s.second, s.third].into_iter().enumerate() {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 let label = ui.label(format!(
                     "{ordinal} {} {}",
                     seq.axes[k].letter(seq.intrinsic),
@@ -547,7 +559,7 @@ impl Lesson for RepresentLesson {
         } else {
             ui.small(s.gimbal_hint);
         }
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if ui.button(s.gimbal_demo).clicked() {
                 // Put the middle angle at its singular value, then swing angle 1, then angle 3.
                 let middle: f64 = seq.singular_middle_angle();
@@ -588,7 +600,7 @@ impl Lesson for RepresentLesson {
 
         ui.separator();
         let code_heading = ui.strong(s.copy_as_code);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label(s.library);
             egui::ComboBox::from_id_salt("represent_library")
                 .selected_text(Library::ALL[self.library.min(4)].name())

@@ -131,7 +131,7 @@ impl Lesson for RotationLesson {
         ui.label(s.rotation_intro);
         ui.add_space(6.0);
         let mut changed = false;
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if crate::gizmo::direction_gizmo(
                 ui,
                 s.axis_gizmo,
@@ -184,7 +184,7 @@ impl Lesson for RotationLesson {
             ui.label(s.home_at_720);
         }
         ui.add_space(6.0);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = if self.timeline.playing {
                 s.pause
             } else {

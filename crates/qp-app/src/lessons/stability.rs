@@ -101,7 +101,7 @@ impl Lesson for StabilityLesson {
                 .suffix("°")
                 .text(s.stab_angle),
         );
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let l = ui.label(s.stab_seed);
             ui.add(egui::DragValue::new(&mut self.seed))
                 .labelled_by(l.id);

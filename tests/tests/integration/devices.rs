@@ -1,0 +1,142 @@
+//! Phones, tablets and desktops: each layout chosen from the window, the picture large, the
+//! controls reachable, with snapshots of three lessons in every layout.
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use qp_app::i18n::Lang;
+use qp_app::{GpuInfo, Layout, PlaygroundApp};
+
+/// The screens the page is made for (CSS pixels, which egui's points are on the page).
+pub const SCREENS: [(&str, (f32, f32), bool); 4] = [
+    ("phone", (390.0, 844.0), true),
+    ("phone_landscape", (844.0, 390.0), true),
+    ("tablet", (768.0, 1024.0), true),
+    ("desktop", (1280.0, 800.0), false),
+];
+
+fn harness(id: &str, size: (f32, f32), touch: bool) -> Harness<'static, PlaygroundApp> {
+    let render_state = qp_tests::lavapipe_render_state();
+    let mut app = PlaygroundApp::new(Lang::En, GpuInfo::install(&render_state));
+    app.set_touch_screen(touch);
+    assert!(app.select_lesson(id), "{id}");
+    let mut h = qp_tests::app_harness(app, size, render_state);
+    h.run_steps(3);
+    h
+}
+
+#[test]
+fn three_lessons_in_every_layout() {
+    let mut failures = Vec::new();
+    for id in ["rotate", "interpolate", "complex"] {
+        for (name, size, touch) in SCREENS {
+            let mut h = harness(id, size, touch);
+            if let Err(e) =
+                h.try_snapshot_options(format!("{id}_{name}"), &qp_tests::snapshot_options())
+            {
+                failures.push(format!("{id} {name}: {e}"));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn on_every_screen_the_picture_takes_at_least_half_and_every_control_stays_reachable() {
+    let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
+    let mut found = Vec::new();
+    for (name, size, touch) in SCREENS {
+        let expected = Layout::for_window(egui::vec2(size.0, size.1));
+        for id in &ids {
+            let h = harness(id, size, touch);
+            let app = h.state();
+            assert_eq!(app.layout(), expected, "{name}");
+            let (panel, picture) = app.regions();
+            let share = picture.area() / (size.0 * size.1);
+            if share < 0.5 {
+                found.push(format!(
+                    "{id} {name}: the picture is {:.0} % of the screen",
+                    share * 100.0
+                ));
+            }
+            if expected != Layout::Desktop {
+                // The views keep most of the width beside a panel, all of it above a sheet.
+                let width = picture.width() / size.0;
+                if width < 0.55 {
+                    found.push(format!(
+                        "{id} {name}: the picture is {:.0} % wide",
+                        width * 100.0
+                    ));
+                }
+            }
+            if panel.max.x > size.0 + 0.5 || picture.max.x > size.0 + 0.5 {
+                found.push(format!("{id} {name}: a region runs past the right edge"));
+            }
+        }
+    }
+    assert!(found.is_empty(), "{}", found.join("\n"));
+}
+
+fn press(h: &mut Harness<'static, PlaygroundApp>, label: &str) {
+    h.get_by_label(label).click();
+    h.run_steps(3);
+}
+
+#[test]
+fn the_phone_sheet_opens_and_closes_and_the_menu_changes_lesson() {
+    let s = Lang::En.strings();
+    let mut h = harness("rotate", (390.0, 844.0), true);
+    let open = h.state().regions().1;
+    press(&mut h, s.controls_hide);
+    let closed = h.state().regions().1;
+    assert!(
+        closed.height() > open.height() + 200.0,
+        "{open:?} → {closed:?}"
+    );
+    assert!(
+        h.query_by_label(s.reset).is_none(),
+        "the closed sheet still shows its controls"
+    );
+    press(&mut h, s.controls_show);
+    assert_eq!(h.state().regions().1, open);
+    assert!(h.query_by_label(s.reset).is_some());
+    press(&mut h, s.menu);
+    let title = h.state().lesson_title("compose").expect("compose");
+    press(&mut h, title);
+    assert_eq!(h.state().current_lesson(), "compose");
+    assert!(
+        h.query_by_label(s.help).is_none(),
+        "the menu stayed open after a choice"
+    );
+}
+
+#[test]
+fn the_compact_panel_folds_away_and_comes_back() {
+    let s = Lang::En.strings();
+    let mut h = harness("rotate", (768.0, 1024.0), true);
+    let beside = h.state().regions().1;
+    press(&mut h, s.panel_hide);
+    let folded = h.state().regions().1;
+    assert!(
+        folded.width() > beside.width() + 250.0,
+        "{beside:?} → {folded:?}"
+    );
+    press(&mut h, s.panel_show);
+    assert_eq!(h.state().regions().1, beside);
+}
+
+/// Every lesson on every screen as PNGs in `$QP_SHOTS` (default `target/devices`), for a
+/// person to look at: `cargo test -p qp-tests --test integration -- --ignored devices::pictures`.
+#[test]
+#[ignore = "writes pictures for a person to look at"]
+fn pictures_of_every_lesson_on_every_screen() {
+    let dir = std::env::var("QP_SHOTS").unwrap_or_else(|_| "target/devices".to_owned());
+    std::fs::create_dir_all(&dir).expect("shots dir");
+    let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
+    for (name, size, touch) in SCREENS {
+        for id in &ids {
+            let mut h = harness(id, size, touch);
+            let image = h.render().expect("render");
+            image.save(format!("{dir}/{id}_{name}.png")).expect("save");
+        }
+    }
+}
