@@ -26,8 +26,11 @@ const WEBGPU_FLAGS = [
   "--use-angle=swiftshader",
 ];
 
-/** Launches Chromium for `backend` ("webgl2", "webgpu" or "none") with a fresh profile (viewport in CSS pixels). */
-export async function launch(backend, viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1) {
+/**
+ * Launches Chromium for `backend` ("webgl2", "webgpu" or "none") with a fresh profile (viewport in
+ * CSS pixels); `device` adds Playwright's context options (`isMobile`, `hasTouch`, `reducedMotion`).
+ */
+export async function launch(backend, viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, device = {}) {
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), "qp-chromium-"));
   const args = [...BASE_FLAGS];
   if (backend === "webgpu") args.push(...WEBGPU_FLAGS);
@@ -38,6 +41,7 @@ export async function launch(backend, viewport = { width: 1280, height: 800 }, d
     args,
     viewport,
     deviceScaleFactor,
+    ...device,
   });
   return {
     context,

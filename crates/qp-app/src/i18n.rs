@@ -93,6 +93,8 @@ pub struct Strings {
     pub help_arrows: &'static str,
     pub help_reset: &'static str,
     pub help_touch: &'static str,
+    /// The first axis field's name for the page's tests ("Axis N x").
+    pub axis_x_field: &'static str,
     /// The phone's menu (lessons, language, help) and its controls sheet's toggle.
     pub menu: &'static str,
     pub controls_show: &'static str,
@@ -505,6 +507,7 @@ pub const EN: Strings = Strings {
     help_double_click: "Double-click: reset the camera",
     help_arrows: "Left / Right arrows: step back / forward",
     help_reset: "R: reset — back to the link the lesson was opened with, or to the lesson's defaults",
+    axis_x_field: "Axis N x",
     help_touch: "Touch: one finger orbits or drags, two fingers pinch to zoom, a double tap resets the camera",
     menu: "≡ Menu",
     controls_show: "▲ Show the controls",
@@ -817,6 +820,7 @@ pub const FR: Strings = Strings {
     help_double_click: "Double-clic\u{a0}: recentrer la caméra",
     help_arrows: "Flèches gauche / droite\u{a0}: reculer / avancer d'un pas",
     help_reset: "R\u{a0}: réinitialiser — revenir au lien qui a ouvert la leçon, ou à ses valeurs par défaut",
+    axis_x_field: "Axe N x",
     help_touch: "Au toucher\u{a0}: un doigt fait tourner ou déplace, deux doigts pincent pour zoomer, un double appui recentre la caméra",
     menu: "≡ Menu",
     controls_show: "▲ Afficher les commandes",

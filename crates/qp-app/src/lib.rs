@@ -19,7 +19,7 @@ pub mod style;
 pub mod timeline;
 pub mod viewport;
 
-pub use share::Export;
+pub use share::{Export, label_widget};
 pub use style::setup_context;
 
 use i18n::{Lang, Strings};
@@ -100,6 +100,8 @@ pub struct PlaygroundApp {
     central_rect: egui::Rect,
     /// The page's buttons drawn this frame, by label, for tests that press them by meaning.
     buttons: Vec<(&'static str, egui::Rect)>,
+    /// The lessons' widgets labelled for tests, as of the last frame.
+    lesson_widgets: Vec<(&'static str, egui::Rect)>,
     /// When a recording started (seconds of egui time).
     recording_since: Option<f64>,
     /// The lesson a link opened and that link's fragment: what Reset returns to.
@@ -167,6 +169,7 @@ impl PlaygroundApp {
             export: None,
             central_rect: egui::Rect::NOTHING,
             buttons: Vec::new(),
+            lesson_widgets: Vec::new(),
             recording_since: None,
             opened: None,
             open_full_link: true,
@@ -430,6 +433,7 @@ impl PlaygroundApp {
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         let s = self.lang.strings();
         self.buttons.clear();
+        self.lesson_widgets = share::take_lesson_widgets(ui.ctx());
         let keys = shortcuts(ui.ctx());
         for (presses, command) in [
             (keys.reset, Command::Reset),

@@ -54,7 +54,30 @@ impl PlaygroundApp {
         )
     }
 
-    /// A button of the page's own (share, export) that tests may press by its label.
+    }
+
+/// Where a lesson drew a widget the browser tests reach by its label (the first one so
+/// labelled this frame); the app lists it in [`PlaygroundApp::labelled_rects`].
+pub fn label_widget(ui: &egui::Ui, label: &'static str, rect: egui::Rect) {
+    ui.ctx().data_mut(|d| {
+        let list = d.get_temp_mut_or_default::<Vec<(&'static str, egui::Rect)>>(widgets_id());
+        if !list.iter().any(|(l, _)| *l == label) {
+            list.push((label, rect));
+        }
+    });
+}
+
+fn widgets_id() -> egui::Id {
+    egui::Id::unique("qp_lesson_widgets")
+}
+
+/// The lesson widgets labelled in this frame, emptying the list for the next.
+pub(crate) fn take_lesson_widgets(ctx: &egui::Context) -> Vec<(&'static str, egui::Rect)> {
+    ctx.data_mut(|d| std::mem::take(d.get_temp_mut_or_default::<Vec<_>>(widgets_id())))
+}
+
+impl PlaygroundApp {
+/// A button of the page's own (share, export) that tests may press by its label.
     pub(crate) fn button(&mut self, ui: &mut egui::Ui, label: &'static str) -> egui::Response {
         let response = ui.button(label);
         self.buttons.push((label, response.rect));
@@ -68,6 +91,7 @@ impl PlaygroundApp {
     pub fn labelled_rects(&self) -> Vec<(&'static str, egui::Rect)> {
         let mut out = self.buttons.clone();
         out.push((self.lang.strings().viewport, self.central_rect));
+        out.extend(self.lesson_widgets.iter().copied());
         out
     }
 

@@ -60,11 +60,41 @@ pub fn build_dist() -> Result<PathBuf, String> {
         .arg(&opt)
         .args(["--target", "web", "--no-typescript", "--out-dir"])
         .arg(&pkg))?;
-    copy_file(&root.join("index.html"), &dist.join("index.html"))?;
+    write_index(&root, &dist)?;
     copy_dir(&root.join("web"), &dist.join("web"))?;
     write_offline_page(&root, &dist)?;
     eprintln!("dist/ written: {}", dist.display());
     Ok(dist)
+}
+
+/// The page, with the link preview's image made absolute when `QP_SITE_URL` names where the
+/// site is published (chat apps want an absolute `og:image`; a relative one serves any origin).
+fn write_index(root: &Path, dist: &Path) -> Result<(), String> {
+    let mut index = read_text(&root.join("index.html"))?;
+    if let Ok(site) = std::env::var("QP_SITE_URL") {
+        let site = if site.ends_with('/') { site } else { format!("{site}/") };
+        if !(site.starts_with("https://") || site.starts_with("http://")) {
+            return Err(format!("QP_SITE_URL must start with https:// or http://: {site}"));
+        }
+        if site.contains('"') || site.contains('<') {
+            return Err(format!("QP_SITE_URL cannot hold \" or <: {site}"));
+        }
+        index = splice(
+            &index,
+            "<meta property=\"og:image\" content=\"web/preview.png\">",
+            &format!(
+                "<meta property=\"og:url\" content=\"{site}\">\n  \
+                 <meta property=\"og:image\" content=\"{site}web/preview.png\">"
+            ),
+        )?;
+        index = splice(
+            &index,
+            "<meta name=\"twitter:image\" content=\"web/preview.png\">",
+            &format!("<meta name=\"twitter:image\" content=\"{site}web/preview.png\">"),
+        )?;
+    }
+    let out = dist.join("index.html");
+    std::fs::write(&out, index).map_err(|e| format!("cannot write {}: {e}", out.display()))
 }
 
 fn read_text(path: &Path) -> Result<String, String> {

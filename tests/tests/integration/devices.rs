@@ -140,3 +140,28 @@ fn pictures_of_every_lesson_on_every_screen() {
         }
     }
 }
+
+#[test]
+fn with_reduced_motion_a_playing_link_opens_paused_with_a_note_until_play() {
+    let s = Lang::En.strings();
+    let render_state = qp_tests::lavapipe_render_state();
+    let mut app = PlaygroundApp::new(Lang::En, GpuInfo::install(&render_state));
+    app.set_reduced_motion(true);
+    assert!(app.apply_link("v=1&l=rotate&p=1").is_empty());
+    let mut h = qp_tests::app_harness(app, (1280.0, 800.0), render_state);
+    h.run_steps(2);
+    assert!(!h.state().is_playing());
+    assert!(h.query_by_label(s.reduced_motion_paused).is_some());
+    h.get_by_label(s.play).click();
+    h.run_steps(2);
+    assert!(h.state().is_playing());
+    assert!(h.query_by_label(s.reduced_motion_paused).is_none());
+    // Without the preference the same link plays at once.
+    let render_state = qp_tests::lavapipe_render_state();
+    let mut plain = PlaygroundApp::new(Lang::En, GpuInfo::install(&render_state));
+    assert!(plain.apply_link("v=1&l=rotate&p=1").is_empty());
+    let mut h = qp_tests::app_harness(plain, (1280.0, 800.0), render_state);
+    h.run_steps(2);
+    assert!(h.state().is_playing());
+    assert!(h.query_by_label(s.reduced_motion_paused).is_none());
+}

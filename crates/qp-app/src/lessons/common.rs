@@ -82,15 +82,19 @@ impl AxisAngleInput {
                 ui.label(s.axis);
                 for (value, name) in self.axis.iter_mut().zip([s.axis_x, s.axis_y, s.axis_z]) {
                     let label = ui.label(name);
-                    changed |= ui
+                    let field = ui
                         .add(
                             crate::num::drag_value(s, value)
                                 .speed(0.01)
                                 .range(-1.0..=1.0)
                                 .max_decimals(3),
                         )
-                        .labelled_by(label.id)
-                        .changed();
+                        .labelled_by(label.id);
+                    // The browser tests type into the first axis's x by this name.
+                    if name == s.axis_x {
+                        crate::label_widget(ui, s.axis_x_field, field.rect);
+                    }
+                    changed |= field.changed();
                 }
             });
             changed |= ui

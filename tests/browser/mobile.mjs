@@ -1,0 +1,220 @@
+// Phones and tablets in Chromium's mobile emulation (WebGL2): the layouts of every lesson, touch
+// (orbit, pinch, tap), typing through the on-screen keyboard's input, reduced motion, a change
+// of device pixel ratio and of orientation, and the link preview's tags.
+import fs from "node:fs";
+import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, quiet } from "./lib.mjs";
+
+// Name, CSS width and height, device pixel ratio, the layout the page must choose.
+const SCREENS = [
+  ["phone", 390, 844, 3, "phone"],
+  ["phone_landscape", 844, 390, 3, "compact"],
+  ["tablet", 768, 1024, 2, "compact"],
+];
+
+function assert(cond, message) {
+  if (!cond) throw new Error(message);
+}
+
+async function widgets(page) {
+  return JSON.parse((await page.getAttribute("#qp-canvas", "data-widgets")) || "{}");
+}
+
+async function waitForWidget(page, label) {
+  const handle = await page.waitForFunction((label) => {
+    const w = JSON.parse(document.getElementById("qp-canvas").dataset.widgets || "{}");
+    return w[label] || null;
+  }, label, { timeout: 30000 });
+  return handle.jsonValue();
+}
+
+/** A finger's tap in the middle of the widget with this label. */
+async function tap(page, label) {
+  const [x, y, w, h] = await waitForWidget(page, label);
+  await page.touchscreen.tap(x + w / 2, y + h / 2);
+}
+
+/** Fingers moving together in `steps` steps: `paths` is one [[x0, y0], [x1, y1]] per finger. */
+async function touchGesture(cdp, paths, steps = 12) {
+  const at = (k) =>
+    paths.map(([[x0, y0], [x1, y1]], id) => ({ x: x0 + ((x1 - x0) * k) / steps, y: y0 + ((y1 - y0) * k) / steps, id }));
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: at(0) });
+  for (let k = 1; k <= steps; k++) {
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: at(k) });
+    await new Promise((r) => setTimeout(r, 30));
+  }
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+}
+
+/** The link's camera field `c=yaw,pitch,distance`, or null when the link leaves the default camera. */
+function camera(hash) {
+  const m = /[#&]c=([^&]*)/.exec(hash);
+  return m ? m[1].split(",").map(Number) : null;
+}
+
+async function settledHash(page) {
+  await quiet(page, 400, 20000);
+  // The history is written a moment after the pointer is released.
+  await page.waitForTimeout(600);
+  return page.evaluate(() => location.hash);
+}
+
+export async function mobileSuite(URL_BASE, check) {
+  const ORIGIN = new URL(URL_BASE).origin;
+  const shots = process.env.QP_SHOTS;
+  if (shots) fs.mkdirSync(shots, { recursive: true });
+  for (const [name, width, height, scale, expected] of SCREENS) {
+    const browser = await launch("webgl2", { width, height }, scale, { isMobile: true, hasTouch: true });
+    try {
+      const page = await browser.context.newPage();
+      const problems = watch(page, ORIGIN);
+      await check(`${name}: every lesson's link shows its picture on at least half the screen, nothing past the edge`, async () => {
+        await page.goto(URL_BASE + "#v=1&l=rotate");
+        await waitForFrames(page, 2);
+        const ids = (await page.getAttribute("#qp-canvas", "data-lessons")).split(",");
+        const found = [];
+        for (const id of ids) {
+          await page.evaluate((id) => (location.hash = `#v=1&l=${id}`), id);
+          await page.waitForFunction((id) => document.getElementById("qp-canvas").dataset.lesson === id, id);
+          await quiet(page, 300, 20000);
+          const layout = await page.getAttribute("#qp-canvas", "data-layout");
+          if (layout !== expected) found.push(`${id}: layout ${layout}`);
+          const w = await widgets(page);
+          const [px, py, pw, ph] = w["qp:picture"];
+          if ((pw * ph) / (width * height) < 0.5) found.push(`${id}: the picture is ${pw}×${ph}`);
+          const panel = w["qp:panel"];
+          if (panel && panel[0] + panel[2] > width + 0.5) found.push(`${id}: the panel ends at ${panel[0] + panel[2]}`);
+          const page_ = await page.evaluate(() => ({
+            scroll: document.documentElement.scrollWidth,
+            inner: innerWidth,
+            canvas: document.getElementById("qp-canvas").width,
+            dpr: devicePixelRatio,
+          }));
+          if (page_.scroll > page_.inner) found.push(`${id}: the page scrolls sideways (${page_.scroll} > ${page_.inner})`);
+          if (Math.abs(page_.canvas - page_.inner * page_.dpr) > 1) found.push(`${id}: canvas ${page_.canvas} px for ${page_.inner}×${page_.dpr}`);
+          const png = await page.screenshot({ timeout: 90000 });
+          if (shots) fs.writeFileSync(`${shots}/mobile_${name}_${id}.png`, png);
+          const img = decode(png);
+          const rect = [px / width, py / height, (px + pw) / width, (py + ph) / height];
+          const bg = pixel(img, Math.round((px + 3) * scale), Math.round((py + ph - 3) * scale));
+          const drawn = coverage(img, rect, bg);
+          if (drawn < 0.01) found.push(`${id}: the picture is blank (${(drawn * 100).toFixed(2)} % drawn)`);
+        }
+        assert(found.length === 0, found.join("; "));
+        assert(problems.pageErrors.length === 0, `page errors: ${problems.pageErrors.join(" | ")}`);
+      });
+      if (name === "phone") await phoneTouch(page, check, width, height);
+      if (name === "tablet") {
+        await check("tablet: the side panel folds away for a wide picture and comes back", async () => {
+          await page.evaluate(() => (location.hash = "#v=1&l=interpolate"));
+          await page.waitForFunction(() => document.getElementById("qp-canvas").dataset.lesson === "interpolate");
+          const beside = (await widgets(page))["qp:picture"];
+          await tap(page, "◀ Hide the panel");
+          await page.waitForFunction((w0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][2] > w0 + 250, beside[2]);
+          await tap(page, "▶ Controls");
+          await page.waitForFunction((w0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][2] === w0, beside[2]);
+        });
+      }
+    } finally {
+      await browser.close();
+    }
+  }
+  await reducedMotion(URL_BASE, check);
+  await linkPreview(URL_BASE, check);
+}
+
+async function phoneTouch(page, check, width, height) {
+  const cdp = await page.context().newCDPSession(page);
+  await page.evaluate(() => (location.hash = "#v=1&l=rotate"));
+  await page.waitForFunction(() => document.getElementById("qp-canvas").dataset.lesson === "rotate");
+  await check("phone: one finger orbits the camera (the picture and the link's camera change)", async () => {
+    const before = await settledHash(page);
+    const shot = decode(await page.screenshot());
+    const [x, y, w, h] = (await widgets(page))["qp:picture"];
+    const c = [x + w / 2, y + h / 2];
+    await touchGesture(cdp, [[[c[0] - 80, c[1]], [c[0] + 80, c[1] + 30]]]);
+    const after = await settledHash(page);
+    assert(camera(before) === null && camera(after) !== null, `camera ${before} → ${after}`);
+    const changed = changedPixels(shot, decode(await page.screenshot()));
+    assert(changed > 0.02, `${(changed * 100).toFixed(1)} % of the pixels changed`);
+  });
+  await check("phone: a two-finger pinch zooms in, and does not orbit", async () => {
+    const before = camera(await settledHash(page));
+    const [x, y, w, h] = (await widgets(page))["qp:picture"];
+    const c = [x + w / 2, y + h / 2];
+    await touchGesture(cdp, [
+      [[c[0] - 30, c[1]], [c[0] - 140, c[1]]],
+      [[c[0] + 30, c[1]], [c[0] + 140, c[1]]],
+    ]);
+    const after = camera(await settledHash(page));
+    assert(after[2] < before[2] * 0.8, `distance ${before[2]} → ${after[2]}`);
+    assert(Math.abs(after[0] - before[0]) < 0.05 && Math.abs(after[1] - before[1]) < 0.05, `orbited: ${before} → ${after}`);
+  });
+  await check("phone: a tap closes and opens the controls sheet", async () => {
+    const open = (await widgets(page))["qp:picture"];
+    await tap(page, "▼ Hide the controls");
+    await page.waitForFunction((h0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][3] > h0 + 200, open[3]);
+    await tap(page, "▲ Show the controls");
+    await page.waitForFunction((h0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][3] === h0, open[3]);
+  });
+  await check("phone: a tap on a number field focuses the keyboard's input; typed digits and Enter change the value", async () => {
+    const before = await settledHash(page);
+    await tap(page, "Axis N x");
+    await page.waitForFunction(() => document.activeElement && document.activeElement.tagName === "INPUT", null, { timeout: 10000 });
+    await page.keyboard.press("Control+A");
+    await page.keyboard.insertText("0");
+    await page.keyboard.press("Enter");
+    const after = await settledHash(page);
+    assert(/[#&]n=0,1,1(&|$)/.test(after), `link ${before} → ${after}`);
+    const focused = await page.evaluate(() => document.activeElement && document.activeElement.tagName);
+    assert(focused !== "INPUT", "the keyboard's input kept the focus after Enter");
+  });
+  await check("phone: a new device pixel ratio keeps a sharp canvas; turning the phone keeps the state", async () => {
+    const before = await settledHash(page);
+    await cdp.send("Emulation.setDeviceMetricsOverride", { width, height, deviceScaleFactor: 2, mobile: true });
+    await page.waitForFunction(() => {
+      const c = document.getElementById("qp-canvas");
+      return devicePixelRatio === 2 && c.width === innerWidth * 2 && c.height === innerHeight * 2;
+    }, null, { timeout: 20000 });
+    await cdp.send("Emulation.setDeviceMetricsOverride", { width: height, height: width, deviceScaleFactor: 2, mobile: true });
+    await page.waitForFunction(() => document.getElementById("qp-canvas").dataset.layout === "compact", null, { timeout: 20000 });
+    const after = await settledHash(page);
+    assert(after === before, `link ${before} → ${after}`);
+    await cdp.send("Emulation.clearDeviceMetricsOverride");
+  });
+}
+
+async function reducedMotion(URL_BASE, check) {
+  const browser = await launch("webgl2", { width: 1280, height: 800 }, 1, { reducedMotion: "reduce" });
+  try {
+    const page = await browser.context.newPage();
+    await check("reduced motion: a link that plays opens paused, and plays when asked", async () => {
+      await page.goto(URL_BASE + "#v=1&l=rotate&p=1");
+      await waitForFrames(page, 2);
+      await quiet(page, 1000, 20000);
+      await page.focus("#qp-canvas");
+      const frames = Number(await page.getAttribute("#qp-canvas", "data-frames"));
+      await page.keyboard.press("Space");
+      await page.waitForFunction((n) => Number(document.getElementById("qp-canvas").dataset.frames) > n + 5, frames, { timeout: 20000 });
+    });
+  } finally {
+    await browser.close();
+  }
+}
+
+async function linkPreview(URL_BASE, check) {
+  await check("link preview: Open Graph and Twitter tags name a title, a description and a served 1200×630 image", async () => {
+    const html = await (await fetch(URL_BASE)).text();
+    const meta = (attr, key) => {
+      const m = new RegExp(`<meta ${attr}="${key}" content="([^"]+)">`).exec(html);
+      return m && m[1];
+    };
+    for (const key of ["og:title", "og:description", "og:image"]) assert(meta("property", key), `no ${key}`);
+    for (const key of ["twitter:card", "twitter:title", "twitter:description", "twitter:image"]) assert(meta("name", key), `no ${key}`);
+    assert(meta("name", "twitter:card") === "summary_large_image", "twitter:card");
+    const image = await fetch(new URL(meta("property", "og:image"), URL_BASE));
+    assert(image.status === 200 && image.headers.get("content-type") === "image/png", `image: ${image.status} ${image.headers.get("content-type")}`);
+    const png = decode(Buffer.from(await image.arrayBuffer()));
+    assert(png.width === 1200 && png.height === 630, `image ${png.width}×${png.height}`);
+    assert(meta("property", "og:image:width") === "1200" && meta("property", "og:image:height") === "630", "og:image size tags");
+  });
+}
