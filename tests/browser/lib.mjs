@@ -35,6 +35,10 @@ export async function launch(backend, viewport = { width: 1280, height: 800 }, d
   const args = [...BASE_FLAGS];
   if (backend === "webgpu") args.push(...WEBGPU_FLAGS);
   if (backend === "none") args.push("--disable-3d-apis", "--disable-webgl", "--disable-webgpu");
+  // Playwright's deviceScaleFactor alone changes devicePixelRatio but not the compositor's
+  // scale: a ResizeObserver's devicePixelContentBoxSize (eframe's canvas size) stays in CSS
+  // pixels, so the page would draw at a third of a phone's resolution. A real phone's scale:
+  if (deviceScaleFactor !== 1) args.push(`--force-device-scale-factor=${deviceScaleFactor}`);
   const context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: CHROMIUM,
     headless: true,

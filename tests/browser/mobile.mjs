@@ -168,18 +168,23 @@ async function phoneTouch(page, check, width, height) {
     const focused = await page.evaluate(() => document.activeElement && document.activeElement.tagName);
     assert(focused !== "INPUT", "the keyboard's input kept the focus after Enter");
   });
-  await check("phone: a new device pixel ratio keeps a sharp canvas; turning the phone keeps the state", async () => {
+  // Turning the phone resizes the page at the same pixel ratio. (A change of the ratio itself
+  // cannot be emulated faithfully: Chromium's emulated ratio leaves a ResizeObserver's
+  // devicePixelContentBoxSize, which eframe sizes the canvas by, in CSS pixels.)
+  await check("phone: turning the phone keeps the state and a sharp canvas, and turning it back too", async () => {
     const before = await settledHash(page);
-    await cdp.send("Emulation.setDeviceMetricsOverride", { width, height, deviceScaleFactor: 2, mobile: true });
-    await page.waitForFunction(() => {
+    const sharp = () => {
       const c = document.getElementById("qp-canvas");
-      return devicePixelRatio === 2 && c.width === innerWidth * 2 && c.height === innerHeight * 2;
-    }, null, { timeout: 20000 });
-    await cdp.send("Emulation.setDeviceMetricsOverride", { width: height, height: width, deviceScaleFactor: 2, mobile: true });
+      return c.width === Math.round(innerWidth * devicePixelRatio) && c.height === Math.round(innerHeight * devicePixelRatio);
+    };
+    await page.setViewportSize({ width: height, height: width });
     await page.waitForFunction(() => document.getElementById("qp-canvas").dataset.layout === "compact", null, { timeout: 20000 });
-    const after = await settledHash(page);
-    assert(after === before, `link ${before} → ${after}`);
-    await cdp.send("Emulation.clearDeviceMetricsOverride");
+    await page.waitForFunction(sharp, null, { timeout: 20000 });
+    assert((await settledHash(page)) === before, "the state changed when the phone turned");
+    await page.setViewportSize({ width, height });
+    await page.waitForFunction(() => document.getElementById("qp-canvas").dataset.layout === "phone", null, { timeout: 20000 });
+    await page.waitForFunction(sharp, null, { timeout: 20000 });
+    assert((await settledHash(page)) === before, "the state changed when the phone turned back");
   });
 }
 

@@ -526,7 +526,17 @@ impl PlaygroundApp {
                             }
                             self.settings_ui(ui, s);
                             ui.separator();
-                            self.lesson_list_ui(ui, s);
+                            if layout == Layout::Compact && self.lesson_list {
+                                // Folded, so that a short screen shows the lesson's controls; the title wraps
+                                // below (a header does not).
+                                egui::CollapsingHeader::new(s.lessons)
+                                    .id_salt("compact_lessons")
+                                    .default_open(false)
+                                    .show(ui, |ui| self.lesson_list_ui(ui, s));
+                                ui.strong(self.lessons[self.current].title(s));
+                            } else {
+                                self.lesson_list_ui(ui, s);
+                            }
                             ui.separator();
                             self.controls_ui(ui, &cx);
                         });

@@ -53,8 +53,7 @@ impl PlaygroundApp {
             self.page_url
         )
     }
-
-    }
+}
 
 /// Where a lesson drew a widget the browser tests reach by its label (the first one so
 /// labelled this frame); the app lists it in [`PlaygroundApp::labelled_rects`].
@@ -77,7 +76,7 @@ pub(crate) fn take_lesson_widgets(ctx: &egui::Context) -> Vec<(&'static str, egu
 }
 
 impl PlaygroundApp {
-/// A button of the page's own (share, export) that tests may press by its label.
+    /// A button of the page's own (share, export) that tests may press by its label.
     pub(crate) fn button(&mut self, ui: &mut egui::Ui, label: &'static str) -> egui::Response {
         let response = ui.button(label);
         self.buttons.push((label, response.rect));

@@ -72,9 +72,15 @@ pub fn build_dist() -> Result<PathBuf, String> {
 fn write_index(root: &Path, dist: &Path) -> Result<(), String> {
     let mut index = read_text(&root.join("index.html"))?;
     if let Ok(site) = std::env::var("QP_SITE_URL") {
-        let site = if site.ends_with('/') { site } else { format!("{site}/") };
+        let site = if site.ends_with('/') {
+            site
+        } else {
+            format!("{site}/")
+        };
         if !(site.starts_with("https://") || site.starts_with("http://")) {
-            return Err(format!("QP_SITE_URL must start with https:// or http://: {site}"));
+            return Err(format!(
+                "QP_SITE_URL must start with https:// or http://: {site}"
+            ));
         }
         if site.contains('"') || site.contains('<') {
             return Err(format!("QP_SITE_URL cannot hold \" or <: {site}"));

@@ -79,23 +79,7 @@ impl AxisAngleInput {
                     self.axis = self.axis.map(|v| (v * 1000.0).round() / 1000.0);
                     changed = true;
                 }
-                ui.label(s.axis);
-                for (value, name) in self.axis.iter_mut().zip([s.axis_x, s.axis_y, s.axis_z]) {
-                    let label = ui.label(name);
-                    let field = ui
-                        .add(
-                            crate::num::drag_value(s, value)
-                                .speed(0.01)
-                                .range(-1.0..=1.0)
-                                .max_decimals(3),
-                        )
-                        .labelled_by(label.id);
-                    // The browser tests type into the first axis's x by this name.
-                    if name == s.axis_x {
-                        crate::label_widget(ui, s.axis_x_field, field.rect);
-                    }
-                    changed |= field.changed();
-                }
+                changed |= axis_fields(ui, s, &mut self.axis);
             });
             changed |= ui
                 .add(
@@ -113,6 +97,29 @@ impl AxisAngleInput {
         }
         changed
     }
+}
+
+/// "Axis N", then its x, y and z fields (−1 to 1, three decimals); returns true when one changed.
+pub fn axis_fields(ui: &mut egui::Ui, s: &'static Strings, axis: &mut [f32; 3]) -> bool {
+    let mut changed = false;
+    ui.label(s.axis);
+    for (value, name) in axis.iter_mut().zip([s.axis_x, s.axis_y, s.axis_z]) {
+        let label = ui.label(name);
+        let field = ui
+            .add(
+                crate::num::drag_value(s, value)
+                    .speed(0.01)
+                    .range(-1.0..=1.0)
+                    .max_decimals(3),
+            )
+            .labelled_by(label.id);
+        // The browser tests type into the first axis's x by this name.
+        if name == s.axis_x {
+            crate::label_widget(ui, s.axis_x_field, field.rect);
+        }
+        changed |= field.changed();
+    }
+    changed
 }
 
 /// `(w, x, y, z)` with four decimals, the format every lesson prints quaternions in.

@@ -142,23 +142,7 @@ impl Lesson for RotationLesson {
                 self.axis_input = self.axis_input.map(|v| (v * 1000.0).round() / 1000.0);
                 changed = true;
             }
-            ui.label(s.axis);
-            for (value, name) in self
-                .axis_input
-                .iter_mut()
-                .zip([s.axis_x, s.axis_y, s.axis_z])
-            {
-                let label = ui.label(name);
-                changed |= ui
-                    .add(
-                        crate::num::drag_value(s, value)
-                            .speed(0.01)
-                            .range(-1.0..=1.0)
-                            .max_decimals(3),
-                    )
-                    .labelled_by(label.id)
-                    .changed();
-            }
+            changed |= common::axis_fields(ui, s, &mut self.axis_input);
         });
         if changed {
             self.set_axis_from_input(s);
