@@ -137,7 +137,7 @@ async function phoneTouch(page, check, width, height) {
     const changed = changedPixels(shot, decode(await page.screenshot()));
     assert(changed > 0.02, `${(changed * 100).toFixed(1)} % of the pixels changed`);
   });
-  await check("phone: a two-finger pinch zooms in, and does not orbit", async () => {
+  await check("phone: a two-finger pinch zooms the view in, does not orbit, and does not zoom the page", async () => {
     const before = camera(await settledHash(page));
     const [x, y, w, h] = (await widgets(page))["qp:picture"];
     const c = [x + w / 2, y + h / 2];
@@ -147,6 +147,8 @@ async function phoneTouch(page, check, width, height) {
     ]);
     const after = camera(await settledHash(page));
     assert(after[2] < before[2] * 0.8, `distance ${before[2]} → ${after[2]}`);
+    const viewport = await page.evaluate(() => ({ scale: visualViewport.scale, x: scrollX, y: scrollY }));
+    assert(viewport.scale === 1 && viewport.x === 0 && viewport.y === 0, `the page zoomed or scrolled: ${JSON.stringify(viewport)}`);
     assert(Math.abs(after[0] - before[0]) < 0.05 && Math.abs(after[1] - before[1]) < 0.05, `orbited: ${before} → ${after}`);
   });
   await check("phone: a tap closes and opens the controls sheet", async () => {
