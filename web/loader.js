@@ -149,6 +149,7 @@ async function main() {
   document.body.dataset.state = "running";
   listenToAddress();
   listenToHost();
+  if (window.parent !== window) behaveInAFrame();
   if (window.parent !== window) window.parent.postMessage({ type: "qp:ready", link: handle.link() }, "*");
   // A panic inside an animation frame may not reach window.onerror in every browser: poll too.
   const watchdog = setInterval(() => {
@@ -189,6 +190,80 @@ function listenToAddress() {
   };
   window.addEventListener("popstate", apply);
   window.addEventListener("hashchange", apply);
+}
+
+// Keys a presentation remote sends (Logitech, Kensington and most others send Page Up /
+// Page Down for previous / next, F5, Shift+F5 and Escape for start / stop, B or . for a
+// black screen) that the playground does not use: in a frame they go to the host page,
+// which cannot read a cross-origin frame's keys.
+const REMOTE_KEYS = new Set(["PageUp", "PageDown", "F5", "Escape", "b", "B", "."]);
+// What reveal.js understands when it arrives as a JSON string (its `postMessage` option).
+const REVEAL = { PageDown: "next", PageUp: "prev", b: "togglePause", B: "togglePause", ".": "togglePause" };
+
+// A playground in a slide or a page: relays the remote's keys, gives the focus back on
+// Escape, never takes the focus by itself, and sleeps while its slide or itself is not shown.
+function behaveInAFrame() {
+  const canvas = $("qp-canvas");
+  window.addEventListener(
+    "keydown",
+    (e) => {
+      if (!REMOTE_KEYS.has(e.key) || e.ctrlKey || e.altKey || e.metaKey) return;
+      // A letter typed in a number field is typing.
+      if (e.key !== "Escape" && e.key.length === 1 && handle.wantsKeyboard()) return;
+      e.preventDefault();
+      e.stopImmediatePropagation();
+      const key = { type: "qp:key", key: e.key, code: e.code, shiftKey: e.shiftKey };
+      window.parent.postMessage(key, "*");
+      if (REVEAL[e.key]) window.parent.postMessage(JSON.stringify({ method: REVEAL[e.key], args: [] }), "*");
+      if (e.key === "Escape") {
+        if (document.activeElement) document.activeElement.blur();
+        window.parent.focus();
+      }
+    },
+    true,
+  );
+  // eframe focuses its hidden text input when it starts: in a frame that takes the deck's
+  // keys before anyone touched the frame. Until the reader's first pointer or key in the
+  // frame (a few seconds at most: then a focus is a keyboard user's Tab), the focus goes back.
+  let guard = true;
+  const release = () => (guard = false);
+  for (const ev of ["pointerdown", "touchstart", "keydown"]) window.addEventListener(ev, release, true);
+  setTimeout(release, 3000);
+  const giveBack = () => {
+    if (!guard || !document.hasFocus()) return;
+    if (document.activeElement) document.activeElement.blur();
+    window.parent.focus();
+  };
+  giveBack();
+  document.addEventListener("focusin", giveBack, true);
+  // Sleep while not shown: the slide left (reveal.js posts "slide:stop" / "slide:start" to a
+  // slide's iframes, web/slides.js too), the tab hidden, the frame scrolled out of view. It
+  // plays again on waking if it was playing when it fell asleep.
+  const asleep = new Set();
+  let wasPlaying = false;
+  // Why it sleeps, on the page for the tests: "slide", "tab", "view".
+  const report = () => (document.body.dataset.asleep = [...asleep].join(" "));
+  const sleep = (why) => {
+    if (asleep.has(why)) return;
+    if (asleep.size === 0) wasPlaying = handle.isPlaying();
+    asleep.add(why);
+    report();
+    if (wasPlaying) handle.pause();
+  };
+  const wake = (why) => {
+    if (!asleep.delete(why)) return;
+    report();
+    if (asleep.size === 0 && wasPlaying) handle.play();
+  };
+  window.addEventListener("message", (e) => {
+    if (e.data === "slide:stop") sleep("slide");
+    if (e.data === "slide:start") wake("slide");
+  });
+  document.addEventListener("visibilitychange", () => (document.hidden ? sleep("tab") : wake("tab")));
+  new IntersectionObserver((entries) => {
+    for (const entry of entries) entry.isIntersecting ? wake("view") : sleep("view");
+  }).observe(canvas);
+  report();
 }
 
 // The postMessage API for a host page (a slide deck). See the README for the messages.

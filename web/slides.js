@@ -3,8 +3,14 @@ const slides = [...document.querySelectorAll(".slide")];
 let current = 0;
 
 function show(i) {
+  const before = current;
   current = Math.max(0, Math.min(slides.length - 1, i));
   slides.forEach((s, k) => (s.hidden = k !== current));
+  // As reveal.js does: the frame of the slide left sleeps, the one shown wakes.
+  if (before !== current) {
+    for (const f of slides[before].querySelectorAll("iframe")) f.contentWindow?.postMessage("slide:stop", "*");
+  }
+  for (const f of slides[current].querySelectorAll("iframe")) f.contentWindow?.postMessage("slide:start", "*");
   document.getElementById("counter").textContent = `${current + 1} / ${slides.length}`;
 }
 
@@ -23,16 +29,23 @@ for (const b of document.querySelectorAll("[data-send]")) {
   b.addEventListener("click", () => send({ type: b.dataset.send }));
 }
 
+// The keys a remote sent while a frame had the focus: the frame relays them (`qp:key`).
+function onKey(key) {
+  if (key === "PageDown") show(current + 1);
+  if (key === "PageUp") show(current - 1);
+}
+
 window.addEventListener("message", (event) => {
   const m = event.data;
   if (!m || typeof m.type !== "string" || !m.type.startsWith("qp:")) return;
+  if (m.type === "qp:key") {
+    if (slides.some((s) => [...s.querySelectorAll("iframe")].some((f) => f.contentWindow === event.source))) onKey(m.key);
+    return;
+  }
   document.getElementById("status").textContent = `${m.type}${m.request ? ` (${m.request})` : ""}`;
 });
 
 // Page Up / Page Down (what presentation clickers send) change slides; keys inside a slide go to it.
-document.addEventListener("keydown", (e) => {
-  if (e.key === "PageDown") show(current + 1);
-  if (e.key === "PageUp") show(current - 1);
-});
+document.addEventListener("keydown", (e) => onKey(e.key));
 
 show(0);

@@ -231,6 +231,45 @@ export async function shareSuite(URL_BASE, check) {
       assert(problems.foreign.length === 0, `foreign: ${problems.foreign}`);
       await page.close();
     });
+    await check("embed: in the deck, a frame takes no focus on load, relays the remote's keys, sleeps off its slide and gives the focus back on Escape", async () => {
+      const page = await browser.context.newPage();
+      const problems = watch(page, ORIGIN);
+      await page.goto(URL_BASE + "web/slides.html");
+      const first = () => page.frames().find((f) => f.url().includes("l=rotate&lang=fr&n=0,0,1"));
+      await page.waitForFunction(() => document.querySelector("iframe").contentDocument?.getElementById("qp-canvas")?.dataset.frames > 1, null, { timeout: 60000 });
+      await page.waitForTimeout(500);
+      assert(!(await first().evaluate(() => document.hasFocus())), "the frame took the focus on load");
+      const frames = () => first().evaluate(() => Number(document.getElementById("qp-canvas").dataset.frames));
+      // A click into the view, Space: it plays.
+      const box = await page.locator("iframe").first().boundingBox();
+      await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+      await page.keyboard.press("Space");
+      let n = await frames();
+      await page.waitForTimeout(800);
+      assert((await frames()) > n + 3, "Space in the frame did not play");
+      // The remote's Page Down, pressed while the frame has the focus, turns the deck's page.
+      await page.keyboard.press("PageDown");
+      await page.waitForFunction(() => document.getElementById("counter").textContent.startsWith("2 /"), null, { timeout: 5000 });
+      await page.waitForFunction(() => document.querySelector("iframe").contentDocument.body.dataset.asleep.includes("slide"), null, { timeout: 5000 });
+      n = await frames();
+      await page.waitForTimeout(800);
+      assert((await frames()) <= n + 1, "the frame of the slide left still draws");
+      // Back to it: it wakes and plays on.
+      await page.evaluate(() => document.getElementById("prev").click());
+      await page.waitForFunction(() => document.querySelector("iframe").contentDocument.body.dataset.asleep === "", null, { timeout: 5000 });
+      n = await frames();
+      await page.waitForTimeout(800);
+      assert((await frames()) > n + 3, "the frame did not play on when its slide came back");
+      // Escape gives the focus back to the deck.
+      await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+      assert(await first().evaluate(() => document.hasFocus()), "a click did not give the frame the focus");
+      await page.keyboard.press("Escape");
+      await page.waitForFunction(() => document.hasFocus() && !document.querySelector("iframe").contentDocument.hasFocus(), null, { timeout: 5000 });
+      await page.keyboard.press("PageDown");
+      await page.waitForFunction(() => document.getElementById("counter").textContent.startsWith("2 /"), null, { timeout: 5000 });
+      assert(problems.pageErrors.length === 0 && problems.consoleErrors.length === 0, `errors ${problems.consoleErrors} ${problems.pageErrors}`);
+      await page.close();
+    });
     await check("render: browser screenshots of the links the native renderer is compared with", async () => {
       const dir = process.env.QP_SHOTS || path.resolve(here, "../../target/qp-browser-shots");
       fs.mkdirSync(dir, { recursive: true });

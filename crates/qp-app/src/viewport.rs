@@ -145,6 +145,10 @@ fn paint_labels(
     camera: &OrbitCamera,
     labels: &[qp_render::Label],
 ) {
+    // Room for a label inside the margins below; a frame hidden by its slide has none.
+    if rect.width() < 40.0 || rect.height() < 60.0 {
+        return;
+    }
     let painter = ui.painter_at(rect);
     let font = egui::FontId::proportional(crate::style::BODY_SIZE + 3.0);
     for label in labels {

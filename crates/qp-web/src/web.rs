@@ -468,6 +468,21 @@ impl WebHandle {
         self.with_app(|app| app.inner.link()).unwrap_or_default()
     }
 
+    /// Whether the lesson was animating in the last frame.
+    #[wasm_bindgen(js_name = isPlaying)]
+    #[must_use]
+    pub fn is_playing(&self) -> bool {
+        self.with_app(|app| app.inner.is_playing()).unwrap_or(false)
+    }
+
+    /// Whether a text field has the keyboard (then every key is typing, none is relayed).
+    #[wasm_bindgen(js_name = wantsKeyboard)]
+    #[must_use]
+    pub fn wants_keyboard(&self) -> bool {
+        self.with_app(|app| app.ctx.egui_wants_keyboard_input())
+            .unwrap_or(false)
+    }
+
     /// Starts the animation.
     pub fn play(&self) {
         self.command(Command::Play);

@@ -165,3 +165,22 @@ fn with_reduced_motion_a_playing_link_opens_paused_with_a_note_until_play() {
     assert!(h.state().is_playing());
     assert!(h.query_by_label(s.reduced_motion_paused).is_none());
 }
+
+#[test]
+fn every_lesson_survives_a_window_of_almost_nothing_full_page_and_embedded_while_playing() {
+    // A slide hides its frame (display: none): the canvas shrinks to nothing, the app runs on.
+    let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
+    for id in &ids {
+        for embed in [false, true] {
+            for size in [(1.0, 1.0), (17.0, 9.0), (60.0, 40.0)] {
+                let render_state = qp_tests::lavapipe_render_state();
+                let mut app = PlaygroundApp::new(Lang::En, GpuInfo::install(&render_state));
+                app.set_embed(embed);
+                assert!(app.select_lesson(id));
+                app.set_playing(true);
+                let mut h = qp_tests::app_harness(app, size, render_state);
+                h.run_steps(3);
+            }
+        }
+    }
+}
