@@ -16,9 +16,13 @@ const $ = (id) => document.getElementById(id);
 let handle = null;
 let failed = false;
 
-function showError(title, what, tryThis, detail) {
+function showError(title, what, tryThis, detail, reload = false) {
   if (failed) return;
   failed = true;
+  $("qp-gpu-notice").hidden = true;
+  $("qp-error-reload").hidden = !reload;
+  $("qp-error-reload").textContent = text.reload;
+  $("qp-error-reload").onclick = () => location.reload();
   $("qp-loading").hidden = true;
   $("qp-canvas").style.visibility = "hidden";
   $("qp-error-title").textContent = title;
@@ -91,8 +95,11 @@ async function fetchWithProgress(url) {
 // canvas records how many shaders changed, so a dependency update that renames the field
 // fails the tests instead of silently losing the speed. Why here: ARCHITECTURE.md.
 function filterEguiTexturesInHardware() {
-  const canvas = $("qp-canvas");
-  const changed = () => (canvas.dataset.eguiShaderRewrites = Number(canvas.dataset.eguiShaderRewrites || 0) + 1);
+  // The canvas of the moment: after a lost GPU the page starts again on a fresh one.
+  const changed = () => {
+    const canvas = $("qp-canvas");
+    canvas.dataset.eguiShaderRewrites = Number(canvas.dataset.eguiShaderRewrites || 0) + 1;
+  };
   // `<uniform block>.predictable_texture_filtering`, in egui's WGSL and in naga's GLSL of it.
   const read = /\b[A-Za-z_]\w*\.predictable_texture_filtering\b/g;
   const withValue = (text) => {
@@ -119,6 +126,7 @@ function filterEguiTexturesInHardware() {
 
 async function main() {
   filterEguiTexturesInHardware();
+  watchWebGpuDevices();
   let bytes;
   try {
     performance.mark("qp-fetch-start");
@@ -147,6 +155,7 @@ async function main() {
   performance.mark("qp-started");
   $("qp-loading").hidden = true;
   document.body.dataset.state = "running";
+  watchTheGpu($("qp-canvas"));
   listenToAddress();
   listenToHost();
   if (window.parent !== window) behaveInAFrame();
@@ -158,6 +167,81 @@ async function main() {
       crashed("panic");
     }
   }, 1000);
+}
+
+// A lost GPU (a driver update or reset, or the browser dropping the oldest of too many
+// WebGL contexts) leaves eframe drawing into nothing. The page says so and starts the app
+// again on a fresh canvas, in the state of its link, which holds the whole state; a GPU
+// lost again and again (four times in a minute) gets the error screen and a Reload button.
+let restarting = false;
+const losses = [];
+let lostDevice = null;
+
+function watchTheGpu(canvas) {
+  canvas.addEventListener(
+    "webglcontextlost",
+    (e) => {
+      // Without this the browser refuses to restore the context.
+      e.preventDefault();
+      recover("WebGL context lost");
+    },
+    { once: true },
+  );
+}
+
+// WebGPU tells of a lost device through the device eframe asked for: every device the page
+// gets is watched (a device destroyed by the page's own restart is not a loss).
+function watchWebGpuDevices() {
+  if (!window.GPUAdapter) return;
+  const request = GPUAdapter.prototype.requestDevice;
+  GPUAdapter.prototype.requestDevice = async function (...args) {
+    const device = await request.apply(this, args);
+    lostDevice = device;
+    device.lost.then((info) => {
+      if (!restarting && device === lostDevice) recover(`WebGPU device lost (${info.reason}): ${info.message}`);
+    });
+    return device;
+  };
+}
+
+// For the tests: loses the current WebGPU device as a GPU reset would.
+window.qpTestLoseWebGpuDevice = () => lostDevice && lostDevice.destroy();
+
+async function recover(why) {
+  if (restarting || failed) return;
+  const now = Date.now();
+  while (losses.length && now - losses[0] > 60000) losses.shift();
+  losses.push(now);
+  if (losses.length > 3) {
+    showError(text.gpuLostTitle, text.gpuLostWhat, text.gpuLostTry, why, true);
+    return;
+  }
+  restarting = true;
+  console.warn(`Quaternion Playground: ${why}; restarting on a fresh canvas`);
+  document.body.dataset.state = "recovering";
+  $("qp-gpu-notice").textContent = text.gpuLost;
+  $("qp-gpu-notice").hidden = false;
+  const link = handle.link();
+  handle.destroy();
+  const old = $("qp-canvas");
+  const fresh = document.createElement("canvas");
+  fresh.id = old.id;
+  fresh.setAttribute("aria-label", old.getAttribute("aria-label"));
+  old.replaceWith(fresh);
+  handle = new WebHandle();
+  try {
+    await handle.start(fresh, navigator.language || "en");
+  } catch (e) {
+    restarting = false;
+    showError(text.gpuLostTitle, text.gpuLostWhat, text.gpuLostTry, String(e && e.message ? e.message : e), true);
+    return;
+  }
+  handle.applyLink(`#${link}`);
+  restarting = false;
+  $("qp-gpu-notice").hidden = true;
+  document.body.dataset.state = "running";
+  document.body.dataset.restarts = String(Number(document.body.dataset.restarts || 0) + 1);
+  watchTheGpu(fresh);
 }
 
 // Records the canvas for `seconds` and downloads a WebM file (called by the app's video button).
@@ -203,7 +287,6 @@ const REVEAL = { PageDown: "next", PageUp: "prev", b: "togglePause", B: "toggleP
 // A playground in a slide or a page: relays the remote's keys, gives the focus back on
 // Escape, never takes the focus by itself, and sleeps while its slide or itself is not shown.
 function behaveInAFrame() {
-  const canvas = $("qp-canvas");
   window.addEventListener(
     "keydown",
     (e) => {
@@ -262,7 +345,7 @@ function behaveInAFrame() {
   document.addEventListener("visibilitychange", () => (document.hidden ? sleep("tab") : wake("tab")));
   new IntersectionObserver((entries) => {
     for (const entry of entries) entry.isIntersecting ? wake("view") : sleep("view");
-  }).observe(canvas);
+  }).observe(document.body);
   report();
 }
 

@@ -13,6 +13,11 @@ export const loaderText = {
     loadTitle: "Loading failed",
     loadWhat: "The WebAssembly module could not be downloaded or compiled.",
     loadTry: "Check the connection and reload the page; a recent browser is required.",
+    gpuLost: "The graphics device was reset (a driver update, a GPU reset, or too many 3D pages open). Restoring the picture…",
+    gpuLostTitle: "The graphics device keeps being lost",
+    gpuLostWhat: "The browser took the 3D drawing away several times in a minute, so the page stopped restoring it.",
+    gpuLostTry: "Close other tabs with 3D content, then reload: the page comes back in the same state.",
+    reload: "Reload",
   },
   fr: {
     loading: "Chargement",
@@ -26,5 +31,10 @@ export const loaderText = {
     loadTitle: "Le chargement a échoué",
     loadWhat: "Le module WebAssembly n'a pas pu être téléchargé ou compilé.",
     loadTry: "Vérifiez la connexion et rechargez la page ; un navigateur récent est nécessaire.",
+    gpuLost: "Le périphérique graphique a été réinitialisé (mise à jour du pilote, réinitialisation du GPU, ou trop de pages 3D ouvertes). Restauration de l’image…",
+    gpuLostTitle: "Le périphérique graphique est perdu à répétition",
+    gpuLostWhat: "Le navigateur a retiré le dessin 3D plusieurs fois en une minute ; la page a cessé de le restaurer.",
+    gpuLostTry: "Fermez les autres onglets contenant de la 3D, puis rechargez : la page revient dans le même état.",
+    reload: "Recharger",
   },
 };

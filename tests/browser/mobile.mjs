@@ -134,7 +134,7 @@ async function phoneTouch(page, check, width, height) {
     await touchGesture(cdp, [[[c[0] - 80, c[1]], [c[0] + 80, c[1] + 30]]]);
     const after = await settledHash(page);
     assert(camera(before) === null && camera(after) !== null, `camera ${before} → ${after}`);
-    const changed = changedPixels(shot, decode(await page.screenshot()));
+    const changed = changedPixels(shot, decode(await page.screenshot())) / (shot.width * shot.height);
     assert(changed > 0.02, `${(changed * 100).toFixed(1)} % of the pixels changed`);
   });
   await check("phone: a two-finger pinch zooms the view in, does not orbit, and does not zoom the page", async () => {

@@ -130,10 +130,64 @@ async function suite(backend, expectedName) {
       assert(problems.pageErrors.length === 0, `page: ${problems.pageErrors.join(" | ")}`);
       assert(problems.foreign.length === 0, `requests: ${problems.foreign.join(" ")}`);
     });
+    await gpuLost(browser, backend);
   } finally {
     skipRest = false;
     await browser.close();
   }
+}
+
+// A lost GPU: the WebGL2 context lost (WEBGL_lose_context), the WebGPU device destroyed.
+async function loseGpu(page, backend) {
+  await page.evaluate((backend) => {
+    if (backend === "webgpu") window.qpTestLoseWebGpuDevice();
+    else document.getElementById("qp-canvas").getContext("webgl2").getExtension("WEBGL_lose_context").loseContext();
+  }, backend);
+}
+
+async function gpuLost(browser, backend) {
+  const page = await browser.context.newPage();
+  const problems = watch(page, ORIGIN);
+  const link = "#v=1&l=compose&r=1,0,0,90;0,0,1,90&t=1.5&c=0.9,0.3,6";
+  await check(`${backend}: a lost GPU shows a notice and comes back by itself to the same picture and link`, async () => {
+    await page.goto(URL_BASE + link);
+    await waitForFrames(page, 2);
+    await page.mouse.move(5, 5);
+    const before = await stillShot(page);
+    const hash = await page.evaluate(() => location.hash);
+    // The notice is on the page while the app starts again.
+    await page.evaluate(() => {
+      window.__qpNotice = false;
+      new MutationObserver(() => {
+        if (!document.getElementById("qp-gpu-notice").hidden) window.__qpNotice = true;
+      }).observe(document.getElementById("qp-gpu-notice"), { attributes: true });
+    });
+    await loseGpu(page, backend);
+    await page.waitForFunction(() => document.body.dataset.restarts === "1" && document.body.dataset.state === "running", null, { timeout: 60000 });
+    await waitForFrames(page, 2);
+    assert(await page.evaluate(() => window.__qpNotice), "no notice was shown");
+    const after = await stillShot(page);
+    const changed = changedPixels(before, after) / (before.width * before.height);
+    assert(changed < 0.005, `${(changed * 100).toFixed(2)} % of the pixels differ after the restart`);
+    assert((await page.evaluate(() => location.hash)) === hash, `link ${hash} → ${await page.evaluate(() => location.hash)}`);
+  });
+  await check(`${backend}: a GPU lost four times in a minute gets the error screen and Reload, which restores the state`, async () => {
+    const hash = await page.evaluate(() => location.hash);
+    for (let k = 2; k <= 3; k++) {
+      await loseGpu(page, backend);
+      await page.waitForFunction((k) => document.body.dataset.restarts === String(k) && document.body.dataset.state === "running", k, { timeout: 60000 });
+      await waitForFrames(page, 2);
+    }
+    await loseGpu(page, backend);
+    await page.waitForFunction(() => document.body.dataset.state === "error", null, { timeout: 30000 });
+    const reload = page.locator("#qp-error-reload");
+    assert(await reload.isVisible(), "no Reload button");
+    await Promise.all([page.waitForNavigation(), reload.click()]);
+    await waitForFrames(page, 2);
+    assert((await page.evaluate(() => location.hash)) === hash, "Reload lost the state");
+    assert(problems.pageErrors.length === 0, `page: ${problems.pageErrors.join(" | ")}`);
+  });
+  await page.close();
 }
 
 async function noBackend() {

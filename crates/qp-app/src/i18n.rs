@@ -153,6 +153,13 @@ pub struct Strings {
     pub loader_load_title: &'static str,
     pub loader_load_what: &'static str,
     pub loader_load_try: &'static str,
+    /// The notice while the page restarts after the GPU was lost, and the screen when it
+    /// keeps being lost, with its Reload button.
+    pub loader_gpu_lost: &'static str,
+    pub loader_gpu_lost_title: &'static str,
+    pub loader_gpu_lost_what: &'static str,
+    pub loader_gpu_lost_try: &'static str,
+    pub loader_reload: &'static str,
 
     // Shared by several lessons: timeline.rs, lessons/common.rs, and what two lessons use.
     pub play: &'static str,
@@ -424,7 +431,7 @@ impl Strings {
 
     /// The page loader's messages, under the names `web/loader.js` reads them by.
     #[must_use]
-    pub fn loader_text(&self) -> [(&'static str, &'static str); 11] {
+    pub fn loader_text(&self) -> [(&'static str, &'static str); 16] {
         [
             ("loading", self.loader_loading),
             ("starting", self.loader_starting),
@@ -437,6 +444,11 @@ impl Strings {
             ("loadTitle", self.loader_load_title),
             ("loadWhat", self.loader_load_what),
             ("loadTry", self.loader_load_try),
+            ("gpuLost", self.loader_gpu_lost),
+            ("gpuLostTitle", self.loader_gpu_lost_title),
+            ("gpuLostWhat", self.loader_gpu_lost_what),
+            ("gpuLostTry", self.loader_gpu_lost_try),
+            ("reload", self.loader_reload),
         ]
     }
 }
@@ -557,6 +569,11 @@ pub const EN: Strings = Strings {
     loader_load_title: "Loading failed",
     loader_load_what: "The WebAssembly module could not be downloaded or compiled.",
     loader_load_try: "Check the connection and reload the page; a recent browser is required.",
+    loader_gpu_lost: "The graphics device was reset (a driver update, a GPU reset, or too many 3D pages open). Restoring the picture…",
+    loader_gpu_lost_title: "The graphics device keeps being lost",
+    loader_gpu_lost_what: "The browser took the 3D drawing away several times in a minute, so the page stopped restoring it.",
+    loader_gpu_lost_try: "Close other tabs with 3D content, then reload: the page comes back in the same state.",
+    loader_reload: "Reload",
 
     // Shared by several lessons: timeline.rs, lessons/common.rs, and what two lessons use.
     play: "Play",
@@ -870,6 +887,11 @@ pub const FR: Strings = Strings {
     loader_load_title: "Le chargement a échoué",
     loader_load_what: "Le module WebAssembly n'a pas pu être téléchargé ou compilé.",
     loader_load_try: "Vérifiez la connexion et rechargez la page\u{a0}; un navigateur récent est nécessaire.",
+    loader_gpu_lost: "Le périphérique graphique a été réinitialisé (mise à jour du pilote, réinitialisation du GPU, ou trop de pages 3D ouvertes). Restauration de l’image…",
+    loader_gpu_lost_title: "Le périphérique graphique est perdu à répétition",
+    loader_gpu_lost_what: "Le navigateur a retiré le dessin 3D plusieurs fois en une minute\u{a0}; la page a cessé de le restaurer.",
+    loader_gpu_lost_try: "Fermez les autres onglets contenant de la 3D, puis rechargez\u{a0}: la page revient dans le même état.",
+    loader_reload: "Recharger",
 
     // Shared by several lessons: timeline.rs, lessons/common.rs, and what two lessons use.
     play: "Lecture",
