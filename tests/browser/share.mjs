@@ -251,6 +251,8 @@ export async function shareSuite(URL_BASE, check) {
       await page.keyboard.press("PageDown");
       await page.waitForFunction(() => document.getElementById("counter").textContent.startsWith("2 /"), null, { timeout: 5000 });
       await page.waitForFunction(() => document.querySelector("iframe").contentDocument.body.dataset.asleep.includes("slide"), null, { timeout: 5000 });
+      // The pause itself and the click's hover fade may still draw a frame or two.
+      await page.waitForTimeout(300);
       n = await frames();
       await page.waitForTimeout(800);
       assert((await frames()) <= n + 1, "the frame of the slide left still draws");

@@ -134,6 +134,8 @@ pub struct PlaygroundApp {
     last_focus: Option<egui::Id>,
     /// The focused field's rectangle, to scroll into view this frame.
     scroll_to: Option<egui::Rect>,
+    /// Whether the window changed size last frame with a field focused.
+    scroll_after_resize: bool,
 }
 
 impl PlaygroundApp {
@@ -186,6 +188,7 @@ impl PlaygroundApp {
             last_screen: egui::Rect::NOTHING,
             last_focus: None,
             scroll_to: None,
+            scroll_after_resize: false,
         }
     }
 
@@ -454,11 +457,16 @@ impl PlaygroundApp {
         }
         let screen = ui.ctx().content_rect();
         let focus = ui.ctx().memory(egui::Memory::focused);
-        if (screen != self.last_screen || focus != self.last_focus)
+        // A phone's keyboard takes the lower half of the screen: the focused field is
+        // scrolled into what is left (from inside the controls' scroll area, the one that
+        // holds it). After a resize the field's last rectangle is the old layout's, so the
+        // scroll waits one frame for the new one.
+        if screen != self.last_screen && focus.is_some() {
+            self.scroll_after_resize = true;
+            ui.ctx().request_repaint();
+        } else if (focus != self.last_focus || std::mem::take(&mut self.scroll_after_resize))
             && let Some(field) = focus.and_then(|id| ui.ctx().read_response(id))
         {
-            // A phone's keyboard takes the lower half of the screen: the field stays above it
-            // (scrolled from inside the controls' scroll area, the one that holds it).
             self.scroll_to = Some(field.rect);
         }
         (self.last_screen, self.last_focus) = (screen, focus);
@@ -639,7 +647,12 @@ impl PlaygroundApp {
             }
         }
         if let Some(rect) = self.scroll_to.take() {
-            ui.scroll_to_rect(rect, Some(egui::Align::Center));
+            // At once: the field's rectangle is last frame's, true only while nothing scrolls.
+            ui.scroll_to_rect_animation(
+                rect,
+                Some(egui::Align::Center),
+                egui::style::ScrollAnimation::none(),
+            );
         }
     }
 

@@ -184,3 +184,34 @@ fn every_lesson_survives_a_window_of_almost_nothing_full_page_and_embedded_while
         }
     }
 }
+
+#[test]
+fn a_focused_field_stays_in_view_when_the_on_screen_keyboard_takes_half_the_phone() {
+    use egui_kittest::kittest::{NodeT as _, by};
+    let mut h = harness("represent", (390.0, 844.0), true);
+    // The lowest field of the sheet, below what it shows: it is scrolled to when focused.
+    let lowest = |h: &Harness<'static, PlaygroundApp>| {
+        h.query_all(by().role(egui::Role::TextInput))
+            .filter_map(|n| n.accesskit_node().bounding_box().map(|b| (b.y0, n.accesskit_node().id())))
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, id)| id)
+            .expect("a text field")
+    };
+    let id = lowest(&h);
+    let field = |h: &Harness<'static, PlaygroundApp>| {
+        let node = h.query_all(by()).find(|n| n.accesskit_node().id() == id).expect("the field");
+        node.accesskit_node().bounding_box().expect("bounds")
+    };
+    assert!(field(&h).y0 > 844.0, "the field was already in view: {:?}", field(&h));
+    h.query_all(by()).find(|n| n.accesskit_node().id() == id).expect("the field").focus();
+    h.run_steps(4);
+    // The keyboard opens: the page (interactive-widget=resizes-content) loses its lower half.
+    h.set_size(egui::vec2(390.0, 420.0));
+    h.run_steps(6);
+    let (panel, _) = h.state().regions();
+    let b = field(&h);
+    assert!(
+        b.y0 >= f64::from(panel.min.y) && b.y1 <= f64::from(panel.max.y) && b.y1 <= 420.0,
+        "the field {b:?} is outside the sheet {panel:?}"
+    );
+}
