@@ -174,6 +174,10 @@ async function main() {
 // again on a fresh canvas, in the state of its link, which holds the whole state; a GPU
 // lost again and again (four times in a minute) gets the error screen and a Reload button.
 let restarting = false;
+// Puts an embed's touch gate (see behaveInAFrame) on a restarted app; gives touches back
+// to the host page.
+let gateTouches = () => {};
+let touchesToPage = () => {};
 const losses = [];
 let lostDevice = null;
 
@@ -237,6 +241,7 @@ async function recover(why) {
     return;
   }
   handle.applyLink(`#${link}`);
+  gateTouches();
   restarting = false;
   $("qp-gpu-notice").hidden = true;
   document.body.dataset.state = "running";
@@ -319,6 +324,30 @@ function behaveInAFrame() {
   };
   giveBack();
   document.addEventListener("focusin", giveBack, true);
+  // On a touch screen a finger over the view scrolls the host page, until a tap on the view
+  // hands the view the touches (orbit, pinch, buttons); leaving the frame hands them back.
+  if (window.matchMedia("(pointer: coarse)").matches) {
+    const gate = (on) => {
+      handle.setTouchGated(on);
+      $("qp-canvas").style.touchAction = on ? "pan-x pan-y" : "none";
+      document.body.dataset.touch = on ? "page" : "view";
+    };
+    gateTouches = () => gate(document.body.dataset.touch !== "view");
+    gate(true);
+    let start = null;
+    window.addEventListener("touchstart", (e) => {
+      const t = e.touches[0];
+      start = e.touches.length === 1 ? { x: t.clientX, y: t.clientY, at: Date.now() } : null;
+    }, { capture: true, passive: true });
+    window.addEventListener("touchend", (e) => {
+      const t = e.changedTouches[0];
+      const tap = start && Math.hypot(t.clientX - start.x, t.clientY - start.y) < 10 && Date.now() - start.at < 500;
+      if (tap && document.body.dataset.touch === "page") gate(false);
+      start = null;
+    }, { capture: true, passive: true });
+    touchesToPage = () => gate(true);
+    window.addEventListener("blur", touchesToPage);
+  }
   // Sleep while not shown: the slide left (reveal.js posts "slide:stop" / "slide:start" to a
   // slide's iframes, web/slides.js too), the tab hidden, the frame scrolled out of view. It
   // plays again on waking if it was playing when it fell asleep.
@@ -344,7 +373,14 @@ function behaveInAFrame() {
   });
   document.addEventListener("visibilitychange", () => (document.hidden ? sleep("tab") : wake("tab")));
   new IntersectionObserver((entries) => {
-    for (const entry of entries) entry.isIntersecting ? wake("view") : sleep("view");
+    for (const entry of entries) {
+      if (entry.isIntersecting) {
+        wake("view");
+      } else {
+        sleep("view");
+        touchesToPage();
+      }
+    }
   }).observe(document.body);
   report();
 }

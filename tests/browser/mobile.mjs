@@ -33,6 +33,23 @@ async function tap(page, label) {
   await page.touchscreen.tap(x + w / 2, y + h / 2);
 }
 
+/**
+ * Taps the widget until `done` holds on the page (at most three taps): egui counts a press and
+ * release as a click only within 0.8 s of its own time, which a frame of a software GPU on a
+ * loaded two-core machine can exceed.
+ */
+async function tapUntil(page, label, done, arg) {
+  for (let k = 0; ; k++) {
+    await tap(page, label);
+    try {
+      await page.waitForFunction(done, arg, { timeout: 8000 });
+      return;
+    } catch (e) {
+      if (k === 2) throw e;
+    }
+  }
+}
+
 /** Fingers moving together in `steps` steps: `paths` is one [[x0, y0], [x1, y1]] per finger. */
 async function touchGesture(cdp, paths, steps = 12) {
   const at = (k) =>
@@ -103,15 +120,14 @@ export async function mobileSuite(URL_BASE, check) {
         assert(problems.pageErrors.length === 0, `page errors: ${problems.pageErrors.join(" | ")}`);
       });
       if (name === "phone") await phoneTouch(page, check, width, height);
+      if (name === "phone") await embedInALongPage(browser, URL_BASE, check);
       if (name === "tablet") {
         await check("tablet: the side panel folds away for a wide picture and comes back", async () => {
           await page.evaluate(() => (location.hash = "#v=1&l=interpolate"));
           await page.waitForFunction(() => document.getElementById("qp-canvas").dataset.lesson === "interpolate");
           const beside = (await widgets(page))["qp:picture"];
-          await tap(page, "◀ Hide the panel");
-          await page.waitForFunction((w0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][2] > w0 + 250, beside[2]);
-          await tap(page, "▶ Controls");
-          await page.waitForFunction((w0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][2] === w0, beside[2]);
+          await tapUntil(page, "◀ Hide the panel", (w0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][2] > w0 + 250, beside[2]);
+          await tapUntil(page, "▶ Controls", (w0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][2] === w0, beside[2]);
         });
       }
     } finally {
@@ -153,10 +169,8 @@ async function phoneTouch(page, check, width, height) {
   });
   await check("phone: a tap closes and opens the controls sheet", async () => {
     const open = (await widgets(page))["qp:picture"];
-    await tap(page, "▼ Hide the controls");
-    await page.waitForFunction((h0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][3] > h0 + 200, open[3]);
-    await tap(page, "▲ Show the controls");
-    await page.waitForFunction((h0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][3] === h0, open[3]);
+    await tapUntil(page, "▼ Hide the controls", (h0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][3] > h0 + 200, open[3]);
+    await tapUntil(page, "▲ Show the controls", (h0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][3] === h0, open[3]);
   });
   await check("phone: a tap on a number field focuses the keyboard's input; typed digits and Enter change the value", async () => {
     const before = await settledHash(page);
@@ -188,6 +202,41 @@ async function phoneTouch(page, check, width, height) {
     await page.waitForFunction(sharp, null, { timeout: 20000 });
     assert((await settledHash(page)) === before, "the state changed when the phone turned back");
   });
+}
+
+// A phone reading a course page with an embed in the middle: a swipe over the view scrolls
+// the page until a tap on the view; then the finger orbits the view.
+async function embedInALongPage(browser, URL_BASE, check) {
+  const page = await browser.context.newPage();
+  const cdp = await page.context().newCDPSession(page);
+  await check("phone: a swipe over an embed in a long page scrolls the page, until a tap hands the view the finger", async () => {
+    await page.setContent(`<!DOCTYPE html><meta name="viewport" content="width=device-width, initial-scale=1">
+      <body style="margin:0"><div style="height:900px">Text before</div>
+      <iframe src="${URL_BASE}?embed#v=1&l=rotate" style="width:100%;height:360px;border:0"></iframe>
+      <div style="height:1500px">Text after</div></body>`);
+    await page.evaluate(() => window.scrollTo(0, 700));
+    const frame = () => page.frames().find((f) => f.url().includes("embed"));
+    for (let i = 0; i < 300 && !frame(); i++) await page.waitForTimeout(100);
+    await frame().waitForFunction(() => Number(document.getElementById("qp-canvas")?.dataset.frames) > 1 && document.body.dataset.touch === "page", null, { timeout: 60000 });
+    const box = await page.locator("iframe").boundingBox();
+    const c = [box.x + box.width / 2, box.y + box.height / 2];
+    const y0 = await page.evaluate(() => scrollY);
+    await touchGesture(cdp, [[[c[0], c[1] + 120], [c[0] + 10, c[1] - 120]]]);
+    await page.waitForTimeout(500);
+    const y1 = await page.evaluate(() => scrollY);
+    assert(y1 > y0 + 100, `the page did not scroll: ${y0} → ${y1}`);
+    assert(camera(await frame().evaluate(() => location.hash)) === null, "the swipe orbited the view");
+    const box2 = await page.locator("iframe").boundingBox();
+    await page.touchscreen.tap(box2.x + box2.width / 2, box2.y + box2.height / 2);
+    await frame().waitForFunction(() => document.body.dataset.touch === "view", null, { timeout: 5000 });
+    const c2 = [box2.x + box2.width / 2, box2.y + box2.height / 2];
+    await touchGesture(cdp, [[[c2[0] - 100, c2[1]], [c2[0] + 100, c2[1] + 20]]]);
+    await page.waitForTimeout(500);
+    const y2 = await page.evaluate(() => scrollY);
+    assert(Math.abs(y2 - y1) < 5, `the page scrolled under an armed view: ${y1} → ${y2}`);
+    await frame().waitForFunction(() => /[#&]c=/.test(location.hash), null, { timeout: 10000 });
+  });
+  await page.close();
 }
 
 async function reducedMotion(URL_BASE, check) {

@@ -88,6 +88,27 @@ struct WebApp {
     widgets_shown: String,
 }
 
+/// Whether touches are the host page's: an embed in a longer page on a touch screen lets a
+/// finger scroll the page until the reader taps the view (set from `web/loader.js`).
+static TOUCH_GATED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+fn touch_gated() -> bool {
+    TOUCH_GATED.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// The pointer and touch events a gated embed leaves to the page.
+fn is_pointer_event(event: &egui::Event) -> bool {
+    matches!(
+        event,
+        egui::Event::Touch { .. }
+            | egui::Event::PointerButton { .. }
+            | egui::Event::PointerMoved(_)
+            | egui::Event::PointerGone
+            | egui::Event::Zoom(_)
+            | egui::Event::MouseWheel { .. }
+    )
+}
+
 /// The frame at which `?panic-test` panics: the second, after the page has started and drawn.
 const PANIC_TEST_FRAME: u64 = 1;
 
@@ -124,6 +145,12 @@ fn now_ms() -> f64 {
 }
 
 impl eframe::App for WebApp {
+    fn raw_input_hook(&mut self, _ctx: &egui::Context, raw_input: &mut egui::RawInput) {
+        if touch_gated() {
+            raw_input.events.retain(|e| !is_pointer_event(e));
+        }
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         assert!(
             !(self.panic_test && self.frames == PANIC_TEST_FRAME),
@@ -367,7 +394,11 @@ impl WebHandle {
         self.runner
             .start(
                 canvas,
-                eframe::WebOptions::default(),
+                eframe::WebOptions {
+                    // Gated, the browser keeps a finger's scroll for the page.
+                    should_prevent_default: Box::new(|e| !(touch_gated() && is_pointer_event(e))),
+                    ..eframe::WebOptions::default()
+                },
                 Box::new(move |cc| {
                     // The first frame in one layout pass: it is the one the visitor waits
                     // for, and any size egui learns in it is used by the next frame at once.
@@ -466,6 +497,12 @@ impl WebHandle {
     #[must_use]
     pub fn link(&self) -> String {
         self.with_app(|app| app.inner.link()).unwrap_or_default()
+    }
+
+    /// Gives a finger's touches to the host page (`true`: it scrolls) or to the view.
+    #[wasm_bindgen(js_name = setTouchGated)]
+    pub fn set_touch_gated(&self, gated: bool) {
+        TOUCH_GATED.store(gated, std::sync::atomic::Ordering::Relaxed);
     }
 
     /// Whether the lesson was animating in the last frame.
