@@ -192,18 +192,32 @@ fn a_focused_field_stays_in_view_when_the_on_screen_keyboard_takes_half_the_phon
     // The lowest field of the sheet, below what it shows: it is scrolled to when focused.
     let lowest = |h: &Harness<'static, PlaygroundApp>| {
         h.query_all(by().role(egui::Role::TextInput))
-            .filter_map(|n| n.accesskit_node().bounding_box().map(|b| (b.y0, n.accesskit_node().id())))
+            .filter_map(|n| {
+                n.accesskit_node()
+                    .bounding_box()
+                    .map(|b| (b.y0, n.accesskit_node().id()))
+            })
             .max_by(|a, b| a.0.total_cmp(&b.0))
             .map(|(_, id)| id)
             .expect("a text field")
     };
     let id = lowest(&h);
     let field = |h: &Harness<'static, PlaygroundApp>| {
-        let node = h.query_all(by()).find(|n| n.accesskit_node().id() == id).expect("the field");
+        let node = h
+            .query_all(by())
+            .find(|n| n.accesskit_node().id() == id)
+            .expect("the field");
         node.accesskit_node().bounding_box().expect("bounds")
     };
-    assert!(field(&h).y0 > 844.0, "the field was already in view: {:?}", field(&h));
-    h.query_all(by()).find(|n| n.accesskit_node().id() == id).expect("the field").focus();
+    assert!(
+        field(&h).y0 > 844.0,
+        "the field was already in view: {:?}",
+        field(&h)
+    );
+    h.query_all(by())
+        .find(|n| n.accesskit_node().id() == id)
+        .expect("the field")
+        .focus();
     h.run_steps(4);
     // The keyboard opens: the page (interactive-widget=resizes-content) loses its lower half.
     h.set_size(egui::vec2(390.0, 420.0));
