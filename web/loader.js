@@ -383,6 +383,15 @@ function behaveInAFrame() {
     }
   }).observe(document.body);
   report();
+  // qp:change: the state's link whenever it changes, for hosts that follow the state (as
+  // GeoGebra's update listeners and Desmos's observe do). The address holds the link and is
+  // written once per edit, a drag once at its end, a playing animation a few times a second.
+  let lastLink = location.hash;
+  setInterval(() => {
+    if (location.hash === lastLink) return;
+    lastLink = location.hash;
+    window.parent.postMessage({ type: "qp:change", link: lastLink.slice(1) }, "*");
+  }, 250);
 }
 
 // The postMessage API for a host page (a slide deck). See the README for the messages.
@@ -417,7 +426,7 @@ function listenToHost() {
       return;
     }
     // Answers (ours, seen by a host in the same window) are not requests.
-    if (["qp:done", "qp:state", "qp:ready"].includes(m.type)) return;
+    if (["qp:done", "qp:state", "qp:ready", "qp:change", "qp:key"].includes(m.type)) return;
     const run = COMMANDS[m.type];
     if (!run) {
       console.warn(`Quaternion Playground: unknown message type ${JSON.stringify(m.type)}`);

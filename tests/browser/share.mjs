@@ -231,7 +231,7 @@ export async function shareSuite(URL_BASE, check) {
       assert(problems.foreign.length === 0, `foreign: ${problems.foreign}`);
       await page.close();
     });
-    await check("embed: in the deck, a frame takes no focus on load, relays the remote's keys, sleeps off its slide and gives the focus back on Escape", async () => {
+    await check("embed: in the deck, a frame takes no focus on load, tells of a change once (qp:change), relays the remote's keys, sleeps off its slide and gives the focus back on Escape", async () => {
       const page = await browser.context.newPage();
       const problems = watch(page, ORIGIN);
       await page.goto(URL_BASE + "web/slides.html");
@@ -240,9 +240,19 @@ export async function shareSuite(URL_BASE, check) {
       await page.waitForTimeout(500);
       assert(!(await first().evaluate(() => document.hasFocus())), "the frame took the focus on load");
       const frames = () => first().evaluate(() => Number(document.getElementById("qp-canvas").dataset.frames));
-      // A click into the view, Space: it plays.
+      await page.evaluate(() => {
+        window.__changes = [];
+        addEventListener("message", (e) => e.data && e.data.type === "qp:change" && window.__changes.push(e.data.link));
+      });
+      // A click into the view and a step (→): one qp:change with the new link.
       const box = await page.locator("iframe").first().boundingBox();
       await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+      const opened = await first().evaluate(() => location.hash.slice(1));
+      await page.keyboard.press("ArrowRight");
+      await page.waitForTimeout(1200);
+      const changes = await page.evaluate(() => window.__changes);
+      assert(changes.length === 1 && changes[0] !== opened && changes[0] === (await first().evaluate(() => location.hash.slice(1))), `qp:change: ${JSON.stringify(changes)} after ${opened}`);
+      // Space: it plays.
       await page.keyboard.press("Space");
       let n = await frames();
       await page.waitForTimeout(800);
