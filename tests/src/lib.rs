@@ -63,3 +63,21 @@ pub fn app_harness(
         ))
         .build_ui_state(|ui, app: &mut qp_app::PlaygroundApp| app.ui(ui), app)
 }
+
+/// Drags the pointer from `from` to `to` in a few frames, as a hand does.
+pub fn drag(
+    h: &mut egui_kittest::Harness<'static, qp_app::PlaygroundApp>,
+    from: egui::Pos2,
+    to: egui::Pos2,
+) {
+    h.hover_at(from);
+    h.run_steps(1);
+    h.drag_at(from);
+    h.run_steps(1);
+    for k in 1..=4 {
+        h.hover_at(from + (to - from) * (k as f32 / 4.0));
+        h.run_steps(1);
+    }
+    h.drop_at(to);
+    h.run_steps(1);
+}

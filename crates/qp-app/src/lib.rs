@@ -108,6 +108,13 @@ pub struct PlaygroundApp {
     opened: Option<(usize, String)>,
     /// Whether the embed shows its "open in the full playground" link (not in rendered files).
     open_full_link: bool,
+    /// How an embed shows the lesson (from the link).
+    embed_options: link::EmbedOptions,
+    /// Whether the platform is full screen (`None`: it cannot be, e.g. a frame without
+    /// `allow="fullscreen"`).
+    fullscreen: Option<bool>,
+    /// The reader pressed the full-screen button (for the platform layer).
+    fullscreen_request: bool,
     /// Every text larger, for projection (link flag `big=1`).
     large_text: bool,
     /// The text size and touch sizes last given to egui's style (`None`: not yet).
@@ -175,6 +182,9 @@ impl PlaygroundApp {
             recording_since: None,
             opened: None,
             open_full_link: true,
+            embed_options: link::EmbedOptions::default(),
+            fullscreen: None,
+            fullscreen_request: false,
             large_text: false,
             text_style_applied: None,
             lesson_list: true,
@@ -206,6 +216,28 @@ impl PlaygroundApp {
     /// Whether the embed shows its link to the full page (frames rendered to a file leave it out).
     pub fn set_open_full_link(&mut self, shown: bool) {
         self.open_full_link = shown;
+    }
+
+    /// How an embed shows the lesson (a link's `full`, `fs`, `lock`, `strip`, `vals`).
+    #[must_use]
+    pub fn embed_options(&self) -> link::EmbedOptions {
+        self.embed_options
+    }
+
+    /// Sets how an embed shows the lesson (the share section's options do too).
+    pub fn set_embed_options(&mut self, options: link::EmbedOptions) {
+        self.embed_options = options;
+    }
+
+    /// Whether the platform is full screen now; `None` where it cannot go full screen
+    /// (then the embed shows no full-screen button).
+    pub fn set_fullscreen(&mut self, state: Option<bool>) {
+        self.fullscreen = state;
+    }
+
+    /// Whether the reader pressed the full-screen button since the last call (taken once).
+    pub fn take_fullscreen_request(&mut self) -> bool {
+        std::mem::take(&mut self.fullscreen_request)
     }
 
     /// Whether the screen is a touch screen: larger text and finger-sized controls.
@@ -264,6 +296,7 @@ impl PlaygroundApp {
             lesson: lesson.id(),
             lang: self.lang,
             large_text: self.large_text,
+            embed: self.embed_options,
         };
         link::write(&envelope, &self.defaults[self.current], &state)
     }
@@ -282,6 +315,7 @@ impl PlaygroundApp {
             if let Some(lang) = envelope.lang {
                 self.lang = lang;
             }
+            reader.take_embed_options(&mut self.embed_options);
             let target = match envelope.lesson {
                 link::LinkLesson::Unnamed => Some(self.current),
                 link::LinkLesson::Named(id) => self.lessons.iter().position(|l| l.id() == id),
@@ -437,7 +471,16 @@ impl PlaygroundApp {
         let s = self.lang.strings();
         self.buttons.clear();
         self.lesson_widgets = share::take_lesson_widgets(ui.ctx());
-        let keys = shortcuts(ui.ctx());
+        let mut keys = shortcuts(ui.ctx());
+        // A locked embed shows what was prepared: only Space (play, pause) still acts.
+        let locked = self.embed && self.embed_options.locked;
+        if locked {
+            keys = lessons::Shortcuts {
+                toggle_play: keys.toggle_play,
+                ..lessons::Shortcuts::default()
+            };
+        }
+        viewport::set_locked(ui.ctx(), locked);
         for (presses, command) in [
             (keys.reset, Command::Reset),
             (keys.toggle_play, Command::TogglePlay),
@@ -726,34 +769,143 @@ impl PlaygroundApp {
         self.central_ui(ui, cx);
     }
 
-    /// Embed mode: the lesson's view fills the frame; a small link opens the full page.
+    /// Embed mode: the lesson's view fills the frame, with what the link's embed options ask
+    /// for: the strip below it, the key values over it, the full-screen button and the link
+    /// to the full page in its corner.
     fn embed_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
+        let s = cx.s;
+        let options = self.embed_options;
+        let strip = options.strip && self.lessons[self.current].timeline().is_some();
+        if strip {
+            let frame = egui::Frame::side_top_panel(ui.style())
+                .fill(ui.visuals().panel_fill)
+                .inner_margin(egui::Margin::symmetric(8, 4));
+            egui::Panel::bottom("embed_strip")
+                .frame(frame)
+                .resizable(false)
+                .show(ui, |ui| {
+                    ui.horizontal_wrapped(|ui| {
+                        self.strip_ui(ui, s);
+                        self.corner_ui(ui, s);
+                    });
+                });
+        }
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
+                self.central_rect = ui.max_rect();
                 self.lessons[self.current].central(ui, cx);
             });
+        let picture = self.central_rect;
+        if options.values {
+            let lines = self.lessons[self.current].key_values(s);
+            if !lines.is_empty() {
+                let fill = ui.visuals().panel_fill.gamma_multiply(0.85);
+                // Bottom left: the views' captions are top left, the corner's links bottom
+                // right, and the aeroplane in the middle.
+                egui::Area::new(egui::Id::unique("embed_values"))
+                    .pivot(egui::Align2::LEFT_BOTTOM)
+                    .fixed_pos(picture.left_bottom() + egui::vec2(8.0, -8.0))
+                    .interactable(false)
+                    .show(ui.ctx(), |ui| {
+                        ui.set_max_width(picture.width() - 16.0);
+                        egui::Frame::NONE
+                            .fill(fill)
+                            .corner_radius(4.0)
+                            .inner_margin(egui::Margin::symmetric(8, 4))
+                            .show(ui, |ui| {
+                                // A small frame keeps most of its picture.
+                                if picture.width() < 720.0 || picture.height() < 400.0 {
+                                    ui.style_mut().override_text_style =
+                                        Some(egui::TextStyle::Small);
+                                }
+                                for line in lines {
+                                    ui.add(egui::Label::new(line).wrap());
+                                }
+                            });
+                    });
+            }
+        }
         if self.motion_held && !self.is_playing() {
             egui::Area::new(egui::Id::unique("embed_motion_note"))
                 .anchor(egui::Align2::CENTER_BOTTOM, [0.0, -30.0])
                 .show(ui.ctx(), |ui| {
                     egui::Frame::popup(ui.style()).show(ui, |ui| {
-                        ui.label(cx.s.reduced_motion_paused);
+                        ui.label(s.reduced_motion_paused);
                     });
                 });
         }
-        if self.open_full_link {
-            let full = self.share_url();
-            egui::Area::new(egui::Id::unique("embed_open_full"))
-                .anchor(egui::Align2::RIGHT_BOTTOM, [-8.0, -6.0])
+        if !strip {
+            egui::Area::new(egui::Id::unique("embed_corner"))
+                .pivot(egui::Align2::RIGHT_BOTTOM)
+                .fixed_pos(picture.right_bottom() + egui::vec2(-8.0, -6.0))
                 .show(ui.ctx(), |ui| {
-                    ui.add(
-                        egui::Hyperlink::from_label_and_url(cx.s.open_full, full)
-                            .open_in_new_tab(true),
-                    );
+                    ui.horizontal(|ui| self.corner_ui(ui, s));
                 });
         }
-        self.notes_ui(ui.ctx(), cx.s);
+        self.notes_ui(ui.ctx(), s);
+    }
+
+    /// The embed's strip: play/pause, a step back and forward, and t.
+    fn strip_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
+        let Some(timeline) = self.lessons[self.current].timeline() else {
+            return;
+        };
+        let play = if timeline.playing { s.pause } else { s.play };
+        if self.button(ui, play).clicked() {
+            self.command(Command::TogglePlay);
+        }
+        if self
+            .button(ui, s.step_back)
+            .on_hover_text(s.step_back_hint)
+            .clicked()
+        {
+            self.command(Command::Step(-1));
+        }
+        if self
+            .button(ui, s.step_forward)
+            .on_hover_text(s.step_forward_hint)
+            .clicked()
+        {
+            self.command(Command::Step(1));
+        }
+        let label = self.lessons[self.current].timeline_label(s);
+        if let Some(timeline) = self.lessons[self.current].timeline_mut() {
+            // The slider with its value and name (about 130 points) on the buttons' row, or
+            // on a row of its own in a narrow frame.
+            // (A wrapping row's available width is the whole row's: measure from the cursor.)
+            let left = |ui: &egui::Ui| ui.max_rect().right() - ui.cursor().min.x;
+            if left(ui) < 280.0 {
+                ui.end_row();
+            }
+            ui.spacing_mut().slider_width = (left(ui) - 130.0).clamp(60.0, 480.0);
+            let end = timeline.end;
+            ui.add(
+                crate::num::slider(s, &mut timeline.t, 0.0..=end)
+                    .text(label)
+                    .max_decimals(2),
+            );
+        }
+    }
+
+    /// The full-screen button and the link to the full page, where the embed shows them.
+    fn corner_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
+        if self.embed_options.fullscreen
+            && let Some(on) = self.fullscreen
+        {
+            let label = if on {
+                s.fullscreen_exit
+            } else {
+                s.fullscreen_enter
+            };
+            if self.button(ui, label).clicked() {
+                self.fullscreen_request = true;
+            }
+        }
+        if self.open_full_link && self.embed_options.full_link {
+            let full = self.share_url();
+            ui.add(egui::Hyperlink::from_label_and_url(s.open_full, full).open_in_new_tab(true));
+        }
     }
 
     /// Reset (R: the opened link, else the defaults) and the lesson's defaults.

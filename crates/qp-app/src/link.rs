@@ -7,7 +7,9 @@
 //! ```
 //!
 //! - `v` — the format version ([`VERSION`]); `l` — the lesson id; `lang` — `en` or `fr`;
-//!   `big=1` — large text. These are the [`Envelope`], the same for every lesson.
+//!   `big=1` — large text; and how an embed shows the lesson ([`EmbedOptions`]: `full=0`,
+//!   `fs=0`, `lock=1`, `strip=1`, `vals=1`). These are the [`Envelope`], the same for every
+//!   lesson; an absent one means its default, so a link says the whole presentation.
 //! - Every other key belongs to the lesson named by `l`; lessons declare their keys by
 //!   visiting their state with a [`Visitor`] (see `Lesson::visit_link`), so one method per
 //!   lesson serves writing, reading and the property tests alike.
@@ -196,6 +198,67 @@ impl Visitor for Collector {
     }
 }
 
+/// How an embed (`?embed`) shows its lesson; the full page keeps them in its links only.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[allow(
+    clippy::struct_excessive_bools,
+    reason = "independent switches of an embed"
+)]
+pub struct EmbedOptions {
+    /// The *Open in the full playground* link (`full=0` hides it).
+    pub full_link: bool,
+    /// The full-screen button, where the frame may go full screen (`fs=0` hides it).
+    pub fullscreen: bool,
+    /// The picture stays as prepared: no drag, wheel, pinch or double-click, no R and no
+    /// arrows (`lock=1`); Space, the strip and the host's messages still play and pause.
+    pub locked: bool,
+    /// A strip below the picture: play/pause, step back and forward, and t (`strip=1`).
+    pub strip: bool,
+    /// The lesson's key values over the picture (`vals=1`).
+    pub values: bool,
+}
+
+impl Default for EmbedOptions {
+    fn default() -> Self {
+        Self {
+            full_link: true,
+            fullscreen: true,
+            locked: false,
+            strip: false,
+            values: false,
+        }
+    }
+}
+
+impl EmbedOptions {
+    /// Each option with its link key, in the order links write them.
+    fn fields(&mut self) -> [(&'static str, &mut bool); 5] {
+        [
+            ("full", &mut self.full_link),
+            ("fs", &mut self.fullscreen),
+            ("lock", &mut self.locked),
+            ("strip", &mut self.strip),
+            ("vals", &mut self.values),
+        ]
+    }
+
+    /// The options that differ from the defaults, as `&key=0|1` pairs.
+    #[must_use]
+    pub fn encode(mut self) -> String {
+        let mut defaults = Self::default();
+        let defaults = defaults.fields().map(|(_, v)| *v);
+        let mut out = String::new();
+        for ((key, value), default) in self.fields().into_iter().zip(defaults) {
+            if *value != default {
+                out.push('&');
+                out.push_str(key);
+                out.push_str(if *value { "=1" } else { "=0" });
+            }
+        }
+        out
+    }
+}
+
 /// The app-wide part of a link: which lesson, in which language, at which text size.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Envelope<'a> {
@@ -205,6 +268,8 @@ pub struct Envelope<'a> {
     pub lang: Lang,
     /// Large text (`big=1`, written only when on).
     pub large_text: bool,
+    /// How an embed shows the lesson (written where they differ from the defaults).
+    pub embed: EmbedOptions,
 }
 
 /// What a link says about the lesson it is for.
@@ -234,10 +299,11 @@ pub struct EnvelopeRead {
 #[must_use]
 pub fn write(envelope: &Envelope<'_>, default: &Collector, state: &Collector) -> String {
     format!(
-        "v={VERSION}&l={}&lang={}{}{}",
+        "v={VERSION}&l={}&lang={}{}{}{}",
         envelope.lesson,
         envelope.lang.code(),
         if envelope.large_text { "&big=1" } else { "" },
+        envelope.embed.encode(),
         encode_changes(default, state)
     )
 }
@@ -330,6 +396,21 @@ impl Reader {
             lesson,
             lang,
             large_text,
+        }
+    }
+
+    /// Reads the embed options into `options`: an absent one takes its default, a value
+    /// other than `0` or `1` is noted and leaves that option as it was.
+    pub fn take_embed_options(&mut self, options: &mut EmbedOptions) {
+        let mut defaults = EmbedOptions::default();
+        let defaults = defaults.fields().map(|(_, v)| *v);
+        for ((key, value), default) in options.fields().into_iter().zip(defaults) {
+            match self.take(key).as_deref() {
+                None => *value = default,
+                Some("0") => *value = false,
+                Some("1") => *value = true,
+                Some(_) => self.notes.push(Note::Unreadable(key.to_owned())),
+            }
         }
     }
 
@@ -641,12 +722,49 @@ mod tests {
     use super::*;
 
     #[test]
+    fn every_set_of_embed_options_reads_back_and_a_bad_value_changes_nothing() {
+        for bits in 0_u8..32 {
+            let mut options = EmbedOptions::default();
+            for (i, (_, value)) in options.fields().into_iter().enumerate() {
+                *value = bits & (1 << i) != 0;
+            }
+            let text = options.encode();
+            let mut reader = Reader::parse(&text);
+            let mut read = EmbedOptions {
+                locked: !options.locked,
+                ..options
+            };
+            reader.take_embed_options(&mut read);
+            reader.finish();
+            assert_eq!(read, options, "{text}");
+            assert!(reader.notes.is_empty(), "{text}: {:?}", reader.notes);
+        }
+        assert_eq!(EmbedOptions::default().encode(), "");
+        let prepared = EmbedOptions {
+            strip: true,
+            ..EmbedOptions::default()
+        };
+        let mut options = prepared;
+        let mut reader = Reader::parse("lock=yes&strip=1&vals=2");
+        reader.take_embed_options(&mut options);
+        assert_eq!(options, prepared);
+        assert_eq!(
+            reader.notes,
+            [
+                Note::Unreadable("lock".to_owned()),
+                Note::Unreadable("vals".to_owned())
+            ]
+        );
+    }
+
+    #[test]
     fn the_envelope_reads_back_what_it_wrote_and_notes_what_is_wrong() {
         for (lang, large_text) in [(Lang::En, false), (Lang::Fr, true)] {
             let envelope = Envelope {
                 lesson: "rotate",
                 lang,
                 large_text,
+                embed: EmbedOptions::default(),
             };
             let fragment = write(&envelope, &Collector::default(), &Collector::default());
             let mut reader = Reader::parse(&fragment);

@@ -150,6 +150,17 @@ impl PlaygroundApp {
             }
         }
         if self.show_embed_code {
+            ui.small(s.embed_options);
+            let options = &mut self.embed_options;
+            for (value, text) in [
+                (&mut options.full_link, s.embed_full_link),
+                (&mut options.fullscreen, s.embed_fullscreen),
+                (&mut options.locked, s.embed_lock),
+                (&mut options.strip, s.embed_strip),
+                (&mut options.values, s.embed_values),
+            ] {
+                ui.checkbox(value, text);
+            }
             let label = ui.small(s.embed_code);
             let mut code = self.embed_code();
             ui.add(

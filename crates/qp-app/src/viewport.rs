@@ -93,6 +93,26 @@ pub fn background(rect: egui::Rect, color: egui::Color32, gpu: bool) -> egui::Sh
     }
 }
 
+fn locked_id() -> egui::Id {
+    egui::Id::unique("qp_viewport_locked")
+}
+
+/// Locks every view of the frames that follow: the pointer no longer moves the camera or
+/// what a lesson lets a reader drag (an embed's `lock=1`).
+pub fn set_locked(ctx: &egui::Context, locked: bool) {
+    ctx.data_mut(|d| d.insert_temp(locked_id(), locked));
+}
+
+/// What a view senses: drags and clicks, or nothing but hovering when locked.
+#[must_use]
+pub fn sense(ui: &egui::Ui) -> egui::Sense {
+    if ui.data(|d| d.get_temp(locked_id())).unwrap_or(false) {
+        egui::Sense::hover()
+    } else {
+        egui::Sense::click_and_drag()
+    }
+}
+
 /// Shows a 3D viewport filling `size`, with orbit (drag), zoom (wheel, pinch) and reset (double-click).
 ///
 /// `id` distinguishes viewports that are on screen together. Returns the widget's response.
@@ -104,7 +124,8 @@ pub fn show(
     camera: &mut OrbitCamera,
     mut scene: Scene,
 ) -> egui::Response {
-    let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
+    let sense = sense(ui);
+    let (rect, response) = ui.allocate_exact_size(size, sense);
     let label = s.viewport;
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, label));
     // Two fingers zoom: the first finger's drag is not also an orbit.
@@ -113,7 +134,7 @@ pub fn show(
         let delta = response.drag_delta();
         camera.orbit(-delta.x * 0.01, delta.y * 0.01);
     }
-    if response.hovered() {
+    if response.hovered() && sense.senses_drag() {
         let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
         let factor = (-scroll * 0.002).exp() / zoom;
         if (factor - 1.0).abs() > f32::EPSILON {

@@ -68,6 +68,144 @@ impl History {
     }
 }
 
+/// A state waits this long without a change before its still picture is taken.
+const STILL_SETTLE_MS: f64 = 300.0;
+/// While an animation plays, the still picture is renewed at most this often.
+const STILL_PLAYING_MS: f64 = 2000.0;
+
+/// What a framed playground prints: a still picture of its last settled frame in the page's
+/// `#qp-still` canvas, which the print style shows instead of the live canvas (a printed
+/// WebGL or WebGPU canvas is blank). It is taken ahead of time, since printing cannot wait
+/// for a frame.
+#[derive(Default)]
+struct Still {
+    /// The link of the state last pictured, or being pictured.
+    pictured: String,
+    /// The link seen last frame and when it last changed (ms).
+    seen: String,
+    changed_ms: f64,
+    taken_ms: f64,
+    requested: bool,
+    /// Filled by egui's screenshot callback.
+    image: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
+    /// How many stills were drawn (`data-stills` on the body, for the print test).
+    drawn: u64,
+}
+
+impl Still {
+    fn after_frame(&mut self, ctx: &egui::Context, fragment: &str, playing: bool, now: f64) {
+        let image = self.image.lock().ok().and_then(|mut i| i.take());
+        if let Some(image) = image {
+            self.requested = false;
+            match draw_still(&image) {
+                Ok(()) => {
+                    self.drawn += 1;
+                    if let Some(body) = web_sys::window()
+                        .and_then(|w| w.document())
+                        .and_then(|d| d.body())
+                    {
+                        let _ = body.set_attribute("data-stills", &self.drawn.to_string());
+                    }
+                }
+                Err(e) => log::warn!("cannot keep a still picture for printing: {e:?}"),
+            }
+        }
+        if fragment != self.seen {
+            fragment.clone_into(&mut self.seen);
+            self.changed_ms = now;
+        }
+        if self.requested || fragment == self.pictured {
+            return;
+        }
+        let due = if playing {
+            self.taken_ms + STILL_PLAYING_MS
+        } else {
+            self.changed_ms + STILL_SETTLE_MS
+        };
+        if now < due {
+            ctx.request_repaint_after(std::time::Duration::from_millis((due - now) as u64 + 1));
+            return;
+        }
+        self.requested = true;
+        self.taken_ms = now;
+        fragment.clone_into(&mut self.pictured);
+        let slot = self.image.clone();
+        let repaint = ctx.clone();
+        ctx.request_screenshot(move |image| {
+            if let Ok(mut s) = slot.lock() {
+                *s = Some(image);
+            }
+            repaint.request_repaint();
+        });
+    }
+}
+
+/// Draws `image` into the page's `#qp-still` canvas.
+fn draw_still(image: &egui::ColorImage) -> Result<(), JsValue> {
+    let canvas: web_sys::HtmlCanvasElement = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?
+        .get_element_by_id("qp-still")
+        .ok_or("the page has no #qp-still canvas")?
+        .dyn_into()?;
+    paint_into(&canvas, image)
+}
+
+/// Paints `image` into a 2D `canvas`, sized to it.
+fn paint_into(
+    canvas: &web_sys::HtmlCanvasElement,
+    image: &egui::ColorImage,
+) -> Result<(), JsValue> {
+    let [w, h] = image.size.map(|n| n as u32);
+    if canvas.width() != w || canvas.height() != h {
+        canvas.set_width(w);
+        canvas.set_height(h);
+    }
+    let context: web_sys::CanvasRenderingContext2d = canvas
+        .get_context("2d")?
+        .ok_or("no 2D context")?
+        .dyn_into()?;
+    let bytes: Vec<u8> = image
+        .pixels
+        .iter()
+        .flat_map(egui::Color32::to_srgba_unmultiplied)
+        .collect();
+    let data =
+        web_sys::ImageData::new_with_u8_clamped_array_and_sh(wasm_bindgen::Clamped(&bytes), w, h)?;
+    context.put_image_data(&data, 0.0, 0.0)
+}
+
+/// Whether the page is shown inside another page's frame.
+fn in_a_frame() -> bool {
+    web_sys::window().is_some_and(|w| {
+        let parent =
+            js_sys::Reflect::get(&w, &JsValue::from_str("parent")).unwrap_or(JsValue::NULL);
+        !js_sys::Object::is(&parent, &w)
+    })
+}
+
+/// Whether the page can go full screen (`None`: not here) and whether it is.
+fn fullscreen_state() -> Option<bool> {
+    let document = web_sys::window()?.document()?;
+    document
+        .fullscreen_enabled()
+        .then(|| document.fullscreen_element().is_some())
+}
+
+/// Enters or leaves full screen (the reader's click lets the page ask).
+fn toggle_fullscreen() {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    if document.fullscreen_element().is_some() {
+        document.exit_fullscreen();
+    } else if let Some(root) = document.document_element()
+        && let Err(e) = root.request_fullscreen()
+    {
+        log::warn!("cannot go full screen: {e:?}");
+    }
+}
+
 /// Wraps the app to tell the page shell how many frames were drawn and with which backend.
 ///
 /// The page's tests wait for `data-frames` on the canvas: eframe paints right after
@@ -86,6 +224,8 @@ struct WebApp {
     lesson_shown: &'static str,
     /// The JSON last written to the canvas's `data-widgets`.
     widgets_shown: String,
+    /// A framed playground's still picture for printing (none on a page of its own).
+    still: Option<Still>,
 }
 
 /// Whether touches are the host page's: an embed in a longer page on a touch screen lets a
@@ -177,6 +317,9 @@ impl eframe::App for WebApp {
                 );
             }
         }
+        if self.inner.embed() {
+            self.inner.set_fullscreen(fullscreen_state());
+        }
         let start = now_ms();
         self.inner.ui(ui);
         let end = now_ms();
@@ -235,6 +378,9 @@ impl eframe::App for WebApp {
             Some(qp_app::Export::Video { seconds }) => record_video(seconds),
             None => {}
         }
+        if self.inner.take_fullscreen_request() {
+            toggle_fullscreen();
+        }
         // The benchmark drives lessons itself; its states are not worth a link.
         if self.bench.is_none() {
             let fragment = self.inner.link();
@@ -242,6 +388,9 @@ impl eframe::App for WebApp {
             let playing = self.inner.is_playing();
             self.history
                 .after_frame(&fragment, pointer_down, playing, end);
+            if let Some(still) = &mut self.still {
+                still.after_frame(ui.ctx(), &fragment, playing, end);
+            }
         }
     }
 
@@ -289,22 +438,8 @@ fn save_png(image: &egui::ColorImage) -> Result<(), JsValue> {
     let document = web_sys::window()
         .and_then(|w| w.document())
         .ok_or("no document")?;
-    let [w, h] = image.size.map(|n| n as u32);
     let canvas: web_sys::HtmlCanvasElement = document.create_element("canvas")?.dyn_into()?;
-    canvas.set_width(w);
-    canvas.set_height(h);
-    let context: web_sys::CanvasRenderingContext2d = canvas
-        .get_context("2d")?
-        .ok_or("no 2D context")?
-        .dyn_into()?;
-    let bytes: Vec<u8> = image
-        .pixels
-        .iter()
-        .flat_map(egui::Color32::to_srgba_unmultiplied)
-        .collect();
-    let data =
-        web_sys::ImageData::new_with_u8_clamped_array_and_sh(wasm_bindgen::Clamped(&bytes), w, h)?;
-    context.put_image_data(&data, 0.0, 0.0)?;
+    paint_into(&canvas, image)?;
     let url = canvas.to_data_url_with_type("image/png")?;
     let link: web_sys::HtmlAnchorElement = document.create_element("a")?.dyn_into()?;
     link.set_href(&url);
@@ -448,6 +583,7 @@ impl WebHandle {
                         ctx: cc.egui_ctx.clone(),
                         lesson_shown: "",
                         widgets_shown: String::new(),
+                        still: (query_flag("embed") || in_a_frame()).then(Still::default),
                     }))
                 }),
             )

@@ -342,20 +342,6 @@ fn a_rendered_link_is_the_picture_the_app_draws_in_the_tests() {
     }
 }
 
-/// Drags the pointer from `from` to `to` in a few frames, as a hand does.
-fn drag(h: &mut Harness<'static, PlaygroundApp>, from: egui::Pos2, to: egui::Pos2) {
-    h.hover_at(from);
-    h.run_steps(1);
-    h.drag_at(from);
-    h.run_steps(1);
-    for k in 1..=4 {
-        h.hover_at(from + (to - from) * (k as f32 / 4.0));
-        h.run_steps(1);
-    }
-    h.drop_at(to);
-    h.run_steps(1);
-}
-
 #[test]
 fn the_composition_views_share_one_camera_unless_unlinked() {
     let s = &qp_app::i18n::EN;
@@ -369,13 +355,13 @@ fn the_composition_views_share_one_camera_unless_unlinked() {
     assert_eq!(views.len(), 2);
     // Orbiting the second view turns the one camera: the link has `c` and no `c2`.
     let c = views[1].center();
-    drag(&mut h, c, c + egui::vec2(80.0, 0.0));
+    qp_tests::drag(&mut h, c, c + egui::vec2(80.0, 0.0));
     let link = h.state_mut().link();
     assert!(link.contains("&c=") && !link.contains("c2="), "{link}");
     // Unlinked, the second view has a camera of its own.
     h.get_by_label(s.link_cameras).click();
     h.run_steps(2);
-    drag(&mut h, c, c + egui::vec2(0.0, 60.0));
+    qp_tests::drag(&mut h, c, c + egui::vec2(0.0, 60.0));
     let link = h.state_mut().link();
     assert!(link.contains("uc=1") && link.contains("c2="), "{link}");
     // A link from before the cameras were linked (it has c2) keeps its two viewpoints.

@@ -3,6 +3,7 @@
 
 mod browser_match;
 mod devices;
+mod embed;
 mod layout;
 mod lessons;
 mod represent;

@@ -143,7 +143,7 @@ impl Lesson for ComplexLesson {
     fn central(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         let size = ui.available_size();
-        let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
+        let (rect, response) = ui.allocate_exact_size(size, crate::viewport::sense(ui));
         response
             .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, s.complex_canvas));
         let painter = ui.painter_at(rect);

@@ -49,6 +49,9 @@ pub struct CompositionLesson {
     cameras: [OrbitCamera; 2],
     /// Each view has its own camera (off by default: side-by-side views compare best from one viewpoint).
     unlinked: bool,
+    /// Which views are drawn: the chain as set, and reversed (at least one; a slide may
+    /// show one alone).
+    views: [bool; 2],
 }
 
 impl Default for CompositionLesson {
@@ -64,6 +67,7 @@ impl Default for CompositionLesson {
             timeline: Timeline::new(end, 0.6, 1.0),
             cameras: [OrbitCamera::default(); 2],
             unlinked: false,
+            views: [true; 2],
         }
     }
 }
@@ -196,6 +200,30 @@ impl Lesson for CompositionLesson {
         Some(&mut self.timeline)
     }
 
+    fn timeline_label(&self, s: &'static Strings) -> &'static str {
+        s.phase
+    }
+
+    fn key_values(&self, s: &'static Strings) -> Vec<egui::RichText> {
+        let n = self.chain.len();
+        let total = product(&self.quats());
+        let single = total.to_axis_angle();
+        vec![
+            egui::RichText::new(format!(
+                "{} = {}",
+                Self::names(n),
+                common::format_quat(s, total)
+            )),
+            egui::RichText::new(format!(
+                "= {}° {} N = {}",
+                crate::num::fixed(s, single.angle.to_degrees(), 1),
+                s.about,
+                crate::num::signed_tuple(s, single.axis.to_array().map(f64::from), 3)
+            )),
+            egui::RichText::new(format!("t = {}", crate::num::fixed(s, self.timeline.t, 2))),
+        ]
+    }
+
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.composition_intro);
@@ -255,6 +283,15 @@ impl Lesson for CompositionLesson {
                 self.cameras[0]
             };
         }
+        ui.horizontal_wrapped(|ui| {
+            ui.label(s.tag(s.compose_views));
+            for (k, name) in [s.order_as_set, s.order_reversed].into_iter().enumerate() {
+                if ui.checkbox(&mut self.views[k], name).changed() && !self.views.contains(&true) {
+                    // One view at least: hiding the last one shows the other.
+                    self.views[1 - k] = true;
+                }
+            }
+        });
         ui.separator();
         let qs = self.quats();
         let forward = product(&qs);
@@ -318,7 +355,9 @@ impl Lesson for CompositionLesson {
         let t = self.timeline.t;
         let size = ui.available_size();
         let wide = size.x > size.y;
-        let half = if wide {
+        let half = if self.views != [true; 2] {
+            size
+        } else if wide {
             egui::vec2(size.x / 2.0, size.y)
         } else {
             egui::vec2(size.x, size.y / 2.0)
@@ -342,6 +381,7 @@ impl Lesson for CompositionLesson {
             for (k, (order, caption)) in [(forward, caption_forward), (backward, caption_backward)]
                 .into_iter()
                 .enumerate()
+                .filter(|(k, _)| self.views[*k])
             {
                 let scene = self.scene(&order, t);
                 let camera = if self.unlinked { k } else { 0 };
@@ -365,6 +405,10 @@ impl Lesson for CompositionLesson {
         self.timeline.t = self.timeline.t.min(self.timeline.end);
         self.timeline.visit_link(v);
         v.flag("uc", &mut self.unlinked);
+        v.flags("vw", &mut self.views);
+        if !self.views.contains(&true) {
+            self.views = [true; 2];
+        }
         let [c1, c2] = &mut self.cameras;
         super::visit_camera(v, "c", c1);
         super::visit_camera(v, "c2", c2);

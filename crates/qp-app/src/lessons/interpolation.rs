@@ -123,6 +123,8 @@ struct Curves {
 pub struct InterpolationLesson {
     /// The one method shown where the grid would be too small (not in the link: the layout's).
     page: Shown,
+    /// The method the last picture showed alone, if it paged (then only its values are listed).
+    paged: Option<Shown>,
     start: AxisAngleInput,
     end: AxisAngleInput,
     shown: [bool; 5],
@@ -154,6 +156,7 @@ impl Default for InterpolationLesson {
             camera: OrbitCamera::default(),
             curves: Curves::default(),
             page: Shown::Slerp,
+            paged: None,
         }
     }
 }
@@ -419,6 +422,42 @@ impl Lesson for InterpolationLesson {
         Some(&mut self.timeline)
     }
 
+    fn key_values(&self, s: &'static Strings) -> Vec<egui::RichText> {
+        let t = self.timeline.t;
+        let mut lines = vec![egui::RichText::new(format!(
+            "t = {}",
+            crate::num::fixed(s, t, 3)
+        ))];
+        if self.keyframe_mode {
+            if let Some(spline) = self.squad() {
+                let last = (self.keys.len() - 1) as f64;
+                let q = spline.eval(f64::from(t) * last).cast::<f32>();
+                lines.push(egui::RichText::new(format!(
+                    "{} q(t) = {}",
+                    s.tag(s.keyframes),
+                    common::format_quat(s, q)
+                )));
+            }
+            return lines;
+        }
+        let methods = self.paged.map_or_else(|| self.enabled(), |m| vec![m]);
+        for m in methods {
+            // Matrix lerp has no quaternion: its determinant says how far from a rotation it is.
+            let text = if m == Shown::Matrix {
+                format!(
+                    "{} det = {}",
+                    s.tag(m.name(s)),
+                    crate::num::fixed(s, self.matrix_at(m, f64::from(t)).determinant(), 3)
+                )
+            } else {
+                let q = self.rotation_at(m, f64::from(t)).cast::<f32>();
+                format!("{} q(t) = {}", s.tag(m.name(s)), common::format_quat(s, q))
+            };
+            lines.push(egui::RichText::new(text).color(m.color()));
+        }
+        lines
+    }
+
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.interpolation_intro);
@@ -443,6 +482,7 @@ impl Lesson for InterpolationLesson {
         }
         let t = self.timeline.t;
         let size = ui.available_size();
+        self.paged = None;
         if self.keyframe_mode {
             let scene = self.keyframe_scene(t);
             viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
@@ -470,6 +510,7 @@ impl Lesson for InterpolationLesson {
         let cell = egui::vec2(size.x / cols as f32, size.y / rows as f32);
         if cell.min_elem() < MIN_VIEW {
             self.one_view_ui(ui, cx, &methods, t);
+            self.paged = Some(self.page);
             return;
         }
         let origin = ui.cursor().min;

@@ -61,6 +61,11 @@ pub trait Lesson {
         None
     }
 
+    /// What the embed's strip calls the timeline's t.
+    fn timeline_label(&self, _s: &'static Strings) -> &'static str {
+        "t"
+    }
+
     /// Advances animations by `cx.dt`; returns true while something moves (so the app keeps repainting).
     fn tick(&mut self, cx: &LessonContext<'_>) -> bool {
         self.timeline_mut().is_some_and(|t| t.tick(cx.dt))
@@ -85,6 +90,11 @@ pub trait Lesson {
     /// Called to write, to read and to randomise: after it returns, derived state must
     /// agree with the visited fields.
     fn visit_link(&mut self, v: &mut dyn Visitor);
+
+    /// The few values an embed's overlay shows over the picture (`vals=1`), one line each.
+    fn key_values(&self, _s: &'static Strings) -> Vec<egui::RichText> {
+        Vec::new()
+    }
 
     /// Whether the lesson has an animation at all (calculators and tables do not).
     fn animates(&self) -> bool {

@@ -126,6 +126,22 @@ impl Lesson for RotationLesson {
         Some(&mut self.timeline)
     }
 
+    fn timeline_label(&self, _s: &'static Strings) -> &'static str {
+        "2Φ (°)"
+    }
+
+    fn key_values(&self, s: &'static Strings) -> Vec<egui::RichText> {
+        // 2Φ = 360° and 720° draw the same aeroplane: Q tells them apart.
+        vec![
+            egui::RichText::new(format!(
+                "2Φ = {}°, Φ = {}°",
+                crate::num::fixed(s, self.timeline.t, 1),
+                crate::num::fixed(s, 0.5 * self.timeline.t, 1)
+            )),
+            egui::RichText::new(format!("Q = {}", common::format_quat(s, self.quat()))),
+        ]
+    }
+
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.rotation_intro);

@@ -4,7 +4,7 @@
 //! `cargo xtask fuzz-links`, which runs 1 000 000 in release mode.
 
 use qp_app::i18n::Lang;
-use qp_app::link::{Collector, Note, Randomizer};
+use qp_app::link::{Collector, EmbedOptions, Note, Randomizer};
 use qp_app::{GpuInfo, PlaygroundApp};
 
 fn app() -> PlaygroundApp {
@@ -26,12 +26,22 @@ fn decode_of_encode_is_the_same_state_for_random_states_of_every_lesson() {
             let mut a = app();
             assert!(a.select_lesson(id));
             a.visit_current(&mut Randomizer::new(seed * 31 + n as u64));
+            // The embed options too, every combination in turn.
+            let bits = seed + n as u64;
+            a.set_embed_options(EmbedOptions {
+                full_link: bits & 1 == 0,
+                fullscreen: bits & 2 == 0,
+                locked: bits & 4 != 0,
+                strip: bits & 8 != 0,
+                values: bits & 16 != 0,
+            });
             let link = a.link();
             let mut b = app();
             let notes = b.apply_link(&link).to_vec();
             assert!(notes.is_empty(), "{id} seed {seed}: {link} → {notes:?}");
             assert_eq!(b.current_lesson(), *id);
             assert_eq!(state(&mut b), state(&mut a), "{id} seed {seed}: {link}");
+            assert_eq!(b.embed_options(), a.embed_options(), "{link}");
             assert_eq!(b.link(), link);
         }
     }
@@ -183,6 +193,11 @@ fn garbled_links_never_panic_and_leave_a_valid_state() {
             let mut a = app();
             a.select_lesson(id);
             a.visit_current(&mut Randomizer::new(i as u64));
+            a.set_embed_options(EmbedOptions {
+                locked: i % 2 == 0,
+                strip: true,
+                ..EmbedOptions::default()
+            });
             a.link()
         })
         .collect();
