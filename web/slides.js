@@ -1,11 +1,17 @@
 // The example deck's script: slide navigation, and the embedded page driven by postMessage.
 const slides = [...document.querySelectorAll(".slide")];
 let current = 0;
+// `?print`: every slide at once, each frame loaded, for a handout (print it, or save as PDF).
+const handout = new URLSearchParams(location.search).has("print");
+if (handout) {
+  document.body.classList.add("handout");
+  for (const f of document.querySelectorAll("iframe")) f.loading = "eager";
+}
 
 function show(i) {
   const before = current;
   current = Math.max(0, Math.min(slides.length - 1, i));
-  slides.forEach((s, k) => (s.hidden = k !== current));
+  slides.forEach((s, k) => (s.hidden = !handout && k !== current));
   // As reveal.js does: the frame of the slide left sleeps, the one shown wakes.
   if (before !== current) {
     for (const f of slides[before].querySelectorAll("iframe")) f.contentWindow?.postMessage("slide:stop", "*");

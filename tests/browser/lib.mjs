@@ -170,3 +170,26 @@ export function changedPixels(a, b, tol = 12) {
   }
   return n;
 }
+
+/**
+ * Waits until `count()` (a frame counter) stays the same for `ms`, then checks that it stays so
+ * for `hold` more: what "it sleeps" means for a frame that may still finish a frame or two
+ * (a pause, a hover fade, the still picture it keeps for printing). Throws with `what`.
+ */
+export async function settles(count, what, ms = 500, hold = 800, timeout = 6000) {
+  const end = Date.now() + timeout;
+  let last = await count();
+  let since = Date.now();
+  while (Date.now() - since < ms) {
+    if (Date.now() > end) throw new Error(`${what}: frames still drawn after ${timeout / 1000} s`);
+    await new Promise((r) => setTimeout(r, 100));
+    const now = await count();
+    if (now !== last) {
+      last = now;
+      since = Date.now();
+    }
+  }
+  await new Promise((r) => setTimeout(r, hold));
+  const after = await count();
+  if (after > last) throw new Error(`${what}: ${last} → ${after} frames`);
+}

@@ -5,7 +5,8 @@ import http from "node:http";
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { launch, watch } from "./lib.mjs";
+import { launch, settles, watch } from "./lib.mjs";
+import { checkPrinted } from "./print.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const REVEAL = path.join(here, "node_modules/reveal.js/dist");
@@ -28,12 +29,13 @@ function deck(play) {
 <script type="module">
 import Reveal from "/reveal/reveal.mjs";
 window.Reveal = Reveal;
-Reveal.initialize({ hash: false, transition: "none" }).then(() => (document.body.dataset.ready = "1"));
+// Printed (?print-pdf), reveal.js loads no lazy frame unless told to preload them.
+Reveal.initialize({ hash: false, transition: "none", preloadIframes: location.search.includes("print-pdf") || null }).then(() => (document.body.dataset.ready = "1"));
 </script></body></html>`;
 }
 
 /** Serves the deck and reveal.js's files on 127.0.0.1:0; resolves to the server and its origin. */
-function serveDeck(play) {
+export function serveDeck(play) {
   const server = http.createServer((req, res) => {
     const url = new URL(req.url, "http://x");
     if (url.pathname === "/deck.html") {
@@ -79,13 +81,8 @@ export async function revealSuite(URL_BASE, check) {
     });
     await check("reveal.js on another origin: the embed sleeps off its slide and plays on when back; a lazy embed loads in its link's state", async () => {
       await frameOf("l=rotate").waitForFunction(() => document.body.dataset.asleep.includes("slide"), null, { timeout: 5000 });
-      // The pause itself and the click's hover fade may still draw a frame or two.
-      await page.waitForTimeout(300);
-      let n = await frames("l=rotate");
-      await page.waitForTimeout(800);
-      const m = await frames("l=rotate");
-      const info = await frameOf("l=rotate").evaluate(() => ({ hash: location.hash, asleep: document.body.dataset.asleep, vis: document.visibilityState }));
-      assert(m <= n + 1, `the embed of the slide left still draws: ${n} → ${m} ${JSON.stringify(info)}`);
+      await settles(() => frames("l=rotate"), "the embed of the slide left still draws");
+      let n;
       for (let i = 0; i < 300 && !frameOf("l=compose"); i++) await page.waitForTimeout(100);
       await frameOf("l=compose").waitForFunction(() => Number(document.getElementById("qp-canvas")?.dataset.frames) > 1, null, { timeout: 60000 });
       assert((await frameOf("l=compose").evaluate(() => location.hash)).includes("t=1"), "the lazy embed lost its state");
@@ -108,6 +105,12 @@ export async function revealSuite(URL_BASE, check) {
       await page.waitForFunction(() => window.Reveal.getIndices().h === 1, null, { timeout: 5000 });
       assert((await slide()) === 1, "the deck did not move");
       assert(problems.pageErrors.length === 0, `page errors: ${problems.pageErrors.join(" | ")}`);
+    });
+    await check("reveal.js on another origin: the deck printed to PDF (?print-pdf) shows each embed's picture", async () => {
+      await page.goto(`${origin}/deck.html?print-pdf`);
+      await page.waitForFunction(() => document.body.dataset.ready === "1", null, { timeout: 30000 });
+      const report = await checkPrinted(page, ".pdf-page", { preferCSSPageSize: true });
+      console.log(`  printed reveal.js deck: ${report}`);
     });
   } finally {
     await browser.close();

@@ -2,7 +2,7 @@
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, stillShot, quiet, press } from "./lib.mjs";
+import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, stillShot, quiet, press, settles } from "./lib.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const DIST = process.env.QP_DIST || path.resolve(here, "../../dist");
@@ -261,11 +261,7 @@ export async function shareSuite(URL_BASE, check) {
       await page.keyboard.press("PageDown");
       await page.waitForFunction(() => document.getElementById("counter").textContent.startsWith("2 /"), null, { timeout: 5000 });
       await page.waitForFunction(() => document.querySelector("iframe").contentDocument.body.dataset.asleep.includes("slide"), null, { timeout: 5000 });
-      // The pause itself and the click's hover fade may still draw a frame or two.
-      await page.waitForTimeout(300);
-      n = await frames();
-      await page.waitForTimeout(800);
-      assert((await frames()) <= n + 1, "the frame of the slide left still draws");
+      await settles(frames, "the frame of the slide left still draws");
       // Back to it: it wakes and plays on.
       await page.evaluate(() => document.getElementById("prev").click());
       await page.waitForFunction(() => document.querySelector("iframe").contentDocument.body.dataset.asleep === "", null, { timeout: 5000 });
@@ -279,6 +275,80 @@ export async function shareSuite(URL_BASE, check) {
       await page.waitForFunction(() => document.hasFocus() && !document.querySelector("iframe").contentDocument.hasFocus(), null, { timeout: 5000 });
       await page.keyboard.press("PageDown");
       await page.waitForFunction(() => document.getElementById("counter").textContent.startsWith("2 /"), null, { timeout: 5000 });
+      assert(problems.pageErrors.length === 0 && problems.consoleErrors.length === 0, `errors ${problems.consoleErrors} ${problems.pageErrors}`);
+      await page.close();
+    });
+    await check("embed: in a long page it sleeps scrolled out of view and plays on when back; a hidden tab sleeps too", async () => {
+      const page = await browser.context.newPage();
+      const problems = watch(page, ORIGIN);
+      // A host page of our origin: a paragraph, the embed, and a long text below it.
+      const host = `<!DOCTYPE html><p>Above</p><iframe src="${URL_BASE}?embed#v=1&l=rotate&p=1" width="640" height="360"></iframe><div style="height:4000px"></div>`;
+      await page.route(URL_BASE + "long-page.html", (route) => route.fulfill({ contentType: "text/html", body: host }));
+      await page.goto(URL_BASE + "long-page.html");
+      for (let i = 0; i < 300 && !page.frames().some((f) => f.url().includes("?embed")); i++) await page.waitForTimeout(100);
+      const frame = page.frames().find((f) => f.url().includes("?embed"));
+      const frames = () => frame.evaluate(() => Number(document.getElementById("qp-canvas")?.dataset.frames || 0));
+      await frame.waitForFunction(() => Number(document.getElementById("qp-canvas")?.dataset.frames) > 2, null, { timeout: 60000 });
+      let n = await frames();
+      await page.waitForTimeout(800);
+      assert((await frames()) > n + 3, "the embed of a playing link does not play");
+      await page.evaluate(() => window.scrollTo(0, 3000));
+      await frame.waitForFunction(() => document.body.dataset.asleep.includes("view"), null, { timeout: 5000 });
+      await settles(frames, "the embed scrolled out of view still draws");
+      await page.evaluate(() => window.scrollTo(0, 0));
+      await frame.waitForFunction(() => document.body.dataset.asleep === "", null, { timeout: 5000 });
+      n = await frames();
+      await page.waitForTimeout(800);
+      assert((await frames()) > n + 3, "back in view, the embed did not play on");
+      // Headless Chromium keeps every tab visible: the frame is told its tab is hidden as a
+      // browser tells it (document.hidden and a visibilitychange event).
+      await frame.evaluate(() => {
+        Object.defineProperty(document, "hidden", { configurable: true, get: () => true });
+        document.dispatchEvent(new Event("visibilitychange"));
+      });
+      await frame.waitForFunction(() => document.body.dataset.asleep.includes("tab"), null, { timeout: 5000 });
+      await settles(frames, "the embed of a hidden tab still draws");
+      await frame.evaluate(() => {
+        Object.defineProperty(document, "hidden", { configurable: true, get: () => false });
+        document.dispatchEvent(new Event("visibilitychange"));
+      });
+      await frame.waitForFunction(() => document.body.dataset.asleep === "", null, { timeout: 5000 });
+      n = await frames();
+      await page.waitForTimeout(800);
+      assert((await frames()) > n + 3, "the tab shown again, the embed did not play on");
+      assert(problems.pageErrors.length === 0, `page errors: ${problems.pageErrors.join(" | ")}`);
+      await page.close();
+    });
+    await check("embed options: a locked view ignores a drag, the strip plays, the full-screen button goes full screen and back", async () => {
+      const page = await browser.context.newPage();
+      const problems = watch(page, ORIGIN);
+      const link = "v=1&l=compose&lang=en&lock=1&strip=1&vals=1";
+      await page.goto(URL_BASE + "?embed#" + link);
+      await waitForFrames(page, 3);
+      await quiet(page, 300, 15000);
+      const box = await page.locator("#qp-canvas").boundingBox();
+      await page.mouse.move(box.width / 3, box.height / 3);
+      await page.mouse.down();
+      for (let k = 1; k <= 5; k++) await page.mouse.move(box.width / 3 + 30 * k, box.height / 3 + 10 * k);
+      await page.mouse.up();
+      await page.waitForTimeout(1200);
+      assert((await page.evaluate(() => location.hash.slice(1))) === link, `a drag changed a locked view: ${await page.evaluate(() => location.hash)}`);
+      const until = async (what, f) => {
+        try {
+          await page.waitForFunction(f, null, { timeout: 5000 });
+        } catch {
+          throw new Error(`${what}: ${await page.evaluate(() => `${location.hash} ${document.fullscreenElement}`)}`);
+        }
+      };
+      await press(page, "Play");
+      // `p=1` as a key of its own (strip=1 ends the same way).
+      await until("the strip's Play did not play", () => /[#&]p=1(&|$)/.test(location.hash));
+      await press(page, "Pause");
+      await until("the strip's Pause did not pause", () => !/[#&]p=1(&|$)/.test(location.hash));
+      await press(page, "Full screen");
+      await until("the button did not go full screen", () => document.fullscreenElement !== null);
+      await press(page, "Exit full screen");
+      await until("the button did not leave full screen", () => document.fullscreenElement === null);
       assert(problems.pageErrors.length === 0 && problems.consoleErrors.length === 0, `errors ${problems.consoleErrors} ${problems.pageErrors}`);
       await page.close();
     });
@@ -302,6 +372,8 @@ export async function shareSuite(URL_BASE, check) {
       await page.setViewportSize({ width: 1280, height: 1000 });
       await page.goto(URL_BASE + "#v=1&l=rotate&a=90");
       await waitForFrames(page, 2);
+      // Pressed where the settled layout drew them (the resize to 1000 high moves them).
+      await quiet(page, 300, 15000);
       // The buttons under "Share" at the foot of the rotation lesson's panel, found by label.
       let download = page.waitForEvent("download", { timeout: 15000 });
       await press(page, "Save PNG");

@@ -114,7 +114,16 @@ impl Still {
             fragment.clone_into(&mut self.seen);
             self.changed_ms = now;
         }
-        if self.requested || fragment == self.pictured {
+        // A picture asked for and never delivered (a frame dropped) is asked for again.
+        if self.requested && now - self.taken_ms > STILL_PLAYING_MS {
+            self.requested = false;
+            self.pictured.clear();
+        }
+        if self.requested {
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
+            return;
+        }
+        if fragment == self.pictured {
             return;
         }
         let due = if playing {
@@ -137,6 +146,8 @@ impl Still {
             }
             repaint.request_repaint();
         });
+        // The picture is handed over at the start of a later frame: one must come.
+        ctx.request_repaint();
     }
 }
 

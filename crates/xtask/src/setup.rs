@@ -13,10 +13,17 @@ pub fn ensure_web_tools() -> Result<(), String> {
     ensure_wasm_bindgen()
 }
 
-/// Everything `test` needs on top of the web tools: lavapipe, Chromium and playwright-core.
+/// Everything `test` needs on top of the web tools: lavapipe, Chromium, playwright-core, and
+/// poppler's `pdftoppm` (the print test reads the printed deck's pictures).
 pub fn ensure_test_tools() -> Result<(), String> {
     ensure_wasm_target()?;
-    ensure_debian(&["binaryen", "mesa-vulkan-drivers", "libvulkan1", "chromium"])?;
+    ensure_debian(&[
+        "binaryen",
+        "mesa-vulkan-drivers",
+        "libvulkan1",
+        "chromium",
+        "poppler-utils",
+    ])?;
     ensure_wasm_bindgen()?;
     ensure_rust_components()?;
     ensure_npm()
@@ -112,7 +119,11 @@ fn dpkg_installed(package: &str) -> bool {
 }
 
 /// Debian packages whose tool may already be on PATH, from any source: then nothing is installed.
-const TOOL_OF_PACKAGE: [(&str, &str); 2] = [("binaryen", "wasm-opt"), ("chromium", "chromium")];
+const TOOL_OF_PACKAGE: [(&str, &str); 3] = [
+    ("binaryen", "wasm-opt"),
+    ("chromium", "chromium"),
+    ("poppler-utils", "pdftoppm"),
+];
 
 /// Whether `command` is an executable file in a directory of PATH.
 fn on_path(command: &str) -> bool {
