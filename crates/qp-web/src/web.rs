@@ -114,16 +114,19 @@ impl Still {
             fragment.clone_into(&mut self.seen);
             self.changed_ms = now;
         }
-        // A picture asked for and never delivered (a frame dropped) is asked for again.
-        if self.requested && now - self.taken_ms > STILL_PLAYING_MS {
-            self.requested = false;
-            self.pictured.clear();
-        }
+        // The picture is read back from the GPU and handed over at the start of a frame once
+        // it is there: frames are asked for until it is, or given up on for this state (the
+        // next change tries again) after a while.
         if self.requested {
-            ctx.request_repaint_after(std::time::Duration::from_millis(100));
-            return;
+            if now - self.taken_ms < STILL_PLAYING_MS {
+                ctx.request_repaint_after(std::time::Duration::from_millis(100));
+                return;
+            }
+            self.requested = false;
         }
-        if fragment == self.pictured {
+        // A frame its slide hides (display: none) has no picture to keep: the last one stays.
+        let screen = ctx.content_rect();
+        if fragment == self.pictured || screen.width() < 16.0 || screen.height() < 16.0 {
             return;
         }
         let due = if playing {
@@ -146,8 +149,7 @@ impl Still {
             }
             repaint.request_repaint();
         });
-        // The picture is handed over at the start of a later frame: one must come.
-        ctx.request_repaint();
+        ctx.request_repaint_after(std::time::Duration::from_millis(100));
     }
 }
 
