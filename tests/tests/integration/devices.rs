@@ -29,7 +29,14 @@ fn three_lessons_in_every_layout() {
     let mut failures = Vec::new();
     for id in ["rotate", "interpolate", "complex"] {
         for (name, size, touch) in SCREENS {
-            let mut h = harness(id, size, touch);
+            // Without the list of lessons, as every snapshot: a new lesson changes no PNG.
+            let render_state = qp_tests::lavapipe_render_state();
+            let mut app = PlaygroundApp::new(Lang::En, GpuInfo::install(&render_state));
+            app.set_touch_screen(touch);
+            app.set_lesson_list(false);
+            assert!(app.select_lesson(id), "{id}");
+            let mut h = qp_tests::app_harness(app, size, render_state);
+            h.run_steps(3);
             if let Err(e) =
                 h.try_snapshot_options(format!("{id}_{name}"), &qp_tests::snapshot_options())
             {

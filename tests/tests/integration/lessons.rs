@@ -377,3 +377,61 @@ fn the_composition_views_share_one_camera_unless_unlinked() {
         "{link}"
     );
 }
+
+/// Every label whose text contains `part` (AccessKit keeps a label's text as its value).
+fn texts_with(h: &Harness<'static, PlaygroundApp>, part: &str) -> Vec<String> {
+    use egui_kittest::kittest::{NodeT as _, by};
+    h.query_all(by().label_contains(part))
+        .filter_map(|n| n.accesskit_node().value())
+        .collect()
+}
+
+#[test]
+fn any_quaternion_shows_its_q_phi_and_n_and_scales_space_by_q_squared() {
+    let s = &qp_app::i18n::EN;
+    let mut h = harness("polar");
+    // Q = 2k: q = 2, Φ = 90°, N = k; Q(0+U)Q* turns U = x by 180° about z and scales it by 4.
+    assert!(
+        h.state_mut()
+            .apply_link("v=1&l=polar&q=0,0,0,2&u=1,0,0")
+            .is_empty()
+    );
+    h.run_steps(2);
+    assert_eq!(texts_with(&h, "q = ‖Q‖ = 2.0000").len(), 1);
+    assert_eq!(texts_with(&h, "Φ = 90.00°").len(), 1);
+    assert_eq!(
+        texts_with(&h, "N = V/‖V‖ = V/(q sin Φ) = (+0.000, +0.000, +1.000)").len(),
+        1
+    );
+    let similar = texts_with(&h, "Q(0+U)Q* = ");
+    assert!(
+        similar[0].starts_with("Q(0+U)Q* = (−4.000, +0.000, +0.000)"),
+        "{similar:?}"
+    );
+    assert!(
+        similar[0].contains("= q²‖U‖ = 4.0000 × 1.0000"),
+        "{similar:?}"
+    );
+    let rotated = texts_with(&h, "Q(0+U)Q⁻¹ = ");
+    assert!(
+        rotated[0].starts_with("Q(0+U)Q⁻¹ = (−1.000, +0.000, +0.000)"),
+        "{rotated:?}"
+    );
+    // The slide's N = V/q = (0, 0, 1) has length sin Φ = 1 here; at Φ = 45° it is not unit.
+    assert!(h.state_mut().apply_link("v=1&l=polar&q=1,0,0,1").is_empty());
+    h.run_steps(2);
+    assert_eq!(texts_with(&h, "its length is sin Φ = 0.7071").len(), 1);
+    // A real Q has no axis; Q = 0 is refused with a message, and nothing else breaks.
+    assert!(
+        h.state_mut()
+            .apply_link("v=1&l=polar&q=-3,0,0,0")
+            .is_empty()
+    );
+    h.run_steps(2);
+    assert!(h.query_by_label(s.polar_no_axis).is_some());
+    assert_eq!(texts_with(&h, "Φ = 180.00°").len(), 1);
+    assert!(h.state_mut().apply_link("v=1&l=polar&q=0,0,0,0").is_empty());
+    h.run_steps(2);
+    assert!(h.query_by_label(s.polar_zero).is_some());
+    assert!(texts_with(&h, "q = ‖Q‖").is_empty());
+}

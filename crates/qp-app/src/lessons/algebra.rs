@@ -108,18 +108,7 @@ impl Lesson for AlgebraLesson {
             ("Q′ = a′ + b′i + c′j + d′k", &mut self.q2),
         ] {
             ui.strong(name);
-            ui.horizontal_wrapped(|ui| {
-                for (x, label) in v.iter_mut().zip(["1", "i", "j", "k"]) {
-                    let l = ui.label(label);
-                    ui.add(
-                        crate::num::drag_value(s, x)
-                            .speed(0.05)
-                            .range(-10.0..=10.0)
-                            .max_decimals(3),
-                    )
-                    .labelled_by(l.id);
-                }
-            });
+            super::common::number_row(ui, s, v, &["1", "i", "j", "k"], -10.0..=10.0);
         }
         ui.separator();
         let q = quat(self.q);

@@ -247,6 +247,47 @@ pub fn visit_turn(v: &mut dyn crate::link::Visitor, key: &'static str, input: &m
     }
 }
 
+/// A row of labelled number fields (labels such as `["1", "i", "j", "k"]`), each in `range`,
+/// a drag moving by 0.02 a point (which also sets the two decimals shown).
+pub fn number_row(
+    ui: &mut egui::Ui,
+    s: &Strings,
+    values: &mut [f32],
+    labels: &[&str],
+    range: std::ops::RangeInclusive<f32>,
+) {
+    ui.horizontal_wrapped(|ui| {
+        for (x, label) in values.iter_mut().zip(labels) {
+            let l = ui.label(*label);
+            ui.add(
+                crate::num::drag_value(s, x)
+                    .speed(0.02)
+                    .range(range.clone())
+                    .max_decimals(3),
+            )
+            .labelled_by(l.id);
+        }
+    });
+}
+
+/// The vector U (white) and its image (cyan) as arrows from the origin, the image
+/// `image_length` long (a rotation passes U's own length: where the two arrows meet, as at
+/// 360°, they are the same shape and the picture does not depend on rounding).
+pub fn add_vector_and_image(scene: &mut Scene, u: Vec3<f32>, image: Vec3<f32>, image_length: f32) {
+    scene.items.push(DrawItem::arrow(
+        Vec3::ZERO,
+        u,
+        u.length(),
+        [1.0, 1.0, 1.0, 1.0],
+    ));
+    scene.items.push(DrawItem::arrow(
+        Vec3::ZERO,
+        image,
+        image_length,
+        rgba(crate::style::palette::IMAGE),
+    ));
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -130,6 +130,7 @@ lessons! {
     complex2d::ComplexLesson,
     algebra::AlgebraLesson,
     rotation::RotationLesson,
+    polar::PolarLesson,
     composition::CompositionLesson,
     interpolation::InterpolationLesson,
     represent::RepresentLesson,

@@ -1,7 +1,7 @@
 //! Rotation by a quaternion: Q = cos Φ + sin Φ N turns space by 2Φ about N.
 
 use qp_core::{Quat, Vec3};
-use qp_render::{DrawItem, OrbitCamera, Scene};
+use qp_render::{OrbitCamera, Scene};
 
 use super::common;
 use super::{Lesson, LessonContext};
@@ -75,18 +75,8 @@ impl RotationLesson {
         common::add_axis(&mut scene, self.axis, crate::style::palette::AXIS_N);
         // U (white) and its image U' (cyan), with the arc U' sweeps about N.
         let u = Vec3::from_array(self.u);
-        let u_len = u.length();
-        if u_len > 1e-3 {
-            scene
-                .items
-                .push(DrawItem::arrow(Vec3::ZERO, u, u_len, [1.0, 1.0, 1.0, 1.0]));
-            let v = self.u_image();
-            scene.items.push(DrawItem::arrow(
-                Vec3::ZERO,
-                v,
-                u_len,
-                common::rgba(crate::style::palette::IMAGE),
-            ));
+        if u.length() > 1e-3 {
+            common::add_vector_and_image(&mut scene, u, self.u_image(), u.length());
             let arc = common::swept_arc(self.axis, self.angle(), u);
             scene.add_polyline(&arc, 0.012, common::rgba(crate::style::palette::IMAGE));
         }
