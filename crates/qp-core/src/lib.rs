@@ -96,6 +96,7 @@ pub mod cost;
 pub mod count;
 mod error;
 pub mod euler;
+pub mod exercise;
 pub mod interp;
 pub mod mat;
 pub mod polar;

@@ -435,3 +435,45 @@ fn any_quaternion_shows_its_q_phi_and_n_and_scales_space_by_q_squared() {
     assert!(h.query_by_label(s.polar_zero).is_some());
     assert!(texts_with(&h, "q = ‖Q‖").is_empty());
 }
+
+#[test]
+fn an_exercise_names_the_mistake_and_the_attempt_travels_in_the_link() {
+    use qp_core::exercise::{Kind, Problem};
+    let s = &qp_app::i18n::EN;
+    let fmt = |q: Quat<f64>| q.to_wxyz().map(|c| format!("{c:.4}")).join(",");
+    // A set of one "R1 then R2" (kinds 0001, seed 5): its numbers are the core's.
+    let p = Problem::generate(Kind::Compose, 5 * 100);
+    let [q1, q2] = p.operands;
+    let mut h = harness("exercises");
+    let attempt = format!(
+        "v=1&l=exercises&ex=0001&n=1&seed=5&a0={}&ck=100000",
+        fmt(q1 * q2)
+    );
+    assert!(h.state_mut().apply_link(&attempt).is_empty(), "{attempt}");
+    h.run_steps(2);
+    let said = texts_with(&h, s.ex_m_order);
+    assert_eq!(said, [format!("{} {}", s.ex_wrong, s.ex_m_order)]);
+    assert_eq!(texts_with(&h, "Right so far: 0 of 1").len(), 1);
+    // −Q2·Q1 is the same rotation: right, and said so.
+    let attempt = format!(
+        "v=1&l=exercises&ex=0001&n=1&seed=5&a0={}&ck=100000",
+        fmt(-(q2 * q1))
+    );
+    assert!(h.state_mut().apply_link(&attempt).is_empty());
+    h.run_steps(2);
+    assert!(h.query_by_label(s.ex_right_negated).is_some());
+    assert_eq!(texts_with(&h, "Right so far: 1 of 1").len(), 1);
+    // Show me: the steps, ending with Q2·Q1; and the reveal is in the link too.
+    h.get_by_label(s.ex_show).click();
+    h.run_steps(2);
+    assert_eq!(texts_with(&h, "Q2·Q1 = ").len(), 1);
+    assert!(h.state_mut().link().contains("&sm=100000"));
+    // New numbers: another set, the answers forgotten.
+    h.get_by_label(s.ex_new_numbers).click();
+    h.run_steps(2);
+    let link = h.state_mut().link();
+    assert!(
+        link.contains("seed=6") && !link.contains("a0=") && !link.contains("ck="),
+        "{link}"
+    );
+}

@@ -248,26 +248,31 @@ pub fn visit_turn(v: &mut dyn crate::link::Visitor, key: &'static str, input: &m
 }
 
 /// A row of labelled number fields (labels such as `["1", "i", "j", "k"]`), each in `range`,
-/// a drag moving by 0.02 a point (which also sets the two decimals shown).
+/// a drag moving by 0.02 a point (which also sets the two decimals shown); true when one
+/// changed.
 pub fn number_row(
     ui: &mut egui::Ui,
     s: &Strings,
     values: &mut [f32],
     labels: &[&str],
     range: std::ops::RangeInclusive<f32>,
-) {
+) -> bool {
+    let mut changed = false;
     ui.horizontal_wrapped(|ui| {
         for (x, label) in values.iter_mut().zip(labels) {
             let l = ui.label(*label);
-            ui.add(
-                crate::num::drag_value(s, x)
-                    .speed(0.02)
-                    .range(range.clone())
-                    .max_decimals(3),
-            )
-            .labelled_by(l.id);
+            changed |= ui
+                .add(
+                    crate::num::drag_value(s, x)
+                        .speed(0.02)
+                        .range(range.clone())
+                        .max_decimals(3),
+                )
+                .labelled_by(l.id)
+                .changed();
         }
     });
+    changed
 }
 
 /// The vector U (white) and its image (cyan) as arrows from the origin, the image

@@ -137,4 +137,5 @@ lessons! {
     sphere3::Sphere3Lesson,
     cost::CostLesson,
     stability::StabilityLesson,
+    exercises::ExercisesLesson,
 }
