@@ -30,21 +30,24 @@ pub enum Kind {
     AxisAngle,
     /// The quaternion of "R1, then R2", each given by an axis and an angle.
     Compose,
+    /// Slerp half-way between two turns about one axis.
+    Slerp,
 }
 
 impl Kind {
     /// Every kind, in the order the exercises list them.
-    pub const ALL: [Self; 4] = [
+    pub const ALL: [Self; 5] = [
         Self::UnitProduct,
         Self::Product,
         Self::AxisAngle,
         Self::Compose,
+        Self::Slerp,
     ];
 
     /// Whether the answer is a rotation (so that −Q is the same answer).
     #[must_use]
     pub fn is_rotation(self) -> bool {
-        matches!(self, Self::AxisAngle | Self::Compose)
+        matches!(self, Self::AxisAngle | Self::Compose | Self::Slerp)
     }
 }
 
@@ -67,6 +70,10 @@ pub enum Mistake {
     DegreesAsRadians,
     /// The scalar written last, (x, y, z, w) for (w, x, y, z).
     ScalarLast,
+    /// (q0 + q1)/2, the lerp left unnormalised: not a unit quaternion.
+    NotNormalised,
+    /// Slerp to −q1, the long way round.
+    LongWay,
 }
 
 /// What the checker says of an answer.
@@ -86,7 +93,7 @@ pub struct Problem {
     /// The kind.
     pub kind: Kind,
     /// The quaternions the prompt shows: the two factors (unit products: two of i, j, k),
-    /// or for rotations Q1 and Q2 (axis–angle: Q1 only, Q2 the identity).
+    /// or for rotations Q1 and Q2 (axis–angle: Q1 only, Q2 the identity; slerp: q0 and q1).
     pub operands: [Quat<f64>; 2],
     /// The rotations' unit axes (rotation kinds; unused otherwise).
     pub axes: [Vec3<f64>; 2],
@@ -177,6 +184,16 @@ impl Problem {
                     turn(problem.axes[1], problem.degrees[1], 1.0),
                 ];
             }
+            Kind::Slerp => {
+                // Two turns about one axis, less than 180° apart: slerp's short way is the one
+                // between them, and half-way is the mean angle (at 180° both ways are as short).
+                let axis = pick(&mut r, &axes());
+                let from = pick(&mut r, &[0.0, 30.0, 60.0, 90.0]);
+                let to = from + pick(&mut r, &[60.0, 90.0, 120.0, 150.0]);
+                problem.axes = [axis; 2];
+                problem.degrees = [from, to];
+                problem.operands = [turn(axis, from, 1.0), turn(axis, to, 1.0)];
+            }
         }
         problem
     }
@@ -190,6 +207,7 @@ impl Problem {
             Kind::AxisAngle => a,
             // R1 then R2 is Q2·Q1.
             Kind::Compose => b * a,
+            Kind::Slerp => crate::interp::slerp(a, b, 0.5, crate::Path::Shortest),
         }
     }
 
@@ -216,6 +234,15 @@ impl Problem {
                     Mistake::ComponentWise,
                     Quat::new(a.w * b.w, a.x * b.x, a.y * b.y, a.z * b.z),
                 ));
+            }
+            Kind::Slerp => {
+                out.push((Mistake::NotNormalised, (a + b) * 0.5));
+                out.push((
+                    Mistake::LongWay,
+                    crate::interp::slerp(a, b, 0.5, crate::Path::Long),
+                ));
+                let [w, x, y, z] = answer.to_wxyz();
+                out.push((Mistake::ScalarLast, Quat::new(x, y, z, w)));
             }
             Kind::AxisAngle | Kind::Compose => {
                 if self.kind == Kind::Compose {
@@ -340,5 +367,23 @@ mod tests {
             Verdict::Wrong(Some(Mistake::DegreesAsRadians))
         );
         assert_eq!(p.check(Quat::new(0.3, 0.1, 0.2, 0.4)), Verdict::Wrong(None));
+        // Slerp from 0° to 90° about z: half-way is 45°; the plain average is not unit, and
+        // the long way round ends half-way at 225°.
+        let slerp = Problem {
+            kind: Kind::Slerp,
+            operands: [Quat::identity(), turn(Vec3::Z, 90.0, 1.0)],
+            axes: [Vec3::Z; 2],
+            degrees: [0.0, 90.0],
+        };
+        assert!(close(slerp.answer(), turn(Vec3::Z, 45.0, 1.0)));
+        let average = (Quat::identity() + turn(Vec3::Z, 90.0, 1.0)) * 0.5;
+        assert_eq!(
+            slerp.check(average),
+            Verdict::Wrong(Some(Mistake::NotNormalised))
+        );
+        assert_eq!(
+            slerp.check(turn(Vec3::Z, 225.0, 1.0)),
+            Verdict::Wrong(Some(Mistake::LongWay))
+        );
     }
 }

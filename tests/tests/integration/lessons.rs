@@ -441,12 +441,12 @@ fn an_exercise_names_the_mistake_and_the_attempt_travels_in_the_link() {
     use qp_core::exercise::{Kind, Problem};
     let s = &qp_app::i18n::EN;
     let fmt = |q: Quat<f64>| q.to_wxyz().map(|c| format!("{c:.4}")).join(",");
-    // A set of one "R1 then R2" (kinds 0001, seed 5): its numbers are the core's.
+    // A set of one "R1 then R2" (kinds 00010, seed 5): its numbers are the core's.
     let p = Problem::generate(Kind::Compose, 5 * 100);
     let [q1, q2] = p.operands;
     let mut h = harness("exercises");
     let attempt = format!(
-        "v=1&l=exercises&ex=0001&n=1&seed=5&a0={}&ck=100000",
+        "v=1&l=exercises&ex=00010&n=1&seed=5&a0={}&ck=100000",
         fmt(q1 * q2)
     );
     assert!(h.state_mut().apply_link(&attempt).is_empty(), "{attempt}");
@@ -456,7 +456,7 @@ fn an_exercise_names_the_mistake_and_the_attempt_travels_in_the_link() {
     assert_eq!(texts_with(&h, "Right so far: 0 of 1").len(), 1);
     // −Q2·Q1 is the same rotation: right, and said so.
     let attempt = format!(
-        "v=1&l=exercises&ex=0001&n=1&seed=5&a0={}&ck=100000",
+        "v=1&l=exercises&ex=00010&n=1&seed=5&a0={}&ck=100000",
         fmt(-(q2 * q1))
     );
     assert!(h.state_mut().apply_link(&attempt).is_empty());

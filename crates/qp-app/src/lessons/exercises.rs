@@ -17,8 +17,8 @@ const ANSWER_KEYS: [&str; MAX] = ["a0", "a1", "a2", "a3", "a4", "a5"];
 
 /// State of the exercises lesson.
 pub struct ExercisesLesson {
-    /// Which kinds the set draws from ([`Kind::ALL`] order); none ticked means all.
-    kinds: [bool; 4],
+    /// Which kinds the set draws from ([`Kind::ALL`] order; one at least).
+    kinds: [bool; 5],
     /// How many exercises (1 to [`MAX`]).
     count: u64,
     /// The numbers' seed: the same seed gives every student the same numbers.
@@ -34,8 +34,8 @@ pub struct ExercisesLesson {
 impl Default for ExercisesLesson {
     fn default() -> Self {
         Self {
-            kinds: [true; 4],
-            count: 4,
+            kinds: [true; 5],
+            count: 5,
             seed: 1,
             answers: [[0.0; 4]; MAX],
             checked: [false; MAX],
@@ -50,6 +50,7 @@ fn kind_name(s: &'static Strings, kind: Kind) -> &'static str {
         Kind::Product => s.ex_kind_product,
         Kind::AxisAngle => s.ex_kind_axis_angle,
         Kind::Compose => s.ex_kind_compose,
+        Kind::Slerp => s.ex_kind_slerp,
     }
 }
 
@@ -63,6 +64,8 @@ fn mistake_text(s: &'static Strings, mistake: Mistake) -> &'static str {
         Mistake::DoubledAngle => s.ex_m_doubled_angle,
         Mistake::DegreesAsRadians => s.ex_m_degrees,
         Mistake::ScalarLast => s.ex_m_scalar_last,
+        Mistake::NotNormalised => s.ex_m_not_normalised,
+        Mistake::LongWay => s.ex_m_long_way,
     }
 }
 
@@ -131,6 +134,11 @@ impl ExercisesLesson {
                 .replace("{n1}", &fmt_axis(s, p.axes[0]))
                 .replace("{d2}", &num::fixed(s, p.degrees[1], 0))
                 .replace("{n2}", &fmt_axis(s, p.axes[1])),
+            Kind::Slerp => s
+                .ex_prompt_slerp
+                .replace("{d1}", &num::fixed(s, p.degrees[0], 0))
+                .replace("{d2}", &num::fixed(s, p.degrees[1], 0))
+                .replace("{n}", &fmt_axis(s, p.axes[0])),
         }
     }
 
@@ -169,6 +177,14 @@ impl ExercisesLesson {
                 format!("Q1 = {}", common::format_quat(s, a.cast())),
                 format!("Q2 = {}", common::format_quat(s, b.cast())),
                 format!("Q2·Q1 = {answer}"),
+            ],
+            Kind::Slerp => vec![
+                format!("q0 = {}", common::format_quat(s, a.cast())),
+                format!("q1 = {}", common::format_quat(s, b.cast())),
+                format!(
+                    "slerp(q0, q1, 1/2): 2Φ = {}°, q = {answer}",
+                    num::fixed(s, f64::midpoint(p.degrees[0], p.degrees[1]), 1)
+                ),
             ],
         }
     }
@@ -293,7 +309,7 @@ impl Lesson for ExercisesLesson {
     fn visit_link(&mut self, v: &mut dyn Visitor) {
         v.flags("ex", &mut self.kinds);
         if !self.kinds.contains(&true) {
-            self.kinds = [true; 4];
+            self.kinds = [true; 5];
         }
         v.uint("n", &mut self.count, 1..=MAX as u64);
         v.uint("seed", &mut self.seed, 0..=999_999);
@@ -314,7 +330,7 @@ mod tests {
         let mut lesson = ExercisesLesson::default();
         let kinds: Vec<Kind> = lesson.problems().iter().map(|p| p.kind).collect();
         assert_eq!(kinds, Kind::ALL);
-        lesson.kinds = [false, false, true, false];
+        lesson.kinds = [false, false, true, false, false];
         lesson.count = 3;
         assert!(lesson.problems().iter().all(|p| p.kind == Kind::AxisAngle));
         assert_eq!(lesson.problems(), lesson.problems());

@@ -116,7 +116,9 @@ fn allowed(text: &str, before: &str) -> bool {
 }
 
 /// Function names of the lecture's formulas, the same in both languages.
-const NOTATION: [&str; 8] = ["arg", "det", "sin", "cos", "sqrt", "ZYX", "rad", "RᵀR"];
+const NOTATION: [&str; 9] = [
+    "arg", "det", "sin", "cos", "sqrt", "ZYX", "rad", "RᵀR", "slerp",
+];
 
 #[test]
 fn no_lesson_file_holds_a_literal_ui_string() {
