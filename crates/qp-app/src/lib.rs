@@ -540,6 +540,7 @@ impl PlaygroundApp {
         ));
         if self.embed {
             self.embed_ui(ui, &cx);
+            self.open_requested_lesson(ui.ctx());
             if moving {
                 ui.ctx().request_repaint();
             }
@@ -618,9 +619,29 @@ impl PlaygroundApp {
                 });
             self.help_open = open;
         }
+        self.open_requested_lesson(ui.ctx());
         // Reactive mode: repaint continuously only while something moves.
         if moving {
             ui.ctx().request_repaint();
+        }
+    }
+
+    /// Opens the lesson a lesson asked for: here, or from an embed in a new tab of the full
+    /// page (the embed keeps what its slide shows).
+    fn open_requested_lesson(&mut self, ctx: &egui::Context) {
+        let Some(id) = lessons::take_open_lesson(ctx) else {
+            return;
+        };
+        if self.embed {
+            let url = format!(
+                "{}#v={}&l={id}&lang={}",
+                self.page_url,
+                link::VERSION,
+                self.lang.code()
+            );
+            ctx.open_url(egui::OpenUrl::new_tab(url));
+        } else if self.select_lesson(id) {
+            ctx.request_repaint();
         }
     }
 }

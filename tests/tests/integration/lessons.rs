@@ -454,6 +454,12 @@ fn an_exercise_names_the_mistake_and_the_attempt_travels_in_the_link() {
     let said = texts_with(&h, s.ex_m_order);
     assert_eq!(said, [format!("{} {}", s.ex_wrong, s.ex_m_order)]);
     assert_eq!(texts_with(&h, "Right so far: 0 of 1").len(), 1);
+    // The hint's link opens the lesson that shows the mistake.
+    let see = s.ex_see.replace("{lesson}", s.composition_title);
+    h.get_by_label(&see).click();
+    h.run_steps(2);
+    assert_eq!(h.state().current_lesson(), "compose");
+    assert!(h.state_mut().select_lesson("exercises"));
     // −Q2·Q1 is the same rotation: right, and said so.
     let attempt = format!(
         "v=1&l=exercises&ex=00010&n=1&seed=5&a0={}&ck=100000",
@@ -476,4 +482,60 @@ fn an_exercise_names_the_mistake_and_the_attempt_travels_in_the_link() {
         link.contains("seed=6") && !link.contains("a0=") && !link.contains("ck="),
         "{link}"
     );
+}
+
+#[test]
+fn one_exercise_of_each_kind_solved_by_typing_is_right() {
+    use qp_core::exercise::{Kind, Problem};
+    let s = &qp_app::i18n::EN;
+    for (k, kind) in Kind::ALL.into_iter().enumerate() {
+        let flags: String = (0..Kind::ALL.len())
+            .map(|i| if i == k { '1' } else { '0' })
+            .collect();
+        let mut h = harness("exercises");
+        let link = format!("v=1&l=exercises&ex={flags}&n=1&seed=7");
+        assert!(h.state_mut().apply_link(&link).is_empty(), "{link}");
+        h.run_steps(2);
+        let answer = Problem::generate(kind, 700).answer().to_wxyz();
+        for (label, value) in ["1", "i", "j", "k"].into_iter().zip(answer) {
+            h.get_by_label(label).focus();
+            h.run();
+            h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+            h.run();
+            h.get_by_label(label).type_text(&format!("{value:.4}"));
+            h.run();
+            h.key_press(egui::Key::Enter);
+            h.run();
+        }
+        h.get_by_label(s.ex_check).click();
+        h.run_steps(2);
+        assert!(
+            h.query_by_label(s.ex_right).is_some(),
+            "{kind:?}: typed {answer:?}, link {}",
+            h.state_mut().link()
+        );
+    }
+}
+
+#[test]
+fn an_attempt_in_french_with_a_wrong_answer_and_its_hint() {
+    use qp_core::exercise::{Kind, Problem};
+    let fmt = |q: Quat<f64>| q.to_wxyz().map(|c| format!("{c:.4}")).join(",");
+    let (first, second) = (
+        Problem::generate(Kind::Compose, 500),
+        Problem::generate(Kind::Compose, 501),
+    );
+    let [q1, q2] = first.operands;
+    let mut h = harness("exercises");
+    let attempt = format!(
+        "v=1&l=exercises&lang=fr&ex=00010&n=2&seed=5&a0={}&a1={}&ck=110000",
+        fmt(q1 * q2),
+        fmt(second.answer())
+    );
+    assert!(h.state_mut().apply_link(&attempt).is_empty(), "{attempt}");
+    h.run_steps(3);
+    let fr = &qp_app::i18n::FR;
+    assert_eq!(texts_with(&h, fr.ex_m_order).len(), 1);
+    assert!(h.query_by_label(fr.ex_right).is_some());
+    h.snapshot_options("exercises_attempt_fr", &qp_tests::snapshot_options());
 }

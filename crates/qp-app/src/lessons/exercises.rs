@@ -69,6 +69,22 @@ fn mistake_text(s: &'static Strings, mistake: Mistake) -> &'static str {
     }
 }
 
+/// The title of the lesson that shows what a mistake got wrong.
+fn lesson_of(s: &'static Strings, kind: Kind, mistake: Mistake) -> &'static str {
+    match mistake {
+        Mistake::ReversedOrder if kind == Kind::Compose => s.composition_title,
+        Mistake::ReversedOrder
+        | Mistake::SquareAsPlusOne
+        | Mistake::NoCrossProduct
+        | Mistake::ComponentWise => s.algebra_title,
+        Mistake::FullAngle | Mistake::DoubledAngle | Mistake::DegreesAsRadians => {
+            s.rotation_title
+        }
+        Mistake::ScalarLast => s.represent_title,
+        Mistake::NotNormalised | Mistake::LongWay => s.interpolation_title,
+    }
+}
+
 /// `a + bi + cj + dk` with whole numbers, as a prompt writes Q.
 fn fmt_whole(q: Quat<f64>) -> String {
     let mut out = format!("{}", q.w);
@@ -189,7 +205,7 @@ impl ExercisesLesson {
         }
     }
 
-    fn verdict_ui(ui: &mut egui::Ui, s: &'static Strings, verdict: Verdict) {
+    fn verdict_ui(ui: &mut egui::Ui, s: &'static Strings, kind: Kind, verdict: Verdict) {
         let good = crate::style::palette::HOLDS;
         let bad = ui.visuals().error_fg_color;
         match verdict {
@@ -201,6 +217,12 @@ impl ExercisesLesson {
             }
             Verdict::Wrong(Some(m)) => {
                 ui.colored_label(bad, format!("{} {}", s.ex_wrong, mistake_text(s, m)));
+                let title = lesson_of(s, kind, m);
+                if ui.link(s.ex_see.replace("{lesson}", title)).clicked()
+                    && let Some(id) = super::id_of_title(s, title)
+                {
+                    super::open_lesson(ui.ctx(), id);
+                }
             }
             Verdict::Wrong(None) => {
                 ui.colored_label(bad, s.ex_wrong_plain);
@@ -225,7 +247,7 @@ impl ExercisesLesson {
             });
             if self.checked[i] {
                 let typed = Quat::from_wxyz(self.answers[i]).cast::<f64>();
-                Self::verdict_ui(ui, s, p.check(typed));
+                Self::verdict_ui(ui, s, p.kind, p.check(typed));
             }
             if self.shown[i] {
                 for line in Self::steps(s, p) {

@@ -102,6 +102,30 @@ pub trait Lesson {
     }
 }
 
+fn open_lesson_id() -> egui::Id {
+    egui::Id::unique("qp_open_lesson")
+}
+
+/// Asks the app to open the lesson `id` after this frame (a hint's "see the … lesson").
+pub fn open_lesson(ctx: &egui::Context, id: &'static str) {
+    ctx.data_mut(|d| d.insert_temp(open_lesson_id(), Some(id)));
+}
+
+/// The id of the registered lesson with this title in `s`'s language.
+#[must_use]
+pub fn id_of_title(s: &'static Strings, title: &str) -> Option<&'static str> {
+    registry()
+        .into_iter()
+        .find(|l| l.title(s) == title)
+        .map(|l| l.id())
+}
+
+/// The lesson a lesson asked to open this frame, if any (taken once).
+pub(crate) fn take_open_lesson(ctx: &egui::Context) -> Option<&'static str> {
+    ctx.data_mut(|d| d.remove_temp::<Option<&'static str>>(open_lesson_id()))
+        .flatten()
+}
+
 /// The camera of a viewport as a link stores it (`key` = yaw, pitch, distance).
 pub fn visit_camera(v: &mut dyn Visitor, key: &'static str, camera: &mut OrbitCamera) {
     let mut c = [camera.yaw, camera.pitch, camera.distance];

@@ -118,6 +118,9 @@ impl PolarLesson {
                 ui.label(s.polar_no_axis);
             }
         }
+        if q.w == 0.0 && p.axis.is_some() {
+            ui.label(s.polar_half_turn);
+        }
         ui.monospace(format!(
             "q(cos Φ + sin Φ N) = {}",
             common::format_quat(s, p.to_quat())
