@@ -120,6 +120,11 @@ pub trait Visitor {
     fn flag(&mut self, key: &'static str, value: &mut bool);
     /// A fixed-size set of flags.
     fn flags(&mut self, key: &'static str, values: &mut [bool]);
+    /// A set of flags that grows at its end as the page gains options (exercise kinds): a
+    /// reader takes a shorter set, from an older link, as the first flags and the rest off.
+    fn growing_flags(&mut self, key: &'static str, values: &mut [bool]) {
+        self.flags(key, values);
+    }
     /// A whole number in `range`.
     fn uint(&mut self, key: &'static str, value: &mut u64, range: RangeInclusive<u64>);
     /// A unit quaternion (w, x, y, z); a reader normalises a non-unit one, with a note.
@@ -132,6 +137,17 @@ pub trait Visitor {
         len: RangeInclusive<usize>,
         degrees: RangeInclusive<f32>,
     );
+}
+
+/// `"0110"` as flags; `None` for any other character.
+fn parse_bits(text: &str) -> Option<Vec<bool>> {
+    text.chars()
+        .map(|c| match c {
+            '1' => Some(true),
+            '0' => Some(false),
+            _ => None,
+        })
+        .collect()
 }
 
 fn encode_float(v: f32) -> String {
@@ -556,16 +572,21 @@ impl Visitor for Reader {
 
     fn flags(&mut self, key: &'static str, values: &mut [bool]) {
         let Some(text) = self.take(key) else { return };
-        let bits: Option<Vec<bool>> = text
-            .chars()
-            .map(|c| match c {
-                '1' => Some(true),
-                '0' => Some(false),
-                _ => None,
-            })
-            .collect();
+        let bits = parse_bits(&text);
         match bits {
             Some(bits) if bits.len() == values.len() => values.copy_from_slice(&bits),
+            _ => self.notes.push(Note::Unreadable(key.to_owned())),
+        }
+    }
+
+    fn growing_flags(&mut self, key: &'static str, values: &mut [bool]) {
+        let Some(text) = self.take(key) else { return };
+        let bits = parse_bits(&text);
+        match bits {
+            Some(bits) if (1..=values.len()).contains(&bits.len()) => {
+                values.fill(false);
+                values[..bits.len()].copy_from_slice(&bits);
+            }
             _ => self.notes.push(Note::Unreadable(key.to_owned())),
         }
     }

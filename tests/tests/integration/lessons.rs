@@ -440,14 +440,14 @@ fn any_quaternion_shows_its_q_phi_and_n_and_scales_space_by_q_squared() {
 fn an_exercise_names_the_mistake_and_the_attempt_travels_in_the_link() {
     use qp_core::exercise::{Kind, Problem};
     let s = &qp_app::i18n::EN;
-    let fmt = |q: Quat<f64>| q.to_wxyz().map(|c| format!("{c:.4}")).join(",");
+    let fmt = |q: [f64; 4]| q.map(|c| format!("{c:.4}")).join(",");
     // A set of one "R1 then R2" (kinds 00010, seed 5): its numbers are the core's.
     let p = Problem::generate(Kind::Compose, 5 * 100);
     let [q1, q2] = p.operands;
     let mut h = harness("exercises");
     let attempt = format!(
         "v=1&l=exercises&ex=00010&n=1&seed=5&a0={}&ck=100000",
-        fmt(q1 * q2)
+        fmt((q1 * q2).to_wxyz())
     );
     assert!(h.state_mut().apply_link(&attempt).is_empty(), "{attempt}");
     h.run_steps(2);
@@ -463,7 +463,7 @@ fn an_exercise_names_the_mistake_and_the_attempt_travels_in_the_link() {
     // −Q2·Q1 is the same rotation: right, and said so.
     let attempt = format!(
         "v=1&l=exercises&ex=00010&n=1&seed=5&a0={}&ck=100000",
-        fmt(-(q2 * q1))
+        fmt((-(q2 * q1)).to_wxyz())
     );
     assert!(h.state_mut().apply_link(&attempt).is_empty());
     h.run_steps(2);
@@ -484,9 +484,47 @@ fn an_exercise_names_the_mistake_and_the_attempt_travels_in_the_link() {
     );
 }
 
+/// Types `answer` into an exercise's fields, or clicks its choice, as a student would.
+fn answer_exercise(
+    h: &mut Harness<'static, PlaygroundApp>,
+    kind: qp_core::exercise::Kind,
+    answer: [f64; 4],
+) {
+    use qp_core::exercise::Form;
+    let s = &qp_app::i18n::EN;
+    let labels: &[&str] = match kind.form() {
+        Form::Quat => &["1", "i", "j", "k"],
+        Form::AxisDegrees => &["N: x", "y", "z", "2Φ (°)"],
+        Form::EulerDegrees => &["α (°)", "β (°)", "γ (°)"],
+        Form::Counts => &[s.ex_mul, s.ex_add],
+        Form::YesNo => {
+            let label = if answer[0] < 1.5 { s.ex_yes } else { s.ex_no };
+            h.get_by_label(label).click();
+            h.run_steps(2);
+            return;
+        }
+        Form::Choice => {
+            let letter = ["A", "B", "C"][(answer[0] as usize).clamp(1, 3) - 1];
+            h.get_by_label(&s.ex_picture.replace("{p}", letter)).click();
+            h.run_steps(2);
+            return;
+        }
+    };
+    for (label, value) in labels.iter().zip(answer) {
+        h.get_by_label(label).focus();
+        h.run();
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        h.run();
+        h.get_by_label(label).type_text(&format!("{value:.4}"));
+        h.run();
+        h.key_press(egui::Key::Enter);
+        h.run();
+    }
+}
+
 #[test]
-fn one_exercise_of_each_kind_solved_by_typing_is_right() {
-    use qp_core::exercise::{Kind, Problem};
+fn one_exercise_of_each_kind_solved_by_typing_is_right_after_its_first_named_mistake() {
+    use qp_core::exercise::{Kind, Problem, Verdict};
     let s = &qp_app::i18n::EN;
     for (k, kind) in Kind::ALL.into_iter().enumerate() {
         let flags: String = (0..Kind::ALL.len())
@@ -496,17 +534,34 @@ fn one_exercise_of_each_kind_solved_by_typing_is_right() {
         let link = format!("v=1&l=exercises&ex={flags}&n=1&seed=7");
         assert!(h.state_mut().apply_link(&link).is_empty(), "{link}");
         h.run_steps(2);
-        let answer = Problem::generate(kind, 700).answer().to_wxyz();
-        for (label, value) in ["1", "i", "j", "k"].into_iter().zip(answer) {
-            h.get_by_label(label).focus();
-            h.run();
-            h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-            h.run();
-            h.get_by_label(label).type_text(&format!("{value:.4}"));
-            h.run();
-            h.key_press(egui::Key::Enter);
-            h.run();
+        let problem = Problem::generate(kind, 700);
+        // A mistake first: the page names it (the first one this problem tells apart).
+        let named = problem
+            .mistaken_answers()
+            .into_iter()
+            .find(|&(m, w)| problem.check(w) == Verdict::Wrong(Some(m)));
+        if let Some((mistake, wrong)) = named {
+            answer_exercise(&mut h, kind, wrong);
+            h.get_by_label(s.ex_check).click();
+            h.run_steps(2);
+            // Named: a sentence after "Not this one.", and a link to the lesson showing it.
+            let named_said: Vec<String> = texts_with(&h, s.ex_wrong)
+                .into_iter()
+                .filter(|t| t != s.ex_wrong_plain)
+                .collect();
+            let see = s.ex_see.split("{lesson}").next().unwrap_or_default();
+            let links = {
+                use egui_kittest::kittest::by;
+                h.query_all(by().label_contains(see)).count()
+            };
+            assert!(
+                named_said.len() == 1 && links == 1,
+                "{kind:?}: {mistake:?} typed {wrong:?} gave {named_said:?}, link {}",
+                h.state_mut().link()
+            );
         }
+        let answer = problem.answer();
+        answer_exercise(&mut h, kind, answer);
         h.get_by_label(s.ex_check).click();
         h.run_steps(2);
         assert!(
@@ -520,7 +575,7 @@ fn one_exercise_of_each_kind_solved_by_typing_is_right() {
 #[test]
 fn an_attempt_in_french_with_a_wrong_answer_and_its_hint() {
     use qp_core::exercise::{Kind, Problem};
-    let fmt = |q: Quat<f64>| q.to_wxyz().map(|c| format!("{c:.4}")).join(",");
+    let fmt = |q: [f64; 4]| q.map(|c| format!("{c:.4}")).join(",");
     let (first, second) = (
         Problem::generate(Kind::Compose, 500),
         Problem::generate(Kind::Compose, 501),
@@ -529,7 +584,7 @@ fn an_attempt_in_french_with_a_wrong_answer_and_its_hint() {
     let mut h = harness("exercises");
     let attempt = format!(
         "v=1&l=exercises&lang=fr&ex=00010&n=2&seed=5&a0={}&a1={}&ck=110000",
-        fmt(q1 * q2),
+        fmt((q1 * q2).to_wxyz()),
         fmt(second.answer())
     );
     assert!(h.state_mut().apply_link(&attempt).is_empty(), "{attempt}");

@@ -257,6 +257,18 @@ pub fn number_row(
     labels: &[&str],
     range: std::ops::RangeInclusive<f32>,
 ) -> bool {
+    number_row_with_speed(ui, s, values, labels, range, 0.02)
+}
+
+/// [`number_row`] with a drag moving by `speed` a point (degrees and counts move faster).
+pub fn number_row_with_speed(
+    ui: &mut egui::Ui,
+    s: &Strings,
+    values: &mut [f32],
+    labels: &[&str],
+    range: std::ops::RangeInclusive<f32>,
+    speed: f64,
+) -> bool {
     let mut changed = false;
     ui.horizontal_wrapped(|ui| {
         for (x, label) in values.iter_mut().zip(labels) {
@@ -264,7 +276,7 @@ pub fn number_row(
             changed |= ui
                 .add(
                     crate::num::drag_value(s, x)
-                        .speed(0.02)
+                        .speed(speed)
                         .range(range.clone())
                         .max_decimals(3),
                 )

@@ -1,45 +1,55 @@
-//! Exercises: the page asks, checks the student's quaternion and names the mistake it
-//! matches; the set, its numbers and the answers live in the link.
+//! Exercises: the page asks, checks the student's answer and names the mistake it matches;
+//! the set, its numbers and the answers live in the link.
 
-use qp_core::exercise::{Kind, Mistake, Problem, Verdict};
-use qp_core::{Quat, Vec3};
+use qp_core::exercise::{COST_FUNCTIONS, Form, Kind, MatrixCase, Mistake, Problem, Verdict};
+use qp_core::{EulerSequence, Mat3, Quat, Vec3};
+use qp_render::{DrawItem, OrbitCamera, Scene};
 
 use super::common;
 use super::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
-use crate::num;
+use crate::{num, viewport};
 
 /// The most exercises a set holds.
-const MAX: usize = 6;
+const MAX: usize = 12;
 /// The link keys of the answers, one per exercise.
-const ANSWER_KEYS: [&str; MAX] = ["a0", "a1", "a2", "a3", "a4", "a5"];
+const ANSWER_KEYS: [&str; MAX] = [
+    "a0", "a1", "a2", "a3", "a4", "a5", "a6", "a7", "a8", "a9", "a10", "a11",
+];
+/// How many kinds there are.
+const KINDS: usize = Kind::ALL.len();
+/// The letters of a pick exercise's three pictures.
+const LETTERS: [&str; 3] = ["A", "B", "C"];
 
 /// State of the exercises lesson.
 pub struct ExercisesLesson {
     /// Which kinds the set draws from ([`Kind::ALL`] order; one at least).
-    kinds: [bool; 5],
+    kinds: [bool; KINDS],
     /// How many exercises (1 to [`MAX`]).
     count: u64,
     /// The numbers' seed: the same seed gives every student the same numbers.
     seed: u64,
-    /// The quaternions typed, (w, x, y, z).
+    /// The numbers typed or the choice made, as the kind's [`Form`] says.
     answers: [[f32; 4]; MAX],
     /// Which answers were checked.
     checked: [bool; MAX],
     /// Which answers were revealed ("Show me").
     shown: [bool; MAX],
+    /// The cameras of the exercises' pictures (up to three each; not in the link).
+    cameras: [[OrbitCamera; 3]; MAX],
 }
 
 impl Default for ExercisesLesson {
     fn default() -> Self {
         Self {
-            kinds: [true; 5],
-            count: 5,
+            kinds: [true; KINDS],
+            count: KINDS as u64,
             seed: 1,
             answers: [[0.0; 4]; MAX],
             checked: [false; MAX],
             shown: [false; MAX],
+            cameras: [[OrbitCamera::default(); 3]; MAX],
         }
     }
 }
@@ -51,6 +61,13 @@ fn kind_name(s: &'static Strings, kind: Kind) -> &'static str {
         Kind::AxisAngle => s.ex_kind_axis_angle,
         Kind::Compose => s.ex_kind_compose,
         Kind::Slerp => s.ex_kind_slerp,
+        Kind::ReachGhost => s.ex_kind_ghost,
+        Kind::PickComposition => s.ex_kind_pick_compose,
+        Kind::PickSlerpPath => s.ex_kind_pick_path,
+        Kind::FromMatrix => s.ex_kind_matrix,
+        Kind::Euler => s.ex_kind_euler,
+        Kind::IsRotation => s.ex_kind_is_rotation,
+        Kind::Cost => s.ex_kind_cost,
     }
 }
 
@@ -66,22 +83,57 @@ fn mistake_text(s: &'static Strings, mistake: Mistake) -> &'static str {
         Mistake::ScalarLast => s.ex_m_scalar_last,
         Mistake::NotNormalised => s.ex_m_not_normalised,
         Mistake::LongWay => s.ex_m_long_way,
+        Mistake::HalfAngle => s.ex_m_half_angle,
+        Mistake::Inverse => s.ex_m_inverse,
+        Mistake::RadiansTyped => s.ex_m_radians,
+        Mistake::OneTurnOnly => s.ex_m_one_turn,
+        Mistake::EulerPath => s.ex_m_euler_path,
+        Mistake::Transposed => s.ex_m_transposed,
+        Mistake::ConventionSwapped => s.ex_m_convention,
+        Mistake::Reflection => s.ex_m_reflection,
+        Mistake::NotOrthonormal => s.ex_m_not_orthonormal,
+        Mistake::SwappedCounts => s.ex_m_swapped_counts,
+        Mistake::OtherMethod => s.ex_m_other_method,
     }
 }
 
 /// The title of the lesson that shows what a mistake got wrong.
 fn lesson_of(s: &'static Strings, kind: Kind, mistake: Mistake) -> &'static str {
     match mistake {
-        Mistake::ReversedOrder if kind == Kind::Compose => s.composition_title,
+        Mistake::ReversedOrder | Mistake::OneTurnOnly
+            if matches!(kind, Kind::Compose | Kind::PickComposition) =>
+        {
+            s.composition_title
+        }
         Mistake::ReversedOrder
         | Mistake::SquareAsPlusOne
         | Mistake::NoCrossProduct
-        | Mistake::ComponentWise => s.algebra_title,
-        Mistake::FullAngle | Mistake::DoubledAngle | Mistake::DegreesAsRadians => {
-            s.rotation_title
-        }
-        Mistake::ScalarLast => s.represent_title,
-        Mistake::NotNormalised | Mistake::LongWay => s.interpolation_title,
+        | Mistake::ComponentWise
+        | Mistake::OneTurnOnly => s.algebra_title,
+        Mistake::FullAngle
+        | Mistake::DoubledAngle
+        | Mistake::DegreesAsRadians
+        | Mistake::HalfAngle
+        | Mistake::Inverse
+        | Mistake::RadiansTyped => s.rotation_title,
+        Mistake::ScalarLast
+        | Mistake::Transposed
+        | Mistake::ConventionSwapped
+        | Mistake::Reflection
+        | Mistake::NotOrthonormal => s.represent_title,
+        Mistake::NotNormalised | Mistake::LongWay | Mistake::EulerPath => s.interpolation_title,
+        Mistake::SwappedCounts | Mistake::OtherMethod => s.cost_title,
+    }
+}
+
+/// What a cost exercise asks about, in words.
+fn cost_words(s: &'static Strings, function: &str) -> &'static str {
+    match COST_FUNCTIONS.iter().position(|f| *f == function) {
+        Some(0) => s.ex_cost_mat_mat,
+        Some(1) => s.ex_cost_quat_quat,
+        Some(2) => s.ex_cost_mat_vec,
+        Some(3) => s.ex_cost_quat_via_mat,
+        _ => s.ex_cost_axis_angle,
     }
 }
 
@@ -111,6 +163,33 @@ fn fmt_axis(s: &Strings, n: Vec3<f64>) -> String {
     num::signed_tuple(s, n.to_array(), 3)
 }
 
+/// The words for the axis of turn `index` of a convention: "its own z axis", "its new y
+/// axis" (intrinsic), "the fixed x axis" (extrinsic).
+fn axis_words(s: &'static Strings, seq: EulerSequence, index: usize) -> String {
+    let template = match (seq.intrinsic, index) {
+        (true, 0) => s.ex_axis_own,
+        (true, _) => s.ex_axis_new,
+        (false, _) => s.ex_axis_fixed,
+    };
+    let letter = seq.axes[index].letter(false).to_string();
+    template.replace("{a}", &letter)
+}
+
+/// A matrix as three rows of numbers with three decimals.
+fn matrix_rows(s: &Strings, m: &Mat3<f64>) -> Vec<String> {
+    (0..3)
+        .map(|r| {
+            let row: Vec<String> = (0..3).map(|c| format!("{:>7}", num::fixed(s, m.m[r][c], 3))).collect();
+            format!("[{} ]", row.join(" "))
+        })
+        .collect()
+}
+
+/// The answer numbers as typed, in f64.
+fn typed(answer: [f32; 4]) -> [f64; 4] {
+    answer.map(f64::from)
+}
+
 impl ExercisesLesson {
     /// The set's exercises, drawn from the seed.
     fn problems(&self) -> Vec<Problem> {
@@ -132,6 +211,7 @@ impl ExercisesLesson {
 
     fn prompt(s: &'static Strings, p: &Problem) -> String {
         let [a, b] = p.operands;
+        let deg = |d: f64| num::fixed(s, d, 0);
         match p.kind {
             Kind::UnitProduct => s
                 .ex_prompt_units
@@ -142,26 +222,61 @@ impl ExercisesLesson {
                 .replace("{q2}", &fmt_whole(b)),
             Kind::AxisAngle => s
                 .ex_prompt_axis_angle
-                .replace("{deg}", &num::fixed(s, p.degrees[0], 0))
+                .replace("{deg}", &deg(p.degrees[0]))
                 .replace("{n}", &fmt_axis(s, p.axes[0])),
-            Kind::Compose => s
-                .ex_prompt_compose
-                .replace("{d1}", &num::fixed(s, p.degrees[0], 0))
-                .replace("{n1}", &fmt_axis(s, p.axes[0]))
-                .replace("{d2}", &num::fixed(s, p.degrees[1], 0))
-                .replace("{n2}", &fmt_axis(s, p.axes[1])),
+            Kind::Compose | Kind::PickComposition => {
+                let template = if p.kind == Kind::Compose {
+                    s.ex_prompt_compose
+                } else {
+                    s.ex_prompt_pick_compose
+                };
+                template
+                    .replace("{d1}", &deg(p.degrees[0]))
+                    .replace("{n1}", &fmt_axis(s, p.axes[0]))
+                    .replace("{d2}", &deg(p.degrees[1]))
+                    .replace("{n2}", &fmt_axis(s, p.axes[1]))
+            }
             Kind::Slerp => s
                 .ex_prompt_slerp
-                .replace("{d1}", &num::fixed(s, p.degrees[0], 0))
-                .replace("{d2}", &num::fixed(s, p.degrees[1], 0))
+                .replace("{d1}", &deg(p.degrees[0]))
+                .replace("{d2}", &deg(p.degrees[1]))
                 .replace("{n}", &fmt_axis(s, p.axes[0])),
+            Kind::ReachGhost => s.ex_prompt_ghost.to_owned(),
+            Kind::PickSlerpPath => s.ex_prompt_pick_path.to_owned(),
+            Kind::FromMatrix => s.ex_prompt_matrix.to_owned(),
+            Kind::IsRotation => s.ex_prompt_is_rotation.to_owned(),
+            Kind::Euler => {
+                let asked = p.given.reversed();
+                let mut text = s.ex_prompt_euler.to_owned();
+                for k in 0..3 {
+                    let turn = s
+                        .ex_turn_about
+                        .replace("{deg}", &deg(p.euler_degrees[k]))
+                        .replace("{axis}", &axis_words(s, p.given, k));
+                    text = text
+                        .replace(&format!("{{t{}}}", k + 1), &turn)
+                        .replace(&format!("{{u{}}}", k + 1), &axis_words(s, asked, k));
+                }
+                text
+            }
+            Kind::Cost => s
+                .ex_prompt_cost
+                .replace("{what}", cost_words(s, p.cost_function))
+                .replace("{lesson}", s.cost_title),
         }
+    }
+
+    /// The letter of the picture that shows the answer.
+    fn right_letter(p: &Problem) -> &'static str {
+        LETTERS[(p.answer()[0] as usize).clamp(1, 3) - 1]
     }
 
     /// The answer with the steps that lead to it.
     fn steps(s: &'static Strings, p: &Problem) -> Vec<String> {
         let [a, b] = p.operands;
-        let answer = common::format_quat(s, p.answer().cast());
+        let quat = |q: Quat<f64>| common::format_quat(s, q.cast());
+        let answer = quat(p.target());
+        let picture = || s.ex_picture.replace("{p}", Self::right_letter(p));
         match p.kind {
             Kind::UnitProduct => vec![format!(
                 "{}{} = {answer}",
@@ -171,10 +286,7 @@ impl ExercisesLesson {
             Kind::Product => {
                 let (va, vb) = (a.vector(), b.vector());
                 vec![
-                    format!(
-                        "aa′ − V·V′ = {}",
-                        num::fixed(s, a.w * b.w - va.dot(vb), 0)
-                    ),
+                    format!("aa′ − V·V′ = {}", num::fixed(s, a.w * b.w - va.dot(vb), 0)),
                     format!(
                         "aV′ + a′V + V×V′ = {}",
                         num::signed_tuple(s, (vb * a.w + va * b.w + va.cross(vb)).to_array(), 0)
@@ -182,26 +294,78 @@ impl ExercisesLesson {
                     format!("Q·Q′ = {answer}"),
                 ]
             }
-            Kind::AxisAngle => vec![
+            Kind::AxisAngle | Kind::ReachGhost => vec![
                 format!(
-                    "Φ = θ/2 = {}°",
+                    "N = {}, 2Φ = {}°, Φ = {}°",
+                    fmt_axis(s, p.axes[0]),
+                    num::fixed(s, p.degrees[0], 0),
                     num::fixed(s, p.degrees[0] / 2.0, 1)
                 ),
                 format!("Q = cos Φ + sin Φ N = {answer}"),
             ],
             Kind::Compose => vec![
-                format!("Q1 = {}", common::format_quat(s, a.cast())),
-                format!("Q2 = {}", common::format_quat(s, b.cast())),
+                format!("Q1 = {}", quat(a)),
+                format!("Q2 = {}", quat(b)),
                 format!("Q2·Q1 = {answer}"),
             ],
+            Kind::PickComposition => vec![
+                format!("Q1 = {}, Q2 = {}", quat(a), quat(b)),
+                format!("Q2·Q1 = {answer} → {}", picture()),
+            ],
             Kind::Slerp => vec![
-                format!("q0 = {}", common::format_quat(s, a.cast())),
-                format!("q1 = {}", common::format_quat(s, b.cast())),
+                format!("q0 = {}", quat(a)),
+                format!("q1 = {}", quat(b)),
                 format!(
                     "slerp(q0, q1, 1/2): 2Φ = {}°, q = {answer}",
                     num::fixed(s, f64::midpoint(p.degrees[0], p.degrees[1]), 1)
                 ),
             ],
+            Kind::PickSlerpPath => vec![format!("{} → {}", s.ex_step_path, picture())],
+            Kind::FromMatrix => {
+                let m = &p.matrix.m;
+                let w = (1.0 + p.matrix.trace()).sqrt() / 2.0;
+                let v = [m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]].map(|x| x / (4.0 * w));
+                vec![
+                    format!("w = √(1 + tr R)/2 = {}", num::fixed(s, w, 3)),
+                    format!(
+                        "(x, y, z) = (R₃₂ − R₂₃, R₁₃ − R₃₁, R₂₁ − R₁₂)/(4w) = {}",
+                        num::signed_tuple(s, v, 3)
+                    ),
+                    format!("Q = {answer}"),
+                ]
+            }
+            Kind::Euler => {
+                let [alpha, beta, gamma, _] = p.answer();
+                vec![
+                    s.ex_step_euler.to_owned(),
+                    format!(
+                        "{} (α, β, γ) = {}",
+                        s.tag(&format!("{} → {}", p.given, p.given.reversed())),
+                        num::signed_tuple(s, [alpha, beta, gamma], 0)
+                    ),
+                ]
+            }
+            Kind::IsRotation => {
+                let yes = p.matrix_case == MatrixCase::Rotation;
+                vec![
+                    format!(
+                        "RᵀR − I: {}",
+                        num::fixed(s, p.matrix.orthogonality_error(), 3)
+                    ),
+                    format!("det R = {}", num::fixed(s, p.matrix.determinant(), 3)),
+                    format!("→ {}", if yes { s.ex_yes } else { s.ex_no }),
+                ]
+            }
+            Kind::Cost => {
+                let [mul, add, ..] = p.answer();
+                vec![format!(
+                    "{} {mul} {}, {add} {} ({})",
+                    s.tag(cost_words(s, p.cost_function)),
+                    s.ex_mul,
+                    s.ex_add,
+                    s.ex_step_counted
+                )]
+            }
         }
     }
 
@@ -230,11 +394,152 @@ impl ExercisesLesson {
         }
     }
 
-    fn exercise_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings, i: usize, p: &Problem) {
+    /// The fields or buttons of an answer; true when it changed.
+    fn answer_ui(ui: &mut egui::Ui, s: &'static Strings, answer: &mut [f32; 4], form: Form) -> bool {
+        match form {
+            Form::Quat => common::number_row(ui, s, answer, &["1", "i", "j", "k"], -100.0..=100.0),
+            Form::AxisDegrees => {
+                let (axis, angle) = answer.split_at_mut(3);
+                let mut changed =
+                    common::number_row(ui, s, axis, &["N: x", "y", "z"], -10.0..=10.0);
+                changed |=
+                    common::number_row_with_speed(ui, s, angle, &["2Φ (°)"], -720.0..=720.0, 1.0);
+                changed
+            }
+            Form::EulerDegrees => common::number_row_with_speed(
+                ui,
+                s,
+                &mut answer[..3],
+                &["α (°)", "β (°)", "γ (°)"],
+                -360.0..=360.0,
+                1.0,
+            ),
+            Form::Counts => common::number_row_with_speed(
+                ui,
+                s,
+                &mut answer[..2],
+                &[s.ex_mul, s.ex_add],
+                0.0..=200.0,
+                0.2,
+            ),
+            Form::YesNo | Form::Choice => {
+                let before = answer[0];
+                ui.horizontal_wrapped(|ui| {
+                    if form == Form::YesNo {
+                        ui.radio_value(&mut answer[0], 1.0, s.ex_yes);
+                        ui.radio_value(&mut answer[0], 2.0, s.ex_no);
+                    } else {
+                        for (k, letter) in LETTERS.into_iter().enumerate() {
+                            let label = s.ex_picture.replace("{p}", letter);
+                            ui.radio_value(&mut answer[0], k as f32 + 1.0, label);
+                        }
+                    }
+                });
+                answer[0].to_bits() != before.to_bits()
+            }
+        }
+    }
+
+    /// The scenes of an exercise's pictures (none for exercises without one).
+    fn scenes(p: &Problem, answer: [f32; 4]) -> Vec<Scene> {
+        let mut base = Scene::default();
+        base.add_world_axes(1.7);
+        let start = common::aeroplane(common::world_from_body(Quat::identity()), 0.22);
+        match p.kind {
+            Kind::ReachGhost | Kind::Euler => {
+                let mut scene = base;
+                scene
+                    .items
+                    .push(common::aeroplane(common::world_from_body(p.target().cast()), 0.3));
+                let typed = p.typed_rotation(typed(answer));
+                let now = typed.unwrap_or_else(Quat::identity).cast();
+                scene.items.push(common::aeroplane(common::world_from_body(now), 1.0));
+                if p.kind == Kind::ReachGhost
+                    && let Ok(axis) = Vec3::new(answer[0], answer[1], answer[2]).normalize()
+                {
+                    common::add_axis(&mut scene, axis, crate::style::palette::AXIS_N);
+                }
+                vec![scene]
+            }
+            Kind::PickComposition => p
+                .picks
+                .iter()
+                .map(|&pick| {
+                    let mut scene = base.clone();
+                    scene.items.push(start);
+                    let end = p.pick_at(pick, 1.0).cast();
+                    scene.items.push(common::aeroplane(common::world_from_body(end), 1.0));
+                    scene
+                })
+                .collect(),
+            Kind::PickSlerpPath => p
+                .picks
+                .iter()
+                .map(|&pick| {
+                    let mut scene = base.clone();
+                    common::add_sphere_shell(&mut scene);
+                    scene.items.push(start);
+                    let end = common::world_from_body(p.pick_at(pick, 1.0).cast());
+                    scene.items.push(common::aeroplane(end, 1.0));
+                    let nose_at = |t: f64| common::nose(&common::world_from_body(p.pick_at(pick, t).cast()));
+                    let path: Vec<Vec3<f32>> = (0..=64).map(|k| nose_at(f64::from(k) / 64.0)).collect();
+                    let tint = common::rgba(crate::style::palette::AXIS_N);
+                    scene.add_polyline(&path, 0.014, tint);
+                    for k in 0..=8 {
+                        scene
+                            .items
+                            .push(DrawItem::sphere(nose_at(f64::from(k) / 8.0), 0.045, tint, true));
+                    }
+                    scene
+                })
+                .collect(),
+            _ => Vec::new(),
+        }
+    }
+
+    fn pictures_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>, i: usize, p: &Problem) {
+        let scenes = Self::scenes(p, self.answers[i]);
+        if scenes.is_empty() {
+            return;
+        }
+        if !cx.has_renderer {
+            ui.label(cx.s.no_gpu);
+            return;
+        }
+        let spacing = ui.spacing().item_spacing.x;
+        let width = ui.available_width().min(660.0);
+        let three = scenes.len() == 3;
+        let size = if three {
+            let w = ((width - 2.0 * spacing) / 3.0).max(60.0);
+            egui::vec2(w, (w * 0.9).clamp(90.0, 210.0))
+        } else {
+            egui::vec2(width.min(440.0), 250.0)
+        };
+        ui.horizontal(|ui| {
+            for (j, scene) in scenes.into_iter().enumerate() {
+                ui.vertical(|ui| {
+                    if three {
+                        ui.strong(LETTERS[j]);
+                    }
+                    let id = 1000 + (i * 3 + j) as u64;
+                    viewport::show(ui, cx.s, id, size, &mut self.cameras[i][j], scene);
+                });
+            }
+        });
+    }
+
+    fn exercise_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>, i: usize, p: &Problem) {
+        let s = cx.s;
         ui.push_id(i, |ui| {
             ui.strong(format!("{}. {}", i + 1, Self::prompt(s, p)));
-            if common::number_row(ui, s, &mut self.answers[i], &["1", "i", "j", "k"], -100.0..=100.0)
-            {
+            if matches!(p.kind, Kind::FromMatrix | Kind::IsRotation) {
+                for row in matrix_rows(s, &p.matrix) {
+                    ui.monospace(row);
+                }
+            }
+            self.pictures_ui(ui, cx, i, p);
+            let form = p.kind.form();
+            if Self::answer_ui(ui, s, &mut self.answers[i], form) {
                 self.checked[i] = false;
             }
             ui.horizontal_wrapped(|ui| {
@@ -246,8 +551,11 @@ impl ExercisesLesson {
                 }
             });
             if self.checked[i] {
-                let typed = Quat::from_wxyz(self.answers[i]).cast::<f64>();
-                Self::verdict_ui(ui, s, p.kind, p.check(typed));
+                if form.is_choice() && self.answers[i][0] == 0.0 {
+                    ui.label(s.ex_choose_first);
+                } else {
+                    Self::verdict_ui(ui, s, p.kind, p.check(typed(self.answers[i])));
+                }
             }
             if self.shown[i] {
                 for line in Self::steps(s, p) {
@@ -278,7 +586,7 @@ impl Lesson for ExercisesLesson {
             .filter(|(i, p)| {
                 self.checked[*i]
                     && matches!(
-                        p.check(Quat::from_wxyz(self.answers[*i]).cast()),
+                        p.check(typed(self.answers[*i])),
                         Verdict::Right | Verdict::RightNegated
                     )
             })
@@ -322,24 +630,24 @@ impl Lesson for ExercisesLesson {
                         ui.label(s.ex_how);
                         ui.separator();
                         for (i, p) in problems.iter().enumerate() {
-                            self.exercise_ui(ui, s, i, p);
+                            self.exercise_ui(ui, cx, i, p);
                         }
                     });
             });
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {
-        v.flags("ex", &mut self.kinds);
+        v.growing_flags("ex", &mut self.kinds);
         if !self.kinds.contains(&true) {
-            self.kinds = [true; 5];
+            self.kinds = [true; KINDS];
         }
         v.uint("n", &mut self.count, 1..=MAX as u64);
         v.uint("seed", &mut self.seed, 0..=999_999);
         for (key, answer) in ANSWER_KEYS.into_iter().zip(&mut self.answers) {
-            v.floats(key, answer, -100.0..=100.0);
+            v.floats(key, answer, -720.0..=720.0);
         }
-        v.flags("ck", &mut self.checked);
-        v.flags("sm", &mut self.shown);
+        v.growing_flags("ck", &mut self.checked);
+        v.growing_flags("sm", &mut self.shown);
     }
 }
 
@@ -352,7 +660,8 @@ mod tests {
         let mut lesson = ExercisesLesson::default();
         let kinds: Vec<Kind> = lesson.problems().iter().map(|p| p.kind).collect();
         assert_eq!(kinds, Kind::ALL);
-        lesson.kinds = [false, false, true, false, false];
+        lesson.kinds = [false; KINDS];
+        lesson.kinds[2] = true;
         lesson.count = 3;
         assert!(lesson.problems().iter().all(|p| p.kind == Kind::AxisAngle));
         assert_eq!(lesson.problems(), lesson.problems());
@@ -364,5 +673,19 @@ mod tests {
     #[test]
     fn whole_quaternions_are_written_as_the_lecture_writes_them() {
         assert_eq!(fmt_whole(Quat::new(1.0, -2.0, 0.0, 3.0)), "1 − 2i + 0j + 3k");
+    }
+
+    #[test]
+    fn every_exercise_has_words_and_steps_in_both_languages() {
+        for s in [&crate::i18n::EN, &crate::i18n::FR] {
+            for kind in Kind::ALL {
+                for seed in 0..20 {
+                    let p = Problem::generate(kind, seed);
+                    let prompt = ExercisesLesson::prompt(s, &p);
+                    assert!(!prompt.contains('{'), "{prompt}");
+                    assert!(ExercisesLesson::steps(s, &p).iter().all(|l| !l.contains("NaN")));
+                }
+            }
+        }
     }
 }
