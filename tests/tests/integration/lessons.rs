@@ -510,16 +510,8 @@ fn answer_exercise(
             return;
         }
     };
-    for (label, value) in labels.iter().zip(answer) {
-        h.get_by_label(label).focus();
-        h.run();
-        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-        h.run();
-        h.get_by_label(label).type_text(&format!("{value:.4}"));
-        h.run();
-        h.key_press(egui::Key::Enter);
-        h.run();
-    }
+    let values = answer.map(|v| v as f32);
+    type_fields(h, labels, &values[..labels.len()]);
 }
 
 #[test]
@@ -593,4 +585,92 @@ fn an_attempt_in_french_with_a_wrong_answer_and_its_hint() {
     assert_eq!(texts_with(&h, fr.ex_m_order).len(), 1);
     assert!(h.query_by_label(fr.ex_right).is_some());
     h.snapshot_options("exercises_attempt_fr", &qp_tests::snapshot_options());
+}
+
+/// Types numbers into the labelled fields of the side panel.
+fn type_fields(h: &mut Harness<'static, PlaygroundApp>, labels: &[&str], values: &[f32]) {
+    for (label, value) in labels.iter().zip(values) {
+        h.get_by_label(label).focus();
+        h.run();
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        h.run();
+        h.get_by_label(label).type_text(&format!("{value:.4}"));
+        h.run();
+        h.key_press(egui::Key::Enter);
+        h.run();
+    }
+}
+
+#[test]
+fn predict_then_reveal_hides_q2_q1_until_a_prediction_is_typed() {
+    let s = &qp_app::i18n::EN;
+    let mut h = harness("compose");
+    // The default chain: 90° about x, then 90° about y: Q2·Q1 = (1/2)(1 + i + j − k).
+    assert!(h.state_mut().apply_link("v=1&l=compose&pr=1").is_empty());
+    h.run_steps(2);
+    assert!(
+        texts_with(&h, "Q2·Q1 = ").is_empty(),
+        "Q2·Q1 shown before the prediction"
+    );
+    assert!(texts_with(&h, s.tag(s.single_rotation).as_str()).is_empty());
+    assert_eq!(texts_with(&h, "Predict Q2·Q1 first").len(), 1);
+    // A wrong prediction first, the order swapped (Q1·Q2 = (1/2)(1 + i + j + k)).
+    type_fields(&mut h, &["1", "i", "j", "k"], &[0.5, 0.5, 0.5, 0.5]);
+    h.get_by_label(s.reveal).click();
+    h.run_steps(2);
+    assert!(h.query_by_label(s.predict_wrong).is_some());
+    assert_eq!(
+        texts_with(&h, "The page: Q2·Q1 = (+0.500, +0.500, +0.500, −0.500)").len(),
+        1
+    );
+    assert!(
+        h.state_mut()
+            .link()
+            .contains("&pr=1&pg=0.5,0.5,0.5,0.5&rv=1")
+    );
+    h.get_by_label(s.predict_again).click();
+    h.run_steps(2);
+    type_fields(&mut h, &["k"], &[-0.5]);
+    h.get_by_label(s.reveal).click();
+    h.run_steps(2);
+    assert!(h.query_by_label(s.predict_right).is_some());
+    assert_eq!(
+        texts_with(&h, "Q2·Q1 = ").len(),
+        3,
+        "the prediction, the answer, the values"
+    );
+    h.snapshot_options("compose_predicted", &qp_tests::snapshot_options());
+}
+
+#[test]
+fn predict_then_reveal_hides_u_prime_and_slerp_half_way() {
+    let s = &qp_app::i18n::EN;
+    let mut h = harness("rotate");
+    // 180° about z: U = (0, 1.3, 0.5) becomes (0, −1.3, 0.5).
+    assert!(
+        h.state_mut()
+            .apply_link("v=1&l=rotate&n=0,0,1&a=180&pr=1")
+            .is_empty()
+    );
+    h.run_steps(2);
+    assert!(texts_with(&h, "U′ = Q(0+U)Q*").is_empty());
+    type_fields(&mut h, &["U′x", "U′y", "U′z"], &[0.0, -1.3, 0.5]);
+    h.get_by_label(s.reveal).click();
+    h.run_steps(2);
+    assert!(h.query_by_label(s.predict_right).is_some());
+    assert_eq!(texts_with(&h, "U′ = Q(0+U)Q*").len(), 1);
+    // Interpolation: from the identity to 90° about z, slerp half-way is 45° about z.
+    let mut h = harness("interpolate");
+    assert!(
+        h.state_mut()
+            .apply_link("v=1&l=interpolate&a=0,0,1,0&b=0,0,1,90&pr=1")
+            .is_empty()
+    );
+    h.run_steps(2);
+    assert_eq!(texts_with(&h, "Predict slerp q(1/2) first").len(), 1);
+    let (c, sn) = (22.5_f32.to_radians().cos(), 22.5_f32.to_radians().sin());
+    type_fields(&mut h, &["1", "i", "j", "k"], &[c, 0.0, 0.0, sn]);
+    h.get_by_label(s.reveal).click();
+    h.run_steps(2);
+    assert!(h.query_by_label(s.predict_right).is_some());
 }

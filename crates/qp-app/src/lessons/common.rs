@@ -305,6 +305,101 @@ pub fn add_vector_and_image(scene: &mut Scene, u: Vec3<f32>, image: Vec3<f32>, i
     ));
 }
 
+/// "Predict, then reveal" (link key `pr`): a lesson hides one answer until the student has
+/// typed a prediction and pressed Reveal, then shows the two side by side.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Prediction<const N: usize> {
+    /// The lesson asks for a prediction.
+    pub on: bool,
+    /// The numbers predicted.
+    pub guess: [f32; N],
+    /// The answer is shown.
+    pub revealed: bool,
+}
+
+impl<const N: usize> Default for Prediction<N> {
+    fn default() -> Self {
+        Self {
+            on: false,
+            guess: [0.0; N],
+            revealed: false,
+        }
+    }
+}
+
+impl<const N: usize> Prediction<N> {
+    /// Whether the lesson must hide its answer now.
+    #[must_use]
+    pub fn hides(&self) -> bool {
+        self.on && !self.revealed
+    }
+
+    /// The teacher's switch; turning it on (or off) forgets the prediction.
+    pub fn toggle_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
+        if ui.checkbox(&mut self.on, s.predict_toggle).changed() {
+            self.guess = [0.0; N];
+            self.revealed = false;
+        }
+    }
+
+    /// While hidden: the fields for the prediction of `what` and Reveal. Once revealed: the
+    /// prediction beside `answer`, whether they agree (`agree`), and Predict again.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        s: &'static Strings,
+        what: &str,
+        labels: &[&str],
+        answer: [f32; N],
+        agree: impl Fn([f32; N], [f32; N]) -> bool,
+    ) {
+        if !self.on {
+            return;
+        }
+        let tuple = |v: [f32; N]| crate::num::signed_tuple(s, v.map(f64::from), 3);
+        if self.revealed {
+            ui.monospace(format!(
+                "{} {what} = {}",
+                s.tag(s.predict_yours),
+                tuple(self.guess)
+            ));
+            ui.monospace(format!(
+                "{} {what} = {}",
+                s.tag(s.predict_page),
+                tuple(answer)
+            ));
+            if agree(self.guess, answer) {
+                ui.colored_label(crate::style::palette::HOLDS, s.predict_right);
+            } else {
+                ui.colored_label(ui.visuals().error_fg_color, s.predict_wrong);
+            }
+            if ui.button(s.predict_again).clicked() {
+                self.revealed = false;
+            }
+        } else {
+            ui.strong(s.predict_first.replace("{what}", what));
+            number_row(ui, s, &mut self.guess, labels, -10.0..=10.0);
+            if ui.button(s.reveal).clicked() {
+                self.revealed = true;
+            }
+        }
+    }
+
+    /// The prediction as a link stores it: `pr` (on), `pg` (the numbers), `rv` (revealed).
+    pub fn visit(&mut self, v: &mut dyn crate::link::Visitor) {
+        v.flag("pr", &mut self.on);
+        v.floats("pg", &mut self.guess, -10.0..=10.0);
+        v.flag("rv", &mut self.revealed);
+    }
+}
+
+/// Whether two quaternions' numbers agree to 0.01 in every component, either sign (the same
+/// rotation).
+#[must_use]
+pub fn same_rotation_numbers(a: [f32; 4], b: [f32; 4]) -> bool {
+    Quat::from_wxyz(a).same_rotation(Quat::from_wxyz(b), 0.01)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

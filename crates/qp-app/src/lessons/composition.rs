@@ -52,6 +52,8 @@ pub struct CompositionLesson {
     /// Which views are drawn: the chain as set, and reversed (at least one; a slide may
     /// show one alone).
     views: [bool; 2],
+    /// "Predict, then reveal": Q2·Q1 and its single rotation hidden until predicted.
+    predict: common::Prediction<4>,
 }
 
 impl Default for CompositionLesson {
@@ -68,6 +70,7 @@ impl Default for CompositionLesson {
             cameras: [OrbitCamera::default(); 2],
             unlinked: false,
             views: [true; 2],
+            predict: common::Prediction::default(),
         }
     }
 }
@@ -129,9 +132,12 @@ impl CompositionLesson {
                 .map(|&i| self.chain[i].quat)
                 .collect::<Vec<_>>(),
         );
-        scene
-            .items
-            .push(common::aeroplane(common::world_from_body(end), 0.22));
+        let hidden = self.predict.hides();
+        if !hidden {
+            scene
+                .items
+                .push(common::aeroplane(common::world_from_body(end), 0.22));
+        }
         let m = common::world_from_body(q);
         scene.items.push(common::aeroplane(m, 1.0));
         scene.add_body_axes(&m, 1.3);
@@ -140,7 +146,9 @@ impl CompositionLesson {
         } else {
             crate::style::palette::AXIS_N
         };
-        common::add_axis(&mut scene, axis, colour);
+        if !(single && hidden) {
+            common::add_axis(&mut scene, axis, colour);
+        }
         scene
     }
 
@@ -208,6 +216,12 @@ impl Lesson for CompositionLesson {
         let n = self.chain.len();
         let total = product(&self.quats());
         let single = total.to_axis_angle();
+        if self.predict.hides() {
+            return vec![egui::RichText::new(format!(
+                "t = {}",
+                crate::num::fixed(s, self.timeline.t, 2)
+            ))];
+        }
         vec![
             egui::RichText::new(format!(
                 "{} = {}",
@@ -292,16 +306,29 @@ impl Lesson for CompositionLesson {
                 }
             }
         });
+        self.predict.toggle_ui(ui, s);
         ui.separator();
         let qs = self.quats();
         let forward = product(&qs);
+        let n = qs.len();
+        self.predict.ui(
+            ui,
+            s,
+            &Self::names(n),
+            &["1", "i", "j", "k"],
+            forward.to_wxyz(),
+            common::same_rotation_numbers,
+        );
+        if self.predict.hides() {
+            legend(ui, s);
+            return;
+        }
         let mut reversed_qs = qs.clone();
         reversed_qs.reverse();
         let backward = product(&reversed_qs);
         let matrix = qs
             .iter()
             .fold(qp_core::Mat3::identity(), |acc, q| q.to_mat3() * acc);
-        let n = qs.len();
         let reversed_name: String = (1..=n)
             .map(|i| format!("Q{i}"))
             .collect::<Vec<_>>()
@@ -329,19 +356,7 @@ impl Lesson for CompositionLesson {
         let same = forward.same_rotation(backward, 1e-4);
         ui.label(if same { s.order_same } else { s.order_differs });
         ui.label(s.matrix_sign_note);
-        egui::CollapsingHeader::new(s.legend)
-            .default_open(true)
-            .show(ui, |ui| {
-                for line in [
-                    s.legend_axes,
-                    s.compose_legend_axis,
-                    s.compose_legend_ghost,
-                    s.compose_legend_path,
-                    s.legend_plane,
-                ] {
-                    ui.label(line);
-                }
-            });
+        legend(ui, s);
     }
 
     fn central(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
@@ -416,7 +431,24 @@ impl Lesson for CompositionLesson {
         if self.cameras[1] != OrbitCamera::default() {
             self.unlinked = true;
         }
+        self.predict.visit(v);
     }
+}
+
+fn legend(ui: &mut egui::Ui, s: &'static Strings) {
+    egui::CollapsingHeader::new(s.legend)
+        .default_open(true)
+        .show(ui, |ui| {
+            for line in [
+                s.legend_axes,
+                s.compose_legend_axis,
+                s.compose_legend_ghost,
+                s.compose_legend_path,
+                s.legend_plane,
+            ] {
+                ui.label(line);
+            }
+        });
 }
 
 #[cfg(test)]

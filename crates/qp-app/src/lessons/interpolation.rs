@@ -135,6 +135,8 @@ pub struct InterpolationLesson {
     timeline: Timeline,
     camera: OrbitCamera,
     curves: Curves,
+    /// "Predict, then reveal": slerp's q(1/2) and the in-between pictures hidden until predicted.
+    predict: common::Prediction<4>,
 }
 
 impl Default for InterpolationLesson {
@@ -155,6 +157,7 @@ impl Default for InterpolationLesson {
             timeline: Timeline::new(1.0, 0.25, 0.05),
             camera: OrbitCamera::default(),
             curves: Curves::default(),
+            predict: common::Prediction::default(),
             page: Shown::Slerp,
             paged: None,
         }
@@ -270,6 +273,9 @@ impl InterpolationLesson {
         scene
             .items
             .push(common::aeroplane(common::world_from_body(q1), 0.18));
+        if self.predict.hides() {
+            return scene;
+        }
         let solo = methods.len() == 1;
         for &m in methods {
             scene
@@ -428,6 +434,9 @@ impl Lesson for InterpolationLesson {
             "t = {}",
             crate::num::fixed(s, t, 3)
         ))];
+        if self.predict.hides() && !self.keyframe_mode {
+            return lines;
+        }
         if self.keyframe_mode {
             if let Some(spline) = self.squad() {
                 let last = (self.keys.len() - 1) as f64;
@@ -546,6 +555,7 @@ impl Lesson for InterpolationLesson {
         common::visit_turns(v, "k", &mut self.keys, 3..=crate::link::MAX_TURNS);
         self.timeline.visit_link(v);
         super::visit_camera(v, "c", &mut self.camera);
+        self.predict.visit(v);
     }
 }
 
@@ -577,6 +587,16 @@ impl InterpolationLesson {
             crate::num::signed(s, dot, 3),
             if dot < 0.0 { s.dot_negative } else { "" }
         ));
+        self.predict.toggle_ui(ui, s);
+        let half = self.rotation_at(Shown::Slerp, 0.5).cast::<f32>();
+        self.predict.ui(
+            ui,
+            s,
+            "slerp q(1/2)",
+            &["1", "i", "j", "k"],
+            half.to_wxyz(),
+            common::same_rotation_numbers,
+        );
         ui.separator();
         for (i, m) in Shown::ALL.into_iter().enumerate() {
             ui.horizontal_wrapped(|ui| {

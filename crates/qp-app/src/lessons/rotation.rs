@@ -26,6 +26,8 @@ pub struct RotationLesson {
     negate: bool,
     /// The vector U that the sandwich Q(0+U)Q* turns into U'.
     u: [f32; 3],
+    /// "Predict, then reveal": U′ hidden until predicted.
+    predict: common::Prediction<3>,
 }
 
 impl Default for RotationLesson {
@@ -44,6 +46,7 @@ impl Default for RotationLesson {
             error: None,
             negate: false,
             u: [0.0, 1.3, 0.5],
+            predict: common::Prediction::default(),
         }
     }
 }
@@ -73,9 +76,15 @@ impl RotationLesson {
             .items
             .push(common::aeroplane(common::world_from_body(q), 1.0));
         common::add_axis(&mut scene, self.axis, crate::style::palette::AXIS_N);
-        // U (white) and its image U' (cyan), with the arc U' sweeps about N.
+        // U (white) and its image U' (cyan), with the arc U' sweeps about N; U alone while
+        // the student predicts U'.
         let u = Vec3::from_array(self.u);
-        if u.length() > 1e-3 {
+        if u.length() > 1e-3 && self.predict.hides() {
+            let white = [1.0, 1.0, 1.0, 1.0];
+            scene
+                .items
+                .push(qp_render::DrawItem::arrow(Vec3::ZERO, u, u.length(), white));
+        } else if u.length() > 1e-3 {
             common::add_vector_and_image(&mut scene, u, self.u_image(), u.length());
             let arc = common::swept_arc(self.axis, self.angle(), u);
             scene.add_polyline(&arc, 0.012, common::rgba(crate::style::palette::IMAGE));
@@ -191,11 +200,22 @@ impl Lesson for RotationLesson {
         });
         ui.add_space(6.0);
         let v = self.u_image();
-        ui.label(format!(
-            "U = {}, U′ = Q(0+U)Q* = {}",
-            crate::num::signed_tuple(s, self.u.map(f64::from), 2),
-            crate::num::signed_tuple(s, v.to_array().map(f64::from), 3)
-        ));
+        self.predict.toggle_ui(ui, s);
+        if self.predict.hides() {
+            ui.label(format!(
+                "U = {}",
+                crate::num::signed_tuple(s, self.u.map(f64::from), 2)
+            ));
+        } else {
+            ui.label(format!(
+                "U = {}, U′ = Q(0+U)Q* = {}",
+                crate::num::signed_tuple(s, self.u.map(f64::from), 2),
+                crate::num::signed_tuple(s, v.to_array().map(f64::from), 3)
+            ));
+        }
+        self.predict.ui(ui, s, "U′", &["U′x", "U′y", "U′z"], v.to_array(), |a, b| {
+            Vec3::from_array(a).max_abs_diff(Vec3::from_array(b)) <= 0.01
+        });
         ui.strong(if self.negate {
             s.quaternion_negated
         } else {
@@ -237,6 +257,7 @@ impl Lesson for RotationLesson {
         v.float("sp", &mut self.timeline.speed, 5.0..=360.0);
         self.timeline.t = self.timeline.t.clamp(0.0, self.timeline.end);
         super::visit_camera(v, "c", &mut self.camera);
+        self.predict.visit(v);
         // The axis follows the entry when it is valid (a zero entry keeps the last axis).
         if let Ok(n) =
             Vec3::new(self.axis_input[0], self.axis_input[1], self.axis_input[2]).normalize()
