@@ -414,7 +414,7 @@ const COMMANDS = {
     handle.step(n);
   },
   "qp:reset": () => handle.reset(),
-  "qp:get": () => ({ link: handle.link() }),
+  "qp:get": () => ({ link: handle.link(), values: handle.keyValues().split("\n").filter((line) => line) }),
 };
 
 function listenToHost() {

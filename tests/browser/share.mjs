@@ -25,6 +25,25 @@ async function still(page) {
   return stillShot(page);
 }
 
+/** The page's own answer to `qp:get` (posted to itself, as a host would to its frame). */
+async function selfState(page) {
+  return page.evaluate(
+    () =>
+      new Promise((resolve, reject) => {
+        const id = Math.random();
+        const timer = setTimeout(() => reject(new Error("no answer to qp:get")), 5000);
+        window.addEventListener("message", function onMessage(e) {
+          if (e.data && e.data.id === id && e.data.type === "qp:state") {
+            window.removeEventListener("message", onMessage);
+            clearTimeout(timer);
+            resolve(e.data);
+          }
+        });
+        window.postMessage({ type: "qp:get", id }, window.location.origin);
+      }),
+  );
+}
+
 /** Sends `message` from the host page to the first embedded playground and waits for its answer. */
 async function ask(page, message) {
   return page.evaluate(
@@ -351,6 +370,47 @@ export async function shareSuite(URL_BASE, check) {
       await until("the button did not leave full screen", () => document.fullscreenElement === null);
       assert(problems.pageErrors.length === 0 && problems.consoleErrors.length === 0, `errors ${problems.consoleErrors} ${problems.pageErrors}`);
       await page.close();
+    });
+    await check("exercises: answers typed in the page are marked as natively, and the attempt link reopens with the same marks", async () => {
+      // tests/browser/exercise.json is written by the native test that says what the native page shows.
+      const fixture = JSON.parse(fs.readFileSync(path.join(here, "exercise.json"), "utf8"));
+      await browser.context.grantPermissions(["clipboard-read", "clipboard-write"], { origin: ORIGIN });
+      const page = await browser.context.newPage();
+      await page.goto(URL_BASE + "#" + fixture.link);
+      await waitForFrames(page, 2);
+      const values = async () => (await selfState(page)).values;
+      const answer = async (numbers) => {
+        for (const [label, value] of [["1", numbers[0]], ["i", numbers[1]], ["j", numbers[2]], ["k", numbers[3]]]) {
+          await press(page, label);
+          await page.keyboard.press("Control+A");
+          await page.keyboard.type(value);
+          await page.keyboard.press("Enter");
+          await page.waitForTimeout(100);
+        }
+        await press(page, "Check");
+        await page.waitForTimeout(300);
+      };
+      await answer(fixture.mistake);
+      const mistake = await values();
+      assert(JSON.stringify(mistake) === JSON.stringify(fixture.mistake_says), `after the mistake: ${JSON.stringify(mistake)}`);
+      await answer(fixture.answer);
+      const right = await values();
+      assert(JSON.stringify(right) === JSON.stringify(fixture.answer_says), `after the answer: ${JSON.stringify(right)}`);
+      // What Copy link copies is the page's link; headless Chromium's clipboard may stay empty.
+      await press(page, "Copy link");
+      await page.waitForTimeout(300);
+      const link = URL_BASE + "#" + (await selfState(page)).link;
+      const clipboard = await page.evaluate(() => navigator.clipboard.readText().catch(() => ""));
+      assert(clipboard === "" || clipboard.endsWith(link.slice(link.indexOf("#"))), `copied ${clipboard}, the page's link is ${link}`);
+      const copied = link;
+      assert(copied.includes("l=exercises") && copied.includes("ck=1"), `copied ${copied}`);
+      await page.close();
+      const again = await browser.context.newPage();
+      await again.goto(copied);
+      await waitForFrames(again, 2);
+      const reopened = (await selfState(again)).values;
+      assert(JSON.stringify(reopened) === JSON.stringify(fixture.answer_says), `reopened: ${JSON.stringify(reopened)}`);
+      await again.close();
     });
     await check("render: browser screenshots of the links the native renderer is compared with", async () => {
       const dir = process.env.QP_SHOTS || path.resolve(here, "../../target/qp-browser-shots");

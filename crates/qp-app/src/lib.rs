@@ -286,6 +286,18 @@ impl PlaygroundApp {
         self.lessons[self.current].id()
     }
 
+    /// The few values the current lesson shows (an embed's `vals=1`), one line each: for
+    /// tests and host pages that read them.
+    #[must_use]
+    pub fn key_value_lines(&self) -> Vec<String> {
+        let s = self.lang.strings();
+        self.lessons[self.current]
+            .key_values(s)
+            .iter()
+            .map(|line| line.text().to_owned())
+            .collect()
+    }
+
     /// The share-link fragment of the current state (without `#`); see [`link`].
     #[must_use]
     pub fn link(&mut self) -> String {

@@ -648,6 +648,14 @@ impl WebHandle {
         self.with_app(|app| app.inner.link()).unwrap_or_default()
     }
 
+    /// The few values the lesson shows (an embed's `vals=1`), one per line: a test hook.
+    #[wasm_bindgen(js_name = keyValues)]
+    #[must_use]
+    pub fn key_values(&self) -> String {
+        self.with_app(|app| app.inner.key_value_lines().join("\n"))
+            .unwrap_or_default()
+    }
+
     /// Gives a finger's touches to the host page (`true`: it scrolls) or to the view.
     #[wasm_bindgen(js_name = setTouchGated)]
     pub fn set_touch_gated(&self, gated: bool) {

@@ -674,3 +674,68 @@ fn predict_then_reveal_hides_u_prime_and_slerp_half_way() {
     h.run_steps(2);
     assert!(h.query_by_label(s.predict_right).is_some());
 }
+
+/// `text` as a JSON string.
+fn json_string(text: &str) -> String {
+    let mut out = String::from("\"");
+    for c in text.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if u32::from(c) < 0x20 => out.push_str(&format!("\\u{:04x}", u32::from(c))),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// The exercise the browser suite answers in Chromium (`tests/browser/exercise.json`): its
+/// link, the numbers of a mistake and of the answer, and what this native page says of
+/// each. The browser must say the same; `UPDATE_SNAPSHOTS=1` rewrites the file.
+#[test]
+fn the_browser_exercise_is_what_the_native_page_says() {
+    use qp_core::exercise::{Kind, Problem};
+    let p = Problem::generate(Kind::Compose, 5 * 100);
+    let [q1, q2] = p.operands;
+    let link = "v=1&l=exercises&ex=00010&n=1&seed=5";
+    let numbers = |q: [f64; 4]| q.map(|c| format!("{c:.4}"));
+    let mistake = numbers((q1 * q2).to_wxyz());
+    let answer = numbers(p.answer());
+    let says = |typed: &[String; 4]| {
+        let mut h = harness("exercises");
+        let attempt = format!("{link}&a0={}&ck=1", typed.join(","));
+        assert!(h.state_mut().apply_link(&attempt).is_empty(), "{attempt}");
+        h.run_steps(2);
+        h.state().key_value_lines()
+    };
+    let list = |items: &[String]| {
+        let quoted: Vec<String> = items.iter().map(|t| json_string(t)).collect();
+        format!("[{}]", quoted.join(", "))
+    };
+    let (mistake_says, answer_says) = (says(&mistake), says(&answer));
+    assert!(
+        mistake_says[1].contains(qp_app::i18n::EN.ex_m_order),
+        "{mistake_says:?}"
+    );
+    assert_eq!(answer_says[0], "Right so far: 1 of 1");
+    let json = format!(
+        "{{\n  \"link\": {},\n  \"mistake\": {},\n  \"mistake_says\": {},\n  \"answer\": {},\n  \"answer_says\": {}\n}}\n",
+        json_string(link),
+        list(&mistake),
+        list(&mistake_says),
+        list(&answer),
+        list(&answer_says)
+    );
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("browser/exercise.json");
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+        std::fs::write(&path, &json).expect("write the fixture");
+    }
+    let stored = std::fs::read_to_string(&path).unwrap_or_default();
+    assert_eq!(
+        stored,
+        json,
+        "run with UPDATE_SNAPSHOTS=1 to rewrite {}",
+        path.display()
+    );
+}

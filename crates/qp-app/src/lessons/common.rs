@@ -249,12 +249,12 @@ pub fn visit_turn(v: &mut dyn crate::link::Visitor, key: &'static str, input: &m
 
 /// A row of labelled number fields (labels such as `["1", "i", "j", "k"]`), each in `range`,
 /// a drag moving by 0.02 a point (which also sets the two decimals shown); true when one
-/// changed.
+/// changed. The browser tests find the first field of each label by it.
 pub fn number_row(
     ui: &mut egui::Ui,
     s: &Strings,
     values: &mut [f32],
-    labels: &[&str],
+    labels: &[&'static str],
     range: std::ops::RangeInclusive<f32>,
 ) -> bool {
     number_row_with_speed(ui, s, values, labels, range, 0.02)
@@ -265,7 +265,7 @@ pub fn number_row_with_speed(
     ui: &mut egui::Ui,
     s: &Strings,
     values: &mut [f32],
-    labels: &[&str],
+    labels: &[&'static str],
     range: std::ops::RangeInclusive<f32>,
     speed: f64,
 ) -> bool {
@@ -273,15 +273,16 @@ pub fn number_row_with_speed(
     ui.horizontal_wrapped(|ui| {
         for (x, label) in values.iter_mut().zip(labels) {
             let l = ui.label(*label);
-            changed |= ui
+            let field = ui
                 .add(
                     crate::num::drag_value(s, x)
                         .speed(speed)
                         .range(range.clone())
                         .max_decimals(3),
                 )
-                .labelled_by(l.id)
-                .changed();
+                .labelled_by(l.id);
+            crate::share::label_widget(ui, label, field.rect);
+            changed |= field.changed();
         }
     });
     changed
@@ -349,7 +350,7 @@ impl<const N: usize> Prediction<N> {
         ui: &mut egui::Ui,
         s: &'static Strings,
         what: &str,
-        labels: &[&str],
+        labels: &[&'static str],
         answer: [f32; N],
         agree: impl Fn([f32; N], [f32; N]) -> bool,
     ) {

@@ -17,6 +17,12 @@ const MAX: usize = 12;
 const ANSWER_KEYS: [&str; MAX] = [
     "a0", "a1", "a2", "a3", "a4", "a5", "a6", "a7", "a8", "a9", "a10", "a11",
 ];
+/// The link keys of each exercise's variant ("Other numbers" for that one alone).
+const VARIANT_KEYS: [&str; MAX] = [
+    "v0", "v1", "v2", "v3", "v4", "v5", "v6", "v7", "v8", "v9", "v10", "v11",
+];
+/// How many variants an exercise has before they repeat.
+const VARIANTS: u64 = 10_000;
 /// How many kinds there are.
 const KINDS: usize = Kind::ALL.len();
 /// The letters of a pick exercise's three pictures.
@@ -30,6 +36,8 @@ pub struct ExercisesLesson {
     count: u64,
     /// The numbers' seed: the same seed gives every student the same numbers.
     seed: u64,
+    /// Each exercise's variant: a teacher picks one exercise's numbers without the others'.
+    variants: [u64; MAX],
     /// The numbers typed or the choice made, as the kind's [`Form`] says.
     answers: [[f32; 4]; MAX],
     /// Which answers were checked.
@@ -46,6 +54,7 @@ impl Default for ExercisesLesson {
             kinds: [true; KINDS],
             count: KINDS as u64,
             seed: 1,
+            variants: [0; MAX],
             answers: [[0.0; 4]; MAX],
             checked: [false; MAX],
             shown: [false; MAX],
@@ -198,8 +207,12 @@ impl ExercisesLesson {
             .zip(self.kinds)
             .filter_map(|(k, on)| on.then_some(k))
             .collect();
+        // seed·100 + i < 10⁸: a variant moves the exercise to numbers no other one has.
         (0..self.count as usize)
-            .map(|i| Problem::generate(kinds[i % kinds.len()], self.seed * 100 + i as u64))
+            .map(|i| {
+                let seed = self.seed * 100 + i as u64 + self.variants[i] * 100_000_000;
+                Problem::generate(kinds[i % kinds.len()], seed)
+            })
             .collect()
     }
 
@@ -207,6 +220,14 @@ impl ExercisesLesson {
         self.answers = [[0.0; 4]; MAX];
         self.checked = [false; MAX];
         self.shown = [false; MAX];
+    }
+
+    /// Other numbers for exercise `i` alone, its answer forgotten.
+    fn next_variant(&mut self, i: usize) {
+        self.variants[i] = (self.variants[i] + 1) % VARIANTS;
+        self.answers[i] = [0.0; 4];
+        self.checked[i] = false;
+        self.shown[i] = false;
     }
 
     fn prompt(s: &'static Strings, p: &Problem) -> String {
@@ -369,18 +390,25 @@ impl ExercisesLesson {
         }
     }
 
+    /// What the page says of a checked answer, in one line.
+    fn verdict_text(s: &'static Strings, verdict: Verdict) -> String {
+        match verdict {
+            Verdict::Right => s.ex_right.to_owned(),
+            Verdict::RightNegated => s.ex_right_negated.to_owned(),
+            Verdict::Wrong(Some(m)) => format!("{} {}", s.ex_wrong, mistake_text(s, m)),
+            Verdict::Wrong(None) => s.ex_wrong_plain.to_owned(),
+        }
+    }
+
     fn verdict_ui(ui: &mut egui::Ui, s: &'static Strings, kind: Kind, verdict: Verdict) {
         let good = crate::style::palette::HOLDS;
         let bad = ui.visuals().error_fg_color;
         match verdict {
-            Verdict::Right => {
-                ui.colored_label(good, s.ex_right);
-            }
-            Verdict::RightNegated => {
-                ui.colored_label(good, s.ex_right_negated);
+            Verdict::Right | Verdict::RightNegated => {
+                ui.colored_label(good, Self::verdict_text(s, verdict));
             }
             Verdict::Wrong(Some(m)) => {
-                ui.colored_label(bad, format!("{} {}", s.ex_wrong, mistake_text(s, m)));
+                ui.colored_label(bad, Self::verdict_text(s, verdict));
                 let title = lesson_of(s, kind, m);
                 if ui.link(s.ex_see.replace("{lesson}", title)).clicked()
                     && let Some(id) = super::id_of_title(s, title)
@@ -389,9 +417,36 @@ impl ExercisesLesson {
                 }
             }
             Verdict::Wrong(None) => {
-                ui.colored_label(bad, s.ex_wrong_plain);
+                ui.colored_label(bad, Self::verdict_text(s, verdict));
             }
         }
+    }
+
+    /// The score and, for each checked answer, what the page said (an embed's `vals=1`).
+    fn marks(&self, s: &'static Strings) -> Vec<String> {
+        let problems = self.problems();
+        let mut right = 0;
+        let mut lines = Vec::new();
+        for (i, p) in problems.iter().enumerate() {
+            if !self.checked[i] {
+                continue;
+            }
+            let verdict = p.check(typed(self.answers[i]));
+            if matches!(verdict, Verdict::Right | Verdict::RightNegated) {
+                right += 1;
+            }
+            let said = if p.kind.form().is_choice() && self.answers[i][0] == 0.0 {
+                s.ex_choose_first.to_owned()
+            } else {
+                Self::verdict_text(s, verdict)
+            };
+            lines.push(format!("{}. {said}", i + 1));
+        }
+        let score = s
+            .ex_score
+            .replace("{right}", &right.to_string())
+            .replace("{count}", &problems.len().to_string());
+        std::iter::once(score).chain(lines).collect()
     }
 
     /// The fields or buttons of an answer; true when it changed.
@@ -543,11 +598,16 @@ impl ExercisesLesson {
                 self.checked[i] = false;
             }
             ui.horizontal_wrapped(|ui| {
-                if ui.button(s.ex_check).clicked() {
+                let check = ui.button(s.ex_check);
+                crate::share::label_widget(ui, s.ex_check, check.rect);
+                if check.clicked() {
                     self.checked[i] = true;
                 }
                 if ui.button(s.ex_show).clicked() {
                     self.shown[i] = true;
+                }
+                if ui.small_button(s.ex_other_numbers).clicked() {
+                    self.next_variant(i);
                 }
             });
             if self.checked[i] {
@@ -576,26 +636,15 @@ impl Lesson for ExercisesLesson {
         s.ex_title
     }
 
+    fn key_values(&self, s: &'static Strings) -> Vec<egui::RichText> {
+        self.marks(s).into_iter().map(egui::RichText::new).collect()
+    }
+
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.ex_intro);
-        let problems = self.problems();
-        let right = problems
-            .iter()
-            .enumerate()
-            .filter(|(i, p)| {
-                self.checked[*i]
-                    && matches!(
-                        p.check(typed(self.answers[*i])),
-                        Verdict::Right | Verdict::RightNegated
-                    )
-            })
-            .count();
-        ui.strong(
-            s.ex_score
-                .replace("{right}", &right.to_string())
-                .replace("{count}", &problems.len().to_string()),
-        );
+        let score = self.marks(s).swap_remove(0);
+        ui.strong(score);
         ui.separator();
         ui.strong(s.ex_teacher);
         let before = (self.kinds, self.count, self.seed);
@@ -610,6 +659,7 @@ impl Lesson for ExercisesLesson {
         ui.add(num::slider(s, &mut self.count, 1..=MAX as u64).text(s.ex_count));
         if ui.button(s.ex_new_numbers).clicked() {
             self.seed = (self.seed + 1) % 1_000_000;
+            self.variants = [0; MAX];
         }
         if (self.kinds, self.count, self.seed) != before {
             self.forget_answers();
@@ -643,6 +693,9 @@ impl Lesson for ExercisesLesson {
         }
         v.uint("n", &mut self.count, 1..=MAX as u64);
         v.uint("seed", &mut self.seed, 0..=999_999);
+        for (key, variant) in VARIANT_KEYS.into_iter().zip(&mut self.variants) {
+            v.uint(key, variant, 0..=VARIANTS - 1);
+        }
         for (key, answer) in ANSWER_KEYS.into_iter().zip(&mut self.answers) {
             v.floats(key, answer, -720.0..=720.0);
         }
@@ -668,6 +721,12 @@ mod tests {
         let first = lesson.problems();
         lesson.seed += 1;
         assert_ne!(lesson.problems(), first);
+        // Other numbers for the second exercise alone.
+        let before = lesson.problems();
+        lesson.next_variant(1);
+        let after = lesson.problems();
+        assert_eq!((before[0], before[2]), (after[0], after[2]));
+        assert_ne!(before[1], after[1]);
     }
 
     #[test]
