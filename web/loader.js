@@ -124,6 +124,13 @@ function filterEguiTexturesInHardware() {
   }
 }
 
+/** The bytes of an inline script of the offline page: base64 of gzip (see `cargo xtask dist`). */
+async function inflate(script) {
+  const packed = Uint8Array.from(atob(script.textContent.trim()), (c) => c.charCodeAt(0));
+  const stream = new Blob([packed]).stream().pipeThrough(new DecompressionStream("gzip"));
+  return new Response(stream).arrayBuffer();
+}
+
 async function main() {
   filterEguiTexturesInHardware();
   watchWebGpuDevices();
@@ -131,11 +138,11 @@ async function main() {
   try {
     performance.mark("qp-fetch-start");
     const bindings = inlineBindings
-      ? await import(URL.createObjectURL(new Blob([inlineBindings.textContent], { type: "text/javascript" })))
+      ? await import(URL.createObjectURL(new Blob([await inflate(inlineBindings)], { type: "text/javascript" })))
       : await import("../pkg/qp_web.js");
     ({ default: init, WebHandle } = bindings);
     bytes = inlineWasm
-      ? Uint8Array.from(atob(inlineWasm.textContent.trim()), (c) => c.charCodeAt(0))
+      ? new Uint8Array(await inflate(inlineWasm))
       : await fetchWithProgress(new URL("../pkg/qp_web_bg.wasm", import.meta.url));
     performance.mark("qp-fetched");
     $("qp-progress-text").textContent = text.starting;

@@ -12,6 +12,12 @@ pub const TOUCH_TEXT_SCALE: f32 = 1.15;
 pub const TOUCH_TARGET: f32 = 36.0;
 /// The name of the project's font of missing mathematical glyphs.
 const MATH_FONT: &str = "qp-math";
+/// egui's proportional font, subset.
+const UBUNTU: &str = "Ubuntu-Light";
+/// egui's monospace font, subset.
+const HACK: &str = "Hack";
+/// egui's own icons (`egui::special_emojis`), whole: 3 KB.
+const ICONS: &str = "egui-icons";
 /// Text on the dark panels: 10.7:1 against them (WCAG AAA asks 7:1 for body text).
 pub const TEXT: egui::Color32 = egui::Color32::from_gray(205);
 /// Weak text (disabled controls, hints): 7.1:1.
@@ -70,34 +76,67 @@ pub mod palette {
     ];
 }
 
+/// egui's fonts (Ubuntu Light, Hack, its icons) subset by `build.rs` to the scripts the page
+/// writes, and the project's own math font.
+///
+/// egui's proportional font lacks → ⁻ ‖ ′; its monospace font (Hack) has them, so it is the
+/// proportional family's fallback. Neither has ᵀ, and Hack's ′ is a letter wide: the
+/// project's own font (`assets/qp-math.ttf`, 760 bytes, written by `make_math_font.py`) draws
+/// those two, before Hack in proportional text. The order and the icon font's scale are
+/// egui's own.
+#[must_use]
+pub fn fonts() -> egui::FontDefinitions {
+    use std::sync::Arc;
+    let font = |bytes: &'static [u8]| Arc::new(egui::FontData::from_static(bytes));
+    let mut fonts = egui::FontDefinitions::empty();
+    fonts.font_data.insert(
+        UBUNTU.to_owned(),
+        font(include_bytes!(concat!(
+            env!("OUT_DIR"),
+            "/Ubuntu-Light.subset.ttf"
+        ))),
+    );
+    fonts.font_data.insert(
+        HACK.to_owned(),
+        font(include_bytes!(concat!(
+            env!("OUT_DIR"),
+            "/Hack-Regular.subset.ttf"
+        ))),
+    );
+    fonts.font_data.insert(
+        ICONS.to_owned(),
+        Arc::new(
+            egui::FontData::from_static(include_bytes!(concat!(
+                env!("OUT_DIR"),
+                "/egui-icons.ttf"
+            )))
+            .tweak(egui::FontTweak {
+                scale: 0.90,
+                ..Default::default()
+            }),
+        ),
+    );
+    fonts.font_data.insert(
+        MATH_FONT.to_owned(),
+        font(include_bytes!("../assets/qp-math.ttf")),
+    );
+    let names = |list: &[&str]| list.iter().map(|&n| n.to_owned()).collect::<Vec<_>>();
+    fonts.families.insert(
+        egui::FontFamily::Proportional,
+        names(&[UBUNTU, ICONS, MATH_FONT, HACK]),
+    );
+    fonts.families.insert(
+        egui::FontFamily::Monospace,
+        names(&[HACK, UBUNTU, ICONS, MATH_FONT]),
+    );
+    fonts
+}
+
 /// The theme, fonts and text style every window of the app uses (eframe's page, the native window, the tests).
 pub fn setup_context(ctx: &egui::Context) {
     // One theme everywhere: the viewport is dark, and links must look the same on every machine.
     ctx.set_theme(egui::ThemePreference::Dark);
-    // egui's proportional font lacks → ⁻ ‖ ′; its monospace font (Hack, already in the
-    // bundle) has them, so it is the proportional family's fallback. Neither has ᵀ, and Hack's
-    // ′ is a letter wide: the project's own font (assets/qp-math.ttf, 760 bytes, written by
-    // make_math_font.py) draws those two, before Hack in proportional text.
-    let mut fonts = egui::FontDefinitions::default();
-    fonts.font_data.insert(
-        MATH_FONT.to_owned(),
-        std::sync::Arc::new(egui::FontData::from_static(include_bytes!(
-            "../assets/qp-math.ttf"
-        ))),
-    );
-    let hack = fonts
-        .families
-        .get(&egui::FontFamily::Monospace)
-        .and_then(|m| m.first())
-        .cloned();
-    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
-        family.push(MATH_FONT.to_owned());
-        family.extend(hack);
-    }
-    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Monospace) {
-        family.push(MATH_FONT.to_owned());
-    }
-    ctx.set_fonts(fonts);
+    ctx.set_fonts(fonts());
     set_text_style(ctx, false, false);
 }
 

@@ -1,14 +1,12 @@
 //! `bench-web`: the bundle's size and the page's first frame in headless Chromium.
 
-use std::io::{BufRead as _, BufReader, Write as _};
+use std::io::{BufRead as _, BufReader};
 use std::process::{Command, Stdio};
 
 use crate::{root, serve, setup, web};
 
 fn gzip_len(bytes: &[u8]) -> Result<usize, String> {
-    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
-    enc.write_all(bytes).map_err(|e| e.to_string())?;
-    enc.finish().map(|v| v.len()).map_err(|e| e.to_string())
+    web::gzip(bytes).map(|v| v.len())
 }
 
 /// `bench-web`: bundle size (raw and gzip) and navigation-to-first-frame (median of 5) in

@@ -138,6 +138,24 @@ pub fn run() -> Result<(), String> {
 
     match web::build_dist() {
         Ok(dist) => {
+            match web::sizes(&dist) {
+                Ok((bundle, offline)) => {
+                    println!(
+                        "bundle: {bundle} bytes gzip (budget {}); offline file: {offline} bytes (budget {})",
+                        web::BUNDLE_BUDGET,
+                        web::OFFLINE_BUDGET
+                    );
+                    tally.check("bundle within its budget", bundle <= web::BUNDLE_BUDGET);
+                    tally.check(
+                        "offline file within its budget",
+                        offline <= web::OFFLINE_BUDGET,
+                    );
+                }
+                Err(e) => {
+                    eprintln!("{e}");
+                    tally.check("bundle and offline sizes", false);
+                }
+            }
             let server = crate::serve::spawn(&dist, 0)?;
             let shots = root().join("target/qp-browser-shots");
             let _ = std::fs::remove_dir_all(&shots);

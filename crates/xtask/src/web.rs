@@ -107,6 +107,32 @@ fn read_text(path: &Path) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
 }
 
+/// The most the page's bundle (wasm and bindings, each gzipped) may weigh, bytes.
+pub const BUNDLE_BUDGET: usize = 2_050_000;
+/// The most the offline single file may weigh, bytes.
+pub const OFFLINE_BUDGET: usize = 3_500_000;
+
+/// The bundle's size gzipped (wasm and bindings, as a server sends them) and the offline
+/// file's size, bytes.
+pub fn sizes(dist: &Path) -> Result<(usize, usize), String> {
+    let mut bundle = 0;
+    for name in ["qp_web_bg.wasm", "qp_web.js"] {
+        let bytes =
+            std::fs::read(dist.join("pkg").join(name)).map_err(|e| format!("{name}: {e}"))?;
+        bundle += gzip(&bytes)?.len();
+    }
+    let offline = std::fs::metadata(dist.join(OFFLINE_FILE)).map_err(|e| e.to_string())?;
+    Ok((bundle, offline.len() as usize))
+}
+
+/// `bytes` gzipped at the best compression.
+pub fn gzip(bytes: &[u8]) -> Result<Vec<u8>, String> {
+    use std::io::Write as _;
+    let mut encoder = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    encoder.write_all(bytes).map_err(|e| e.to_string())?;
+    encoder.finish().map_err(|e| e.to_string())
+}
+
 /// Standard base64 (RFC 4648, with padding): the wasm inlined in the offline page.
 fn base64(bytes: &[u8]) -> String {
     const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -182,14 +208,17 @@ fn write_offline_page(root: &Path, dist: &Path) -> Result<(), String> {
             base64(icon.as_bytes())
         ),
     )?;
+    // Gzipped, then base64: the browser's DecompressionStream unpacks them (the file is
+    // less than half the size of the raw wasm in base64).
     page = splice(
         &page,
         "<script type=\"module\" src=\"web/loader.js\"></script>",
         &format!(
-            "<script id=\"qp-inline-bindings\" type=\"text/plain\">\n{bindings}</script>\n  \
-             <script id=\"qp-inline-wasm\" type=\"application/octet-stream\">{}</script>\n  \
+            "<script id=\"qp-inline-bindings\" type=\"application/gzip\">{}</script>\n  \
+             <script id=\"qp-inline-wasm\" type=\"application/gzip\">{}</script>\n  \
              <script type=\"module\">\n{loader}</script>",
-            base64(&wasm)
+            base64(&gzip(bindings.as_bytes())?),
+            base64(&gzip(&wasm)?)
         ),
     )?;
     let out = dist.join(OFFLINE_FILE);

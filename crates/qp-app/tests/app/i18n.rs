@@ -321,3 +321,43 @@ fn no_code_glues_a_colon_to_a_translated_label() {
     assert!(colon_after_placeholder("{diff:.1e}: {}"));
     assert!(!colon_after_placeholder("{} {:.2} ({} 45 / 28 = {:.2})"));
 }
+
+#[test]
+fn every_character_of_both_languages_and_of_the_code_has_a_glyph_in_the_subset_fonts() {
+    let ctx = egui::Context::default();
+    qp_app::setup_context(&ctx);
+    // One pass installs the fonts; its texture upload has nowhere to go here.
+    ctx.run_ui(egui::RawInput::default(), |_| {})
+        .textures_delta
+        .clear();
+    let mut texts: Vec<String> = [
+        format!("{:?}", qp_app::i18n::EN),
+        format!("{:?}", qp_app::i18n::FR),
+    ]
+    .iter()
+    .flat_map(|debug| decoded_fields(debug).into_iter().map(|(_, t)| t))
+    .collect();
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files: Vec<_> = std::fs::read_dir(src.join("lessons"))
+        .expect("lessons folder")
+        .chain(std::fs::read_dir(&src).expect("src folder"))
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "rs"))
+        .collect();
+    files.sort();
+    for file in files {
+        let code = std::fs::read_to_string(&file).expect("source");
+        let code = code.split("#[cfg(test)]").next().unwrap_or_default();
+        texts.extend(literals(code).into_iter().map(|(_, t, _)| t));
+    }
+    let mut missing = std::collections::BTreeSet::new();
+    for family in [egui::FontFamily::Proportional, egui::FontFamily::Monospace] {
+        let font = egui::FontId::new(12.0, family);
+        for c in texts.iter().flat_map(|t| t.chars()) {
+            if !c.is_control() && !ctx.fonts_mut(|f| f.has_glyph(&font, c)) {
+                missing.insert(format!("{c} U+{:04X} ({:?})", u32::from(c), font.family));
+            }
+        }
+    }
+    assert!(missing.is_empty(), "no glyph for {missing:?}");
+}
