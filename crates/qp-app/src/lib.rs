@@ -35,8 +35,27 @@ pub struct GpuInfo {
     pub backend: Option<String>,
     /// The adapter's name, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
     pub adapter: String,
-    /// MSAA sample count of the 3D viewport.
+    /// MSAA sample count of the 3D viewport at full quality.
     pub msaa: u32,
+    /// The adapter draws in software (a CPU device, `SwiftShader`, llvmpipe…): the app
+    /// lowers the 3D views' quality unless told otherwise.
+    pub software: bool,
+}
+
+/// Whether an adapter draws in software, from what it says of itself.
+#[must_use]
+pub fn is_software_adapter(info: &wgpu::AdapterInfo) -> bool {
+    let name = info.name.to_lowercase();
+    info.device_type == wgpu::DeviceType::Cpu
+        || [
+            "swiftshader",
+            "llvmpipe",
+            "lavapipe",
+            "softpipe",
+            "basic render",
+        ]
+        .iter()
+        .any(|s| name.contains(s))
 }
 
 impl GpuInfo {
@@ -59,6 +78,7 @@ impl GpuInfo {
             .map_or(1, qp_render::ViewportRenderer::sample_count);
         Self {
             backend: Some(backend),
+            software: is_software_adapter(&info),
             adapter: info.name,
             msaa,
         }
@@ -117,6 +137,12 @@ pub struct PlaygroundApp {
     fullscreen_request: bool,
     /// Every text larger, for projection (link flag `big=1`).
     large_text: bool,
+    /// Lower the 3D views' quality on a software adapter (the page and the native app; the
+    /// tests draw at full quality unless they ask).
+    adaptive_quality: bool,
+    /// The reader's (or the link's `fast`) choice of quality: `Some(true)` reduced,
+    /// `Some(false)` full, `None` as the adapter suggests.
+    quality_choice: Option<bool>,
     /// The text size and touch sizes last given to egui's style (`None`: not yet).
     text_style_applied: Option<(bool, bool)>,
     /// Whether the side panel lists the lessons (a lesson's own snapshot leaves the list out).
@@ -186,6 +212,8 @@ impl PlaygroundApp {
             fullscreen: None,
             fullscreen_request: false,
             large_text: false,
+            adaptive_quality: false,
+            quality_choice: None,
             text_style_applied: None,
             lesson_list: true,
             layout: Layout::Desktop,
@@ -298,6 +326,18 @@ impl PlaygroundApp {
             .collect()
     }
 
+    /// Lowers the 3D views' quality when the adapter draws in software (see [`GpuInfo`]).
+    pub fn set_adaptive_quality(&mut self, on: bool) {
+        self.adaptive_quality = on;
+    }
+
+    /// Whether the 3D views are drawn with reduced quality (no MSAA, half resolution).
+    #[must_use]
+    pub fn reduced_quality(&self) -> bool {
+        self.quality_choice
+            .unwrap_or(self.adaptive_quality && self.gpu.software)
+    }
+
     /// The share-link fragment of the current state (without `#`); see [`link`].
     #[must_use]
     pub fn link(&mut self) -> String {
@@ -309,6 +349,7 @@ impl PlaygroundApp {
             lang: self.lang,
             large_text: self.large_text,
             embed: self.embed_options,
+            reduced_quality: self.quality_choice,
         };
         link::write(&envelope, &self.defaults[self.current], &state)
     }
@@ -323,6 +364,9 @@ impl PlaygroundApp {
             let envelope = reader.take_envelope(|id| self.lessons.iter().any(|l| l.id() == id));
             if let Some(large) = envelope.large_text {
                 self.large_text = large;
+            }
+            if let Some(choice) = envelope.reduced_quality {
+                self.quality_choice = choice;
             }
             if let Some(lang) = envelope.lang {
                 self.lang = lang;
@@ -481,6 +525,7 @@ impl PlaygroundApp {
     /// Draws one frame of the whole app into `ui`.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         let s = self.lang.strings();
+        viewport::set_reduced(ui.ctx(), self.reduced_quality());
         self.buttons.clear();
         self.lesson_widgets = share::take_lesson_widgets(ui.ctx());
         let mut keys = shortcuts(ui.ctx());
@@ -716,7 +761,19 @@ impl PlaygroundApp {
                 if !self.gpu.adapter.is_empty() {
                     ui.small(&self.gpu.adapter);
                 }
-                ui.small(format!("{} {}×", s.tag(s.msaa), self.gpu.msaa));
+                let reduced = self.reduced_quality();
+                let msaa = if reduced { 1 } else { self.gpu.msaa };
+                ui.small(format!("{} {msaa}×", s.tag(s.msaa)));
+                let value = match (reduced, self.gpu.software) {
+                    (false, _) => s.quality_full,
+                    (true, true) => s.quality_reduced_software,
+                    (true, false) => s.quality_reduced,
+                };
+                ui.small(format!("{} {value}", s.tag(s.quality)));
+                let mut chosen = reduced;
+                if ui.checkbox(&mut chosen, s.quality_toggle).changed() {
+                    self.quality_choice = Some(chosen);
+                }
             }
             None => {
                 ui.colored_label(ui.visuals().error_fg_color, s.no_gpu);
@@ -1007,5 +1064,7 @@ pub fn create(cc: &eframe::CreationContext<'_>, lang: Lang) -> PlaygroundApp {
         .as_ref()
         .map(GpuInfo::install)
         .unwrap_or_default();
-    PlaygroundApp::new(lang, gpu)
+    let mut app = PlaygroundApp::new(lang, gpu);
+    app.set_adaptive_quality(true);
+    app
 }

@@ -286,6 +286,9 @@ pub struct Envelope<'a> {
     pub large_text: bool,
     /// How an embed shows the lesson (written where they differ from the defaults).
     pub embed: EmbedOptions,
+    /// The 3D views' quality when chosen (`fast=1` reduced, `fast=0` full; absent: as the
+    /// adapter suggests).
+    pub reduced_quality: Option<bool>,
 }
 
 /// What a link says about the lesson it is for.
@@ -308,6 +311,9 @@ pub struct EnvelopeRead {
     pub lang: Option<Lang>,
     /// The text size, when the link says (`big` absent means normal text).
     pub large_text: Option<bool>,
+    /// The quality: `Some(None)` when `fast` is absent (as the adapter suggests), `None`
+    /// when it is unreadable.
+    pub reduced_quality: Option<Option<bool>>,
 }
 
 /// The whole fragment (without `#`): the envelope, then the lesson's fields that differ
@@ -315,10 +321,15 @@ pub struct EnvelopeRead {
 #[must_use]
 pub fn write(envelope: &Envelope<'_>, default: &Collector, state: &Collector) -> String {
     format!(
-        "v={VERSION}&l={}&lang={}{}{}{}",
+        "v={VERSION}&l={}&lang={}{}{}{}{}",
         envelope.lesson,
         envelope.lang.code(),
         if envelope.large_text { "&big=1" } else { "" },
+        match envelope.reduced_quality {
+            Some(true) => "&fast=1",
+            Some(false) => "&fast=0",
+            None => "",
+        },
         envelope.embed.encode(),
         encode_changes(default, state)
     )
@@ -393,6 +404,15 @@ impl Reader {
                 None
             }
         };
+        let reduced_quality = match self.take("fast").as_deref() {
+            None => Some(None),
+            Some("0") => Some(Some(false)),
+            Some("1") => Some(Some(true)),
+            Some(_) => {
+                self.notes.push(Note::Unreadable("fast".to_owned()));
+                None
+            }
+        };
         let lang = self.take("lang").and_then(|code| {
             let lang = Lang::from_code(&code);
             if lang.is_none() {
@@ -412,6 +432,7 @@ impl Reader {
             lesson,
             lang,
             large_text,
+            reduced_quality,
         }
     }
 
@@ -780,28 +801,35 @@ mod tests {
 
     #[test]
     fn the_envelope_reads_back_what_it_wrote_and_notes_what_is_wrong() {
-        for (lang, large_text) in [(Lang::En, false), (Lang::Fr, true)] {
+        for (lang, large_text, reduced_quality) in [
+            (Lang::En, false, None),
+            (Lang::Fr, true, Some(true)),
+            (Lang::En, true, Some(false)),
+        ] {
             let envelope = Envelope {
                 lesson: "rotate",
                 lang,
                 large_text,
                 embed: EmbedOptions::default(),
+                reduced_quality,
             };
             let fragment = write(&envelope, &Collector::default(), &Collector::default());
             let mut reader = Reader::parse(&fragment);
             let read = reader.take_envelope(|id| id == "rotate");
             assert_eq!(read.lesson, LinkLesson::Named("rotate".to_owned()));
             assert_eq!((read.lang, read.large_text), (Some(lang), Some(large_text)));
+            assert_eq!(read.reduced_quality, Some(reduced_quality));
             assert!(reader.notes.is_empty(), "{fragment}: {:?}", reader.notes);
         }
-        let mut reader = Reader::parse("v=9&l=nope&lang=xx&big=2");
+        let mut reader = Reader::parse("v=9&l=nope&lang=xx&big=2&fast=yes");
         let read = reader.take_envelope(|id| id == "rotate");
         assert_eq!(
             read,
             EnvelopeRead {
                 lesson: LinkLesson::Unknown,
                 lang: None,
-                large_text: None
+                large_text: None,
+                reduced_quality: None,
             }
         );
         assert_eq!(
@@ -809,6 +837,7 @@ mod tests {
             [
                 Note::FutureVersion("9".to_owned()),
                 Note::Unreadable("big".to_owned()),
+                Note::Unreadable("fast".to_owned()),
                 Note::Unreadable("lang".to_owned()),
                 Note::UnknownLesson("nope".to_owned()),
             ]

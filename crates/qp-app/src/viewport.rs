@@ -38,6 +38,8 @@ enum ViewportCallback {
         id: u64,
         size_px: [u32; 2],
         scene: Scene,
+        /// Multisampled (full quality) or not (reduced).
+        msaa: bool,
     },
     /// A flat background, gamma-encoded RGBA.
     Fill([f32; 4]),
@@ -52,9 +54,15 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
         encoder: &mut wgpu::CommandEncoder,
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
-        if let Self::Scene { id, size_px, scene } = self
+        if let Self::Scene {
+            id,
+            size_px,
+            scene,
+            msaa,
+        } = self
             && let Some(renderer) = resources.get_mut::<ViewportRenderer>()
         {
+            renderer.set_msaa(device, *msaa);
             renderer.prepare(device, queue, encoder, *id, *size_px, scene);
         }
         Vec::new()
@@ -91,6 +99,20 @@ pub fn background(rect: egui::Rect, color: egui::Color32, gpu: bool) -> egui::Sh
     } else {
         egui::Shape::rect_filled(rect, 0.0, color)
     }
+}
+
+/// How much of each axis's resolution the 3D views get with reduced quality: a quarter of
+/// the pixels to fill; the UI and the axis letters stay sharp.
+pub const REDUCED_SCALE: f32 = 0.5;
+
+fn reduced_id() -> egui::Id {
+    egui::Id::unique("qp_viewport_reduced")
+}
+
+/// Draws the views of the frames that follow with reduced quality (no MSAA, half the
+/// resolution, for software rendering) or full quality.
+pub fn set_reduced(ctx: &egui::Context, reduced: bool) {
+    ctx.data_mut(|d| d.insert_temp(reduced_id(), reduced));
 }
 
 fn locked_id() -> egui::Id {
@@ -146,14 +168,20 @@ pub fn show(
     }
     scene.camera = *camera;
     let labels = std::mem::take(&mut scene.labels);
-    let ppp = ui.ctx().pixels_per_point();
+    let reduced: bool = ui.data(|d| d.get_temp(reduced_id())).unwrap_or(false);
+    let ppp = ui.ctx().pixels_per_point() * if reduced { REDUCED_SCALE } else { 1.0 };
     let size_px = [
         (rect.width() * ppp).round().max(1.0) as u32,
         (rect.height() * ppp).round().max(1.0) as u32,
     ];
     ui.painter().add(egui_wgpu::Callback::new_paint_callback(
         rect,
-        ViewportCallback::Scene { id, size_px, scene },
+        ViewportCallback::Scene {
+            id,
+            size_px,
+            scene,
+            msaa: !reduced,
+        },
     ));
     paint_labels(ui, rect, camera, &labels);
     response.on_hover_text(s.viewport_hint)

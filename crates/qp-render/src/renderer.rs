@@ -66,6 +66,10 @@ pub struct ViewportRenderer {
     shapes: HashMap<Shape, ShapeRange>,
     targets: HashMap<u64, Target>,
     sample_count: u32,
+    /// The most samples the adapter offers for our formats (the count with MSAA on).
+    max_sample_count: u32,
+    mesh_module: wgpu::ShaderModule,
+    mesh_layout: wgpu::PipelineLayout,
 }
 
 /// The mesh shader source (validated by the naga test).
@@ -140,63 +144,8 @@ impl ViewportRenderer {
             bind_group_layouts: &[Some(&blit_layout)],
             immediate_size: 0,
         });
-        let vertex_layout = wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<Vertex>() as u64,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4],
-        };
-        let instance_layout = wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<Instance>() as u64,
-            step_mode: wgpu::VertexStepMode::Instance,
-            attributes: &wgpu::vertex_attr_array![
-                3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4,
-                7 => Float32x4, 8 => Float32x4
-            ],
-        };
-        let mesh_pipeline = |label: &str, depth_write: bool| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(label),
-                layout: Some(&mesh_layout),
-                vertex: wgpu::VertexState {
-                    module: &mesh_module,
-                    entry_point: Some("vs_main"),
-                    buffers: &[Some(vertex_layout.clone()), Some(instance_layout.clone())],
-                    compilation_options: wgpu::PipelineCompilationOptions::default(),
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology: wgpu::PrimitiveTopology::TriangleList,
-                    // Thin parts are two-sided; the shader flips back-face normals.
-                    cull_mode: None,
-                    ..wgpu::PrimitiveState::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(depth_write),
-                    depth_compare: Some(wgpu::CompareFunction::LessEqual),
-                    stencil: wgpu::StencilState::default(),
-                    bias: wgpu::DepthBiasState::default(),
-                }),
-                multisample: wgpu::MultisampleState {
-                    count: sample_count,
-                    mask: !0,
-                    alpha_to_coverage_enabled: false,
-                },
-                fragment: Some(wgpu::FragmentState {
-                    module: &mesh_module,
-                    entry_point: Some("fs_main"),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: COLOR_FORMAT,
-                        blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                    compilation_options: wgpu::PipelineCompilationOptions::default(),
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        };
-        let opaque_pipeline = mesh_pipeline("qp opaque meshes", true);
-        let translucent_pipeline = mesh_pipeline("qp translucent meshes", false);
+        let [opaque_pipeline, translucent_pipeline] =
+            mesh_pipelines(device, &mesh_layout, &mesh_module, sample_count);
         // Pipelines that draw one screen-covering triangle into the host's pass.
         let host_pipeline = |label: &str,
                              layout: &wgpu::PipelineLayout,
@@ -319,10 +268,26 @@ impl ViewportRenderer {
             shapes,
             targets: HashMap::new(),
             sample_count,
+            max_sample_count: sample_count,
+            mesh_module,
+            mesh_layout,
         }
     }
 
-    /// MSAA sample count in use (1 when the backend offers none for our formats).
+    /// Turns MSAA on (the adapter's most samples) or off; the mesh pipelines and the
+    /// offscreen targets are made again when that changes the sample count.
+    pub fn set_msaa(&mut self, device: &wgpu::Device, on: bool) {
+        let count = if on { self.max_sample_count } else { 1 };
+        if count == self.sample_count {
+            return;
+        }
+        [self.opaque_pipeline, self.translucent_pipeline] =
+            mesh_pipelines(device, &self.mesh_layout, &self.mesh_module, count);
+        self.sample_count = count;
+        self.targets.clear();
+    }
+
+    /// MSAA sample count in use (1 when the backend offers none for our formats, or MSAA is off).
     #[must_use]
     pub fn sample_count(&self) -> u32 {
         self.sample_count
@@ -672,6 +637,74 @@ fn linear_to_srgb(c: f32) -> f32 {
     } else {
         1.055 * c.powf(1.0 / 2.4) - 0.055
     }
+}
+
+/// The opaque and the translucent mesh pipelines for `sample_count` samples.
+fn mesh_pipelines(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    module: &wgpu::ShaderModule,
+    sample_count: u32,
+) -> [wgpu::RenderPipeline; 2] {
+    let vertex_layout = wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<Vertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4],
+    };
+    let instance_layout = wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<Instance>() as u64,
+        step_mode: wgpu::VertexStepMode::Instance,
+        attributes: &wgpu::vertex_attr_array![
+            3 => Float32x4, 4 => Float32x4, 5 => Float32x4, 6 => Float32x4,
+            7 => Float32x4, 8 => Float32x4
+        ],
+    };
+    let mesh_pipeline = |label: &str, depth_write: bool| {
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(label),
+            layout: Some(layout),
+            vertex: wgpu::VertexState {
+                module,
+                entry_point: Some("vs_main"),
+                buffers: &[Some(vertex_layout.clone()), Some(instance_layout.clone())],
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::TriangleList,
+                // Thin parts are two-sided; the shader flips back-face normals.
+                cull_mode: None,
+                ..wgpu::PrimitiveState::default()
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(depth_write),
+                depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                stencil: wgpu::StencilState::default(),
+                bias: wgpu::DepthBiasState::default(),
+            }),
+            multisample: wgpu::MultisampleState {
+                count: sample_count,
+                mask: !0,
+                alpha_to_coverage_enabled: false,
+            },
+            fragment: Some(wgpu::FragmentState {
+                module,
+                entry_point: Some("fs_main"),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: COLOR_FORMAT,
+                    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+            }),
+            multiview_mask: None,
+            cache: None,
+        })
+    };
+    [
+        mesh_pipeline("qp opaque meshes", true),
+        mesh_pipeline("qp translucent meshes", false),
+    ]
 }
 
 /// 4× MSAA when both formats support it on this adapter, otherwise none.

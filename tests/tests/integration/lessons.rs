@@ -322,6 +322,8 @@ fn a_rendered_link_is_the_picture_the_app_draws_in_the_tests() {
             .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
             .build_eframe(|cc| {
                 let mut app = qp_app::create(cc, Lang::En);
+                // The render command draws at full quality, even on lavapipe.
+                app.set_adaptive_quality(false);
                 assert!(app.apply_link(link).is_empty(), "{link}");
                 app
             });
@@ -741,4 +743,50 @@ fn the_browser_exercise_is_what_the_native_page_says() {
         "run with UPDATE_SNAPSHOTS=1 to rewrite {}",
         path.display()
     );
+}
+
+#[test]
+fn software_rendering_lowers_the_quality_which_the_reader_and_the_link_can_override() {
+    let s = &qp_app::i18n::EN;
+    let render_state = qp_tests::lavapipe_render_state();
+    let gpu = GpuInfo::install(&render_state);
+    assert!(
+        gpu.software,
+        "lavapipe is a software adapter: {}",
+        gpu.adapter
+    );
+    let samples = |rs: &egui_wgpu::RenderState| {
+        rs.renderer
+            .read()
+            .callback_resources
+            .get::<qp_render::ViewportRenderer>()
+            .map(qp_render::ViewportRenderer::sample_count)
+    };
+    let mut app = PlaygroundApp::new(Lang::En, gpu);
+    assert!(app.select_lesson("rotate"));
+    app.set_lesson_list(false);
+    app.set_adaptive_quality(true);
+    // Tall enough for the side panel's last lines, where the quality is.
+    let mut h = qp_tests::app_harness(app, (1000.0, 1100.0), render_state.clone());
+    h.run_steps(2);
+    let said = format!("{} {}", s.tag(s.quality), s.quality_reduced_software);
+    assert_eq!(texts_with(&h, &said).len(), 1);
+    assert!(
+        !h.state_mut().link().contains("fast="),
+        "automatic: not in the link"
+    );
+    // The renderer sees the choice when the harness draws.
+    h.snapshot_options("rotate_reduced_quality", &qp_tests::snapshot_options());
+    assert_eq!(samples(&render_state), Some(1), "no MSAA");
+    // The reader asks for full quality: MSAA is back, and the link says so.
+    h.get_by_label(s.quality_toggle).click();
+    h.run_steps(2);
+    h.render().expect("a frame");
+    assert_eq!(samples(&render_state), Some(4));
+    assert!(h.state_mut().link().contains("&fast=0"));
+    assert!(h.state_mut().apply_link("v=1&l=rotate&fast=1").is_empty());
+    h.run_steps(2);
+    assert!(h.state().reduced_quality());
+    h.render().expect("a frame");
+    assert_eq!(samples(&render_state), Some(1));
 }
