@@ -65,11 +65,12 @@ async function ask(page, message) {
   );
 }
 
-// Links the native renderer must draw as the browser does (tests/tests/integration/browser_match.rs reads these).
+// Links the native renderer must draw as the browser does (tests/tests/integration/browser_match.rs reads these),
+// at full quality (`fast=0`): SwiftShader would otherwise get the reduced quality.
 export const MATCH_LINKS = [
-  ["compose_full", "#v=1&l=compose&r=1,0,0,90;0,0,1,90&t=1.5&c=0.9,0.3,6", 1280, 800],
-  ["interpolate_embed", "?embed#v=1&l=interpolate&lang=fr&t=0.5", 640, 360],
-  ["rotate_embed", "?embed#v=1&l=rotate&n=0,0,1&a=90&neg=1", 480, 320],
+  ["compose_full", "#v=1&l=compose&fast=0&r=1,0,0,90;0,0,1,90&t=1.5&c=0.9,0.3,6", 1280, 800],
+  ["interpolate_embed", "?embed#v=1&l=interpolate&lang=fr&fast=0&t=0.5", 640, 360],
+  ["rotate_embed", "?embed#v=1&l=rotate&fast=0&n=0,0,1&a=90&neg=1", 480, 320],
 ];
 
 export async function shareSuite(URL_BASE, check) {
