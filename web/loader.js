@@ -402,9 +402,12 @@ function behaveInAFrame() {
 }
 
 // The postMessage API for a host page (a slide deck). See the README for the messages.
+// The longest link qp:set takes: a share link is a few hundred characters.
+const MAX_LINK = 65536;
 const COMMANDS = {
   "qp:set": (m) => {
     if (typeof m.link !== "string") return "qp:set needs a string `link` (a share link or its fragment)";
+    if (m.link.length > MAX_LINK) return `qp:set's link has ${m.link.length} characters, more than ${MAX_LINK}`;
     const hash = m.link.includes("#") ? m.link.slice(m.link.indexOf("#")) : m.link;
     const notes = handle.applyLink(hash);
     return { notes: notes ? notes.split("\n") : [] };
@@ -424,34 +427,45 @@ const COMMANDS = {
   "qp:get": () => ({ link: handle.link(), values: handle.keyValues().split("\n").filter((line) => line) }),
 };
 
+// A host sending the same mistake a thousand times a second must not bury the console.
+const MAX_WARNINGS = 10;
+let warnings = 0;
+function warn(...what) {
+  warnings++;
+  if (warnings <= MAX_WARNINGS) console.warn("Quaternion Playground:", ...what);
+  if (warnings === MAX_WARNINGS) console.warn(`Quaternion Playground: further ignored messages are not reported`);
+}
+
 function listenToHost() {
   window.addEventListener("message", (event) => {
     const m = event.data;
     if (!m || typeof m !== "object" || typeof m.type !== "string" || !m.type.startsWith("qp:")) {
       // Not for us (other scripts use postMessage too): stay quiet unless it looks like an attempt.
-      if (m && typeof m === "object" && "type" in m) console.warn("Quaternion Playground: ignored message", m);
+      if (m && typeof m === "object" && "type" in m) warn(`ignored a message whose type is ${typeof m.type === "string" ? JSON.stringify(m.type.slice(0, 40)) : typeof m.type}`);
       return;
     }
     // Answers (ours, seen by a host in the same window) are not requests.
     if (["qp:done", "qp:state", "qp:ready", "qp:change", "qp:key"].includes(m.type)) return;
-    const run = COMMANDS[m.type];
+    const run = Object.hasOwn(COMMANDS, m.type) ? COMMANDS[m.type] : null;
     if (!run) {
-      console.warn(`Quaternion Playground: unknown message type ${JSON.stringify(m.type)}`);
+      warn(`unknown message type ${JSON.stringify(m.type.slice(0, 40))}`);
       return;
     }
     let result;
     try {
       result = run(m);
     } catch (e) {
-      console.warn(`Quaternion Playground: ${m.type} failed: ${e}`);
+      warn(`${m.type} failed: ${e}`);
       return;
     }
     if (typeof result === "string") {
-      console.warn(`Quaternion Playground: ${result}; message ignored`);
+      warn(`${result}; message ignored`);
       return;
     }
-    // Every valid message is answered, so a host can wait for it.
-    const reply = { type: "qp:done", request: m.type, id: m.id, link: handle.link(), ...(result || {}) };
+    // Every valid message is answered, so a host can wait for it. Its id comes back if it is
+    // a number or a short string (not a host's megabyte).
+    const id = typeof m.id === "number" || (typeof m.id === "string" && m.id.length <= 256) ? m.id : undefined;
+    const reply = { type: "qp:done", request: m.type, id, link: handle.link(), ...(result || {}) };
     if (m.type === "qp:get") reply.type = "qp:state";
     if (event.source) event.source.postMessage(reply, event.origin === "null" ? "*" : event.origin);
   });

@@ -5,6 +5,7 @@ import { shareSuite } from "./share.mjs";
 import { mobileSuite } from "./mobile.mjs";
 import { revealSuite } from "./reveal.mjs";
 import { printSuite } from "./print.mjs";
+import { hostSuite } from "./host.mjs";
 
 const URL_BASE = process.env.QP_URL || "http://127.0.0.1:8080/";
 const ORIGIN = new URL(URL_BASE).origin;
@@ -240,5 +241,6 @@ if (!process.env.QP_ONLY || process.env.QP_ONLY === "share") await shareSuite(UR
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "mobile") await mobileSuite(URL_BASE, check);
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "reveal") await revealSuite(URL_BASE, check);
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "print") await printSuite(URL_BASE, check);
+if (!process.env.QP_ONLY || process.env.QP_ONLY === "host") await hostSuite(URL_BASE, check);
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);

@@ -85,6 +85,25 @@ impl GpuInfo {
     }
 }
 
+/// The reader's arrangement of the page, outside the lesson's state and the link.
+#[allow(
+    clippy::struct_excessive_bools,
+    reason = "independent switches of the chrome"
+)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ViewSettings {
+    /// The phone's controls sheet is open.
+    pub sheet_open: bool,
+    /// The compact layout's side panel is folded away.
+    pub panel_folded: bool,
+    /// The help window is open.
+    pub help_open: bool,
+    /// The share section shows the embed code.
+    pub show_embed_code: bool,
+    /// The screen is a touch screen.
+    pub touch: bool,
+}
+
 /// The whole app state.
 #[allow(
     clippy::struct_excessive_bools,
@@ -290,6 +309,27 @@ impl PlaygroundApp {
     #[must_use]
     pub fn regions(&self) -> (egui::Rect, egui::Rect) {
         (self.panel_rect, self.central_rect)
+    }
+
+    /// How the reader has arranged the page, which a link does not carry.
+    #[must_use]
+    pub fn view_settings(&self) -> ViewSettings {
+        ViewSettings {
+            sheet_open: self.sheet_open,
+            panel_folded: self.panel_folded,
+            help_open: self.help_open,
+            show_embed_code: self.show_embed_code,
+            touch: self.touch,
+        }
+    }
+
+    /// Arranges the page as another reader had it (a test compares two pages so arranged).
+    pub fn set_view_settings(&mut self, v: ViewSettings) {
+        self.sheet_open = v.sheet_open;
+        self.panel_folded = v.panel_folded;
+        self.help_open = v.help_open;
+        self.show_embed_code = v.show_embed_code;
+        self.touch = v.touch;
     }
 
     /// Opens or closes the phone's controls sheet.
@@ -520,6 +560,11 @@ impl PlaygroundApp {
     #[must_use]
     pub fn lang(&self) -> Lang {
         self.lang
+    }
+
+    /// Switches the language, as the side panel's menu does (the lesson's state stays).
+    pub fn set_lang(&mut self, lang: Lang) {
+        self.lang = lang;
     }
 
     /// Draws one frame of the whole app into `ui`.

@@ -1,6 +1,6 @@
 //! Build helper for Quaternion Playground (the cargo-xtask pattern).
 //!
-//! `cargo xtask serve | dist | test | bench-web | update-snapshots | render | fuzz-links`. Each command
+//! `cargo xtask serve | dist | test | bench-web | update-snapshots | render | fuzz-links | monkey`. Each command
 //! installs what it lacks (rustup target, wasm-bindgen CLI at the locked version,
 //! Debian packages, npm packages from the lock file) and skips that quickly when present.
 
@@ -23,7 +23,9 @@ fn usage() -> &'static str {
      \x20 bench-web            bundle size and time to first frame in headless Chromium\n\
      \x20 update-snapshots     re-render the golden snapshot PNGs on lavapipe and web/strings.js\n\
      \x20 render LINK --out D  render a share link to PNG frames (or a GIF) on lavapipe\n\
-     \x20 fuzz-links [N]       the link decoder's garbage test with N cases (default 10^6)\n"
+     \x20 fuzz-links [N]       the link decoder's garbage test with N cases (default 10^6)\n\
+     \x20 monkey [--events N] [--seed S]\n\
+     \x20                      N random events in every lesson on lavapipe (default 10 000)\n"
 }
 
 fn main() -> ExitCode {
@@ -49,6 +51,7 @@ fn main() -> ExitCode {
                     .args(&args[1..]),
             ))
         }),
+        Some("monkey") => monkey(&args[1..]),
         Some("fuzz-links") => fuzz_links(args.get(1).map_or("1000000", String::as_str)),
         Some("-h" | "--help" | "help") => {
             print!("{}", usage());
@@ -82,6 +85,42 @@ fn fuzz_links(cases: &str) -> Result<(), String> {
             "app",
             "link::garbled",
         ]))
+}
+
+/// The long run of the monkey test (the test suite runs a few hundred events per lesson).
+fn monkey(args: &[String]) -> Result<(), String> {
+    let mut events = "10000".to_owned();
+    let mut seed = None;
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        let value = it
+            .next()
+            .filter(|v| v.parse::<u64>().is_ok() || v.starts_with("0x"));
+        match (arg.as_str(), value) {
+            ("--events", Some(v)) => events.clone_from(v),
+            ("--seed", Some(v)) => seed = Some(v.clone()),
+            _ => {
+                return Err(format!(
+                    "monkey: expected --events N and/or --seed S, got {arg:?}"
+                ));
+            }
+        }
+    }
+    setup::ensure_test_tools()?;
+    let mut cmd = cargo();
+    cmd.env("QP_MONKEY_EVENTS", &events).args([
+        "test",
+        "--workspace",
+        "--test",
+        "integration",
+        "monkey::",
+        "--",
+        "--nocapture",
+    ]);
+    if let Some(seed) = seed {
+        cmd.env("QP_MONKEY_SEED", seed);
+    }
+    run(test::test_env(&mut cmd))
 }
 
 /// The workspace root (the parent of `crates/`).

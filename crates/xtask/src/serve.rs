@@ -126,7 +126,9 @@ fn handle(stream: &TcpStream, dir: &Path) -> std::io::Result<()> {
             let offline = path.file_name() == Some(std::ffi::OsStr::new(web::OFFLINE_FILE));
             write!(
                 out,
-                "HTTP/1.1 200 OK\r\nContent-Type: {}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\n{}\r\n",
+                // Any origin may load the files, as from a static host: a frame sandboxed without
+                // `allow-same-origin` has an opaque origin, and its module and wasm fetches are CORS.
+                "HTTP/1.1 200 OK\r\nContent-Type: {}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\nAccess-Control-Allow-Origin: *\r\n{}\r\n",
                 content_type(&path),
                 body.len(),
                 if offline {

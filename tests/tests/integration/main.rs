@@ -6,6 +6,7 @@ mod devices;
 mod embed;
 mod layout;
 mod lessons;
+mod monkey;
 mod represent;
 mod shaders;
 mod share;

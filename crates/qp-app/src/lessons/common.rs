@@ -17,6 +17,8 @@ pub struct AxisAngleInput {
     pub degrees: f32,
     /// The last valid rotation.
     pub quat: Quat<f32>,
+    /// The axis and angle of the last valid entry: what is drawn, and what a link carries.
+    pub valid: ([f32; 3], f32),
     /// Why the current entry is refused, if it is.
     pub error: Option<&'static str>,
 }
@@ -31,6 +33,7 @@ impl AxisAngleInput {
             axis,
             degrees,
             quat,
+            valid: (axis, degrees),
             error: None,
         }
     }
@@ -45,6 +48,7 @@ impl AxisAngleInput {
         match Quat::from_axis_angle(axis, self.degrees.to_radians()) {
             Ok(q) => {
                 self.quat = q;
+                self.valid = (self.axis, self.degrees);
                 self.error = None;
             }
             Err(_) => self.error = Some(s.err_zero_axis),
@@ -54,13 +58,15 @@ impl AxisAngleInput {
     /// The unit axis of the last valid rotation (z for the identity).
     #[must_use]
     pub fn unit_axis(&self) -> Vec3<f32> {
-        Vec3::from_array(self.axis).normalize().unwrap_or(Vec3::Z)
+        Vec3::from_array(self.valid.0)
+            .normalize()
+            .unwrap_or(Vec3::Z)
     }
 
     /// The rotation by `fraction` of this angle about the same axis.
     #[must_use]
     pub fn partial(&self, fraction: f32) -> Quat<f32> {
-        Quat::from_axis_angle(self.unit_axis(), fraction * self.degrees.to_radians())
+        Quat::from_axis_angle(self.unit_axis(), fraction * self.valid.1.to_radians())
             .unwrap_or_else(|_| Quat::identity())
     }
 
@@ -227,7 +233,8 @@ pub fn visit_turns(
     inputs: &mut Vec<AxisAngleInput>,
     len: std::ops::RangeInclusive<usize>,
 ) {
-    let mut turns: Vec<crate::link::Turn> = inputs.iter().map(|r| (r.axis, r.degrees)).collect();
+    // A refused entry (a zero axis) stays in its fields; the link carries what is drawn.
+    let mut turns: Vec<crate::link::Turn> = inputs.iter().map(|r| r.valid).collect();
     let before = turns.clone();
     v.turns(key, &mut turns, len, -360.0..=360.0);
     if turns != before {
@@ -404,6 +411,25 @@ pub fn same_rotation_numbers(a: [f32; 4], b: [f32; 4]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_refused_axis_stays_in_its_fields_and_the_link_carries_the_last_valid_entry() {
+        let s = &crate::i18n::EN;
+        let mut input = AxisAngleInput::new([1.0, 0.0, 0.0], 60.0);
+        input.axis = [0.0, -0.0, 0.0];
+        input.degrees = 90.0;
+        input.revalidate(s);
+        assert_eq!(input.error, Some(s.err_zero_axis));
+        assert_eq!(input.unit_axis(), Vec3::X);
+        let mut written = crate::link::Collector::default();
+        visit_turn(&mut written, "a", &mut input);
+        assert_eq!(written.fields, [("a", "1,0,0,60".to_owned())]);
+        assert_eq!(
+            input.axis.map(f32::to_bits),
+            [0.0_f32, -0.0, 0.0].map(f32::to_bits),
+            "the fields keep what was typed"
+        );
+    }
 
     #[test]
     fn a_rotation_axis_along_a_world_axis_covers_it_instead_of_z_fighting() {

@@ -21,6 +21,10 @@ const ANSWER_KEYS: [&str; MAX] = [
 const VARIANT_KEYS: [&str; MAX] = [
     "v0", "v1", "v2", "v3", "v4", "v5", "v6", "v7", "v8", "v9", "v10", "v11",
 ];
+/// Link keys of each exercise's camera (yaw, pitch, distance), written once turned.
+const CAMERA_KEYS: [&str; MAX] = [
+    "c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9", "c10", "c11",
+];
 /// How many variants an exercise has before they repeat.
 const VARIANTS: u64 = 10_000;
 /// How many kinds there are.
@@ -44,8 +48,8 @@ pub struct ExercisesLesson {
     checked: [bool; MAX],
     /// Which answers were revealed ("Show me").
     shown: [bool; MAX],
-    /// The cameras of the exercises' pictures (up to three each; not in the link).
-    cameras: [[OrbitCamera; 3]; MAX],
+    /// Each exercise's camera, which its pictures share (three pictures turn together, to compare).
+    cameras: [OrbitCamera; MAX],
 }
 
 impl Default for ExercisesLesson {
@@ -58,7 +62,7 @@ impl Default for ExercisesLesson {
             answers: [[0.0; 4]; MAX],
             checked: [false; MAX],
             shown: [false; MAX],
-            cameras: [[OrbitCamera::default(); 3]; MAX],
+            cameras: [OrbitCamera::default(); MAX],
         }
     }
 }
@@ -577,7 +581,7 @@ impl ExercisesLesson {
                         ui.strong(LETTERS[j]);
                     }
                     let id = 1000 + (i * 3 + j) as u64;
-                    viewport::show(ui, cx.s, id, size, &mut self.cameras[i][j], scene);
+                    viewport::show(ui, cx.s, id, size, &mut self.cameras[i], scene);
                 });
             }
         });
@@ -701,6 +705,9 @@ impl Lesson for ExercisesLesson {
         }
         v.growing_flags("ck", &mut self.checked);
         v.growing_flags("sm", &mut self.shown);
+        for (key, camera) in CAMERA_KEYS.into_iter().zip(&mut self.cameras) {
+            super::visit_camera(v, key, camera);
+        }
     }
 }
 

@@ -18,6 +18,8 @@ pub struct StabilityLesson {
     max_angle_deg: f64,
     seed: u64,
     run: Option<Vec<StabilityStep>>,
+    /// The steps, largest step and seed `run` was computed with.
+    run_for: (usize, f64, u64),
     /// Show the repaired runs (re-orthonormalised matrix, renormalised quaternion).
     repair: bool,
 }
@@ -29,6 +31,7 @@ impl Default for StabilityLesson {
             max_angle_deg: 3.0,
             seed: 2008,
             run: None,
+            run_for: (0, 0.0, 0),
             repair: false,
         }
     }
@@ -41,6 +44,7 @@ fn lg(v: f64) -> f32 {
 
 impl StabilityLesson {
     fn compute(&mut self) {
+        self.run_for = (self.steps, self.max_angle_deg, self.seed);
         self.run = Some(compose_random_rotations(StabilityConfig {
             steps: self.steps.clamp(10, 200_000),
             max_angle: self.max_angle_deg.clamp(0.01, 90.0).to_radians(),
@@ -106,7 +110,10 @@ impl Lesson for StabilityLesson {
             ui.add(egui::DragValue::new(&mut self.seed))
                 .labelled_by(l.id);
         });
-        if ui.button(s.stab_run).clicked() || self.run.is_none() {
+        // The plots always show the run of the numbers above them (as a link reopens them):
+        // one seed gives one run, so there is nothing to run again by hand.
+        let stale = self.run_for != (self.steps, self.max_angle_deg, self.seed);
+        if self.run.is_none() || stale {
             self.compute();
         }
         // The repair: a matrix re-orthonormalised (one polar step) and a quaternion renormalised
