@@ -551,6 +551,12 @@ impl PlaygroundApp {
         self.moving
     }
 
+    /// The current lesson's timeline, if it has one.
+    #[must_use]
+    pub fn timeline(&self) -> Option<&timeline::Timeline> {
+        self.lessons[self.current].timeline()
+    }
+
     /// Starts or stops the current lesson's animation.
     pub fn set_playing(&mut self, playing: bool) {
         self.lessons[self.current].set_playing(playing);

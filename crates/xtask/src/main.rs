@@ -1,6 +1,6 @@
 //! Build helper for Quaternion Playground (the cargo-xtask pattern).
 //!
-//! `cargo xtask serve | dist | test | bench-web | update-snapshots | render | fuzz-links | monkey`. Each command
+//! `cargo xtask serve | dist | test | bench-web | update-snapshots | render | fuzz-links | monkey | soak`. Each command
 //! installs what it lacks (rustup target, wasm-bindgen CLI at the locked version,
 //! Debian packages, npm packages from the lock file) and skips that quickly when present.
 
@@ -25,7 +25,9 @@ fn usage() -> &'static str {
      \x20 render LINK --out D  render a share link to PNG frames (or a GIF) on lavapipe\n\
      \x20 fuzz-links [N]       the link decoder's garbage test with N cases (default 10^6)\n\
      \x20 monkey [--events N] [--seed S]\n\
-     \x20                      N random events in every lesson on lavapipe (default 10 000)\n"
+     \x20                      N random events in every lesson on lavapipe (default 10 000)\n\
+     \x20 soak [--frames N] [--lesson ID]\n\
+     \x20                      N frames of play in every animated lesson, or one (default 200 000)\n"
 }
 
 fn main() -> ExitCode {
@@ -52,6 +54,7 @@ fn main() -> ExitCode {
             ))
         }),
         Some("monkey") => monkey(&args[1..]),
+        Some("soak") => soak(&args[1..]),
         Some("fuzz-links") => fuzz_links(args.get(1).map_or("1000000", String::as_str)),
         Some("-h" | "--help" | "help") => {
             print!("{}", usage());
@@ -119,6 +122,39 @@ fn monkey(args: &[String]) -> Result<(), String> {
     ]);
     if let Some(seed) = seed {
         cmd.env("QP_MONKEY_SEED", seed);
+    }
+    run(test::test_env(&mut cmd))
+}
+
+/// The long run of the soak test, alone in its process so that its memory figures are its own.
+fn soak(args: &[String]) -> Result<(), String> {
+    let mut frames = "200000".to_owned();
+    let mut lesson = None;
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        match (arg.as_str(), it.next()) {
+            ("--frames", Some(v)) if v.parse::<u64>().is_ok() => frames.clone_from(v),
+            ("--lesson", Some(v)) => lesson = Some(v.clone()),
+            _ => {
+                return Err(format!(
+                    "soak: expected --frames N and/or --lesson ID, got {arg:?}"
+                ));
+            }
+        }
+    }
+    setup::ensure_test_tools()?;
+    let mut cmd = cargo();
+    cmd.env("QP_SOAK_FRAMES", &frames).args([
+        "test",
+        "--workspace",
+        "--test",
+        "integration",
+        "soak::",
+        "--",
+        "--nocapture",
+    ]);
+    if let Some(lesson) = lesson {
+        cmd.env("QP_SOAK_LESSON", lesson);
     }
     run(test::test_env(&mut cmd))
 }

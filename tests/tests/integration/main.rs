@@ -11,3 +11,4 @@ mod represent;
 mod shaders;
 mod share;
 mod snapshots;
+mod soak;

@@ -134,9 +134,22 @@ pub fn format_quat(s: &Strings, q: Quat<f32>) -> String {
     crate::num::signed_tuple(s, q.to_wxyz().map(f64::from), 4)
 }
 
+/// The largest |‖q‖ − 1| of the rotations drawn since [`take_worst_unit_error`] last read it,
+/// as f32 bits (for non-negative floats their order is the bits' order; NaN is above all).
+static WORST_UNIT_ERROR: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
+
+/// The largest |‖q‖ − 1| of every rotation turned into a transform by [`world_from_body`]
+/// since the last call, and starts again from 0 (the soak test reads it; NaN if one was NaN).
+#[must_use]
+pub fn take_worst_unit_error() -> f32 {
+    f32::from_bits(WORST_UNIT_ERROR.swap(0, std::sync::atomic::Ordering::Relaxed))
+}
+
 /// The transform of a unit quaternion's rotation as a GPU matrix.
 #[must_use]
 pub fn world_from_body(q: Quat<f32>) -> Mat4 {
+    let error = (q.norm() - 1.0).abs();
+    WORST_UNIT_ERROR.fetch_max(error.to_bits(), std::sync::atomic::Ordering::Relaxed);
     Mat4::from_linear_translation(&q.to_mat3(), Vec3::ZERO)
 }
 

@@ -2,6 +2,8 @@
 
 mod common;
 
+pub use common::take_worst_unit_error;
+
 pub use crate::command::Command;
 use qp_render::OrbitCamera;
 
