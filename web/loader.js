@@ -194,6 +194,8 @@ function watchTheGpu(canvas) {
     (e) => {
       // Without this the browser refuses to restore the context.
       e.preventDefault();
+      // A canvas the page let go of (restarted, or parked) is not a loss.
+      if (canvas.dataset.released) return;
       recover("WebGL context lost");
     },
     { once: true },
@@ -233,27 +235,70 @@ async function recover(why) {
   $("qp-gpu-notice").textContent = text.gpuLost;
   $("qp-gpu-notice").hidden = false;
   const link = handle.link();
+  stopOnFreshCanvas();
+  if (!(await startOn($("qp-canvas"), link))) return;
+  $("qp-gpu-notice").hidden = true;
+  document.body.dataset.restarts = String(Number(document.body.dataset.restarts || 0) + 1);
+}
+
+/** Stops the app and puts a fresh canvas in its canvas's place; returns the old one. */
+function stopOnFreshCanvas() {
   handle.destroy();
   const old = $("qp-canvas");
+  old.dataset.released = "1";
   const fresh = document.createElement("canvas");
   fresh.id = old.id;
   fresh.setAttribute("aria-label", old.getAttribute("aria-label"));
   old.replaceWith(fresh);
+  return old;
+}
+
+/** Starts the app on `canvas` in the state of `link`; false (and the error screen) if it cannot. */
+async function startOn(canvas, link) {
   handle = new WebHandle();
   try {
-    await handle.start(fresh, navigator.language || "en");
+    await handle.start(canvas, navigator.language || "en");
   } catch (e) {
     restarting = false;
     showError(text.gpuLostTitle, text.gpuLostWhat, text.gpuLostTry, String(e && e.message ? e.message : e), true);
-    return;
+    return false;
   }
   handle.applyLink(`#${link}`);
   gateTouches();
   restarting = false;
-  $("qp-gpu-notice").hidden = true;
   document.body.dataset.state = "running";
-  document.body.dataset.restarts = String(Number(document.body.dataset.restarts || 0) + 1);
-  watchTheGpu(fresh);
+  watchTheGpu(canvas);
+  return true;
+}
+
+// A page with many embeds (a course page, a deck of twenty slides) would hold a GPU context
+// per frame, and browsers keep only so many (Chromium 16 a process), dropping the oldest:
+// a frame out of view for PARK_AFTER_MS gives its context back and starts again, in its
+// state, when it comes back into view. Its still picture (for printing) stays.
+const PARK_AFTER_MS = 4000;
+let parked = null;
+
+function park() {
+  if (parked || restarting || failed) return;
+  restarting = true;
+  parked = { link: handle.link(), values: handle.keyValues() };
+  const old = stopOnFreshCanvas();
+  // Given back now, not when the old canvas is collected.
+  const gl = old.getContext("webgl2");
+  if (gl) gl.getExtension("WEBGL_lose_context")?.loseContext();
+  if (lostDevice) lostDevice.destroy();
+  lostDevice = null;
+  restarting = false;
+  document.body.dataset.state = "parked";
+  document.body.dataset.parks = String(Number(document.body.dataset.parks || 0) + 1);
+}
+
+async function unpark() {
+  if (!parked || restarting) return;
+  const { link } = parked;
+  restarting = true;
+  parked = null;
+  await startOn($("qp-canvas"), link);
 }
 
 // Records the canvas for `seconds` and downloads a WebM file (called by the app's video button).
@@ -379,13 +424,18 @@ function behaveInAFrame() {
     if (e.data === "slide:start") wake("slide");
   });
   document.addEventListener("visibilitychange", () => (document.hidden ? sleep("tab") : wake("tab")));
-  new IntersectionObserver((entries) => {
+  let parkTimer = null;
+  new IntersectionObserver(async (entries) => {
     for (const entry of entries) {
       if (entry.isIntersecting) {
+        clearTimeout(parkTimer);
+        await unpark();
         wake("view");
       } else {
         sleep("view");
         touchesToPage();
+        clearTimeout(parkTimer);
+        parkTimer = setTimeout(park, PARK_AFTER_MS);
       }
     }
   }).observe(document.body);
@@ -427,6 +477,9 @@ const COMMANDS = {
   "qp:get": () => ({ link: handle.link(), values: handle.keyValues().split("\n").filter((line) => line) }),
 };
 
+// A request's id, as the answer carries it: a number or a short string (not a host's megabyte).
+const replyId = (m) => (typeof m.id === "number" || (typeof m.id === "string" && m.id.length <= 256) ? m.id : undefined);
+
 // A host sending the same mistake a thousand times a second must not bury the console.
 const MAX_WARNINGS = 10;
 let warnings = 0;
@@ -437,7 +490,7 @@ function warn(...what) {
 }
 
 function listenToHost() {
-  window.addEventListener("message", (event) => {
+  window.addEventListener("message", async (event) => {
     const m = event.data;
     if (!m || typeof m !== "object" || typeof m.type !== "string" || !m.type.startsWith("qp:")) {
       // Not for us (other scripts use postMessage too): stay quiet unless it looks like an attempt.
@@ -451,6 +504,14 @@ function listenToHost() {
       warn(`unknown message type ${JSON.stringify(m.type.slice(0, 40))}`);
       return;
     }
+    // A parked frame (see park) tells its state as it was, and starts again to obey.
+    if (parked && m.type === "qp:get") {
+      const { link, values } = parked;
+      const reply = { type: "qp:state", request: m.type, id: replyId(m), link, values: values.split("\n").filter((l) => l) };
+      if (event.source) event.source.postMessage(reply, event.origin === "null" ? "*" : event.origin);
+      return;
+    }
+    if (parked) await unpark();
     let result;
     try {
       result = run(m);
@@ -462,10 +523,8 @@ function listenToHost() {
       warn(`${result}; message ignored`);
       return;
     }
-    // Every valid message is answered, so a host can wait for it. Its id comes back if it is
-    // a number or a short string (not a host's megabyte).
-    const id = typeof m.id === "number" || (typeof m.id === "string" && m.id.length <= 256) ? m.id : undefined;
-    const reply = { type: "qp:done", request: m.type, id, link: handle.link(), ...(result || {}) };
+    // Every valid message is answered, so a host can wait for it.
+    const reply = { type: "qp:done", request: m.type, id: replyId(m), link: handle.link(), ...(result || {}) };
     if (m.type === "qp:get") reply.type = "qp:state";
     if (event.source) event.source.postMessage(reply, event.origin === "null" ? "*" : event.origin);
   });

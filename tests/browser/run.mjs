@@ -6,6 +6,7 @@ import { mobileSuite } from "./mobile.mjs";
 import { revealSuite } from "./reveal.mjs";
 import { printSuite } from "./print.mjs";
 import { hostSuite } from "./host.mjs";
+import { embedsSuite } from "./embeds.mjs";
 
 const URL_BASE = process.env.QP_URL || "http://127.0.0.1:8080/";
 const ORIGIN = new URL(URL_BASE).origin;
@@ -242,5 +243,6 @@ if (!process.env.QP_ONLY || process.env.QP_ONLY === "mobile") await mobileSuite(
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "reveal") await revealSuite(URL_BASE, check);
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "print") await printSuite(URL_BASE, check);
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "host") await hostSuite(URL_BASE, check);
+if (!process.env.QP_ONLY || process.env.QP_ONLY === "embeds") await embedsSuite(URL_BASE, check);
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);

@@ -129,6 +129,21 @@ pub trait Visitor {
     fn uint(&mut self, key: &'static str, value: &mut u64, range: RangeInclusive<u64>);
     /// A unit quaternion (w, x, y, z); a reader normalises a non-unit one, with a note.
     fn unit_quat(&mut self, key: &'static str, value: &mut [f32; 4]);
+    /// The same for a quaternion kept in f64, which the link then carries to the last digit.
+    ///
+    /// By default through [`Visitor::unit_quat`] (f32), changed only if the f32 value changed.
+    fn unit_quat_f64(&mut self, key: &'static str, value: &mut [f64; 4]) {
+        #[allow(
+            clippy::cast_possible_truncation,
+            reason = "the default goes through f32"
+        )]
+        let before = value.map(|c| c as f32);
+        let mut q = before;
+        self.unit_quat(key, &mut q);
+        if q.map(f32::to_bits) != before.map(f32::to_bits) {
+            *value = q.map(f64::from);
+        }
+    }
     /// A list of rotations with a length in `len` and angles (degrees) in `degrees`.
     fn turns(
         &mut self,
@@ -196,6 +211,12 @@ impl Visitor for Collector {
 
     fn unit_quat(&mut self, key: &'static str, value: &mut [f32; 4]) {
         self.fields.push((key, encode_floats(value)));
+    }
+
+    fn unit_quat_f64(&mut self, key: &'static str, value: &mut [f64; 4]) {
+        // Display is the shortest text that parses back to the same f64; +0 as in `encode_float`.
+        let text: Vec<String> = value.iter().map(|v| format!("{}", v + 0.0)).collect();
+        self.fields.push((key, text.join(",")));
     }
 
     fn turns(
@@ -635,6 +656,37 @@ impl Visitor for Reader {
                 typed
             };
         }
+    }
+
+    fn unit_quat_f64(&mut self, key: &'static str, value: &mut [f64; 4]) {
+        let Some(text) = self.take(key) else { return };
+        let parts: Vec<&str> = text.split(',').collect();
+        let numbers: Vec<f64> = parts
+            .iter()
+            .filter_map(|p| p.trim().parse::<f64>().ok())
+            .filter(|v| v.is_finite())
+            .collect();
+        if parts.len() != 4 || numbers.len() != 4 {
+            self.notes.push(Note::Unreadable(key.to_owned()));
+            return;
+        }
+        if numbers.iter().any(|v| v.abs() > 1e6) {
+            self.notes.push(Note::OutOfRange(key.to_owned()));
+            return;
+        }
+        let typed = [numbers[0], numbers[1], numbers[2], numbers[3]].map(|v| v + 0.0);
+        let norm = Quat::from_wxyz(typed).norm();
+        if !(norm > 1e-6 && norm.is_finite()) {
+            self.notes.push(Note::Unreadable(key.to_owned()));
+            return;
+        }
+        // Within the tolerance the link's digits are kept as they are.
+        *value = if (norm - 1.0).abs() > 1e-4 {
+            self.notes.push(Note::Normalised(key.to_owned()));
+            typed.map(|v| v / norm)
+        } else {
+            typed
+        };
     }
 
     fn turns(

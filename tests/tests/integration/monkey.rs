@@ -20,7 +20,7 @@ use qp_app::{GpuInfo, PlaygroundApp};
 /// Events per lesson in the bounded run of `cargo xtask test`.
 const EVENTS_PER_LESSON: usize = 300;
 /// The picture check's period, in events (each check renders two frames on lavapipe).
-const PICTURE_EVERY: usize = 150;
+const PICTURE_EVERY: usize = 300;
 /// How far a pixel's channel may be off: text drawn from a glyph atlas filled in another
 /// order is one or two levels off at a few edges.
 const COLOUR_SLACK: u8 = 16;

@@ -549,6 +549,10 @@ impl Lesson for InterpolationLesson {
         common::visit_turn(v, "a", &mut self.start);
         common::visit_turn(v, "b", &mut self.end);
         v.flags("m", &mut self.shown);
+        // On a small screen one method's view at a time: which one is part of what is shown.
+        let mut page = Shown::ALL.iter().position(|m| *m == self.page).unwrap_or(0) as u64;
+        v.uint("view", &mut page, 0..=Shown::ALL.len() as u64 - 1);
+        self.page = Shown::ALL[usize::try_from(page).unwrap_or(0).min(Shown::ALL.len() - 1)];
         v.flag("long", &mut self.long_path);
         v.flag("ov", &mut self.overlay);
         v.flag("kf", &mut self.keyframe_mode);

@@ -637,13 +637,9 @@ impl Lesson for RepresentLesson {
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {
-        // Links carry f32: the rotation changes only when the link says something else.
-        let before = self.q.map(|c| c as f32);
-        let mut q = before;
-        v.unit_quat("q", &mut q);
-        if q.map(f32::to_bits) != before.map(f32::to_bits) {
-            self.q = q.map(f64::from);
-        }
+        // To the last digit: the lesson converts in f64, and a shared link must give back
+        // the same numbers.
+        v.unit_quat_f64("q", &mut self.q);
         v.uint("seq", &mut self.seq, 0..=23);
         v.flag("deg", &mut self.degrees);
         v.flag("xyzw", &mut self.xyzw);

@@ -110,6 +110,10 @@ impl Lesson for StabilityLesson {
             ui.add(egui::DragValue::new(&mut self.seed))
                 .labelled_by(l.id);
         });
+        // At the link's precision (f32), so that a shared link reruns this very run.
+        #[allow(clippy::cast_possible_truncation, reason = "rounding to f32 is the point")]
+        let step = self.max_angle_deg as f32;
+        self.max_angle_deg = f64::from(step);
         // The plots always show the run of the numbers above them (as a link reopens them):
         // one seed gives one run, so there is nothing to run again by hand.
         let stale = self.run_for != (self.steps, self.max_angle_deg, self.seed);
