@@ -28,11 +28,12 @@ const WEBGPU_FLAGS = [
 
 /**
  * Launches Chromium for `backend` ("webgl2", "webgpu" or "none") with a fresh profile (viewport in
- * CSS pixels); `device` adds Playwright's context options (`isMobile`, `hasTouch`, `reducedMotion`).
+ * CSS pixels); `device` adds Playwright's context options (`isMobile`, `hasTouch`, `reducedMotion`),
+ * `flags` more command-line switches.
  */
-export async function launch(backend, viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, device = {}) {
+export async function launch(backend, viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, device = {}, flags = []) {
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), "qp-chromium-"));
-  const args = [...BASE_FLAGS];
+  const args = [...BASE_FLAGS, ...flags];
   if (backend === "webgpu") args.push(...WEBGPU_FLAGS);
   if (backend === "none") args.push("--disable-3d-apis", "--disable-webgl", "--disable-webgpu");
   // Playwright's deviceScaleFactor alone changes devicePixelRatio but not the compositor's
@@ -192,4 +193,24 @@ export async function settles(count, what, ms = 500, hold = 800, timeout = 6000)
   await new Promise((r) => setTimeout(r, hold));
   const after = await count();
   if (after > last) throw new Error(`${what}: ${last} → ${after} frames`);
+}
+
+/** Posts `message` to the page itself (as a host would to its frame) and resolves with its answer. */
+export async function selfAsk(page, message) {
+  return page.evaluate(
+    (message) =>
+      new Promise((resolve, reject) => {
+        const id = Math.random();
+        const timer = setTimeout(() => reject(new Error(`no answer to ${message.type}`)), 5000);
+        window.addEventListener("message", function onMessage(e) {
+          if (e.data && e.data.id === id && (e.data.type === "qp:state" || e.data.type === "qp:done")) {
+            window.removeEventListener("message", onMessage);
+            clearTimeout(timer);
+            resolve(e.data);
+          }
+        });
+        window.postMessage({ ...message, id }, window.location.origin);
+      }),
+    message,
+  );
 }

@@ -7,6 +7,8 @@ import { revealSuite } from "./reveal.mjs";
 import { printSuite } from "./print.mjs";
 import { hostSuite } from "./host.mjs";
 import { embedsSuite } from "./embeds.mjs";
+import { soakSuite } from "./soak.mjs";
+import { monkeySuite } from "./monkey.mjs";
 
 const URL_BASE = process.env.QP_URL || "http://127.0.0.1:8080/";
 const ORIGIN = new URL(URL_BASE).origin;
@@ -244,5 +246,7 @@ if (!process.env.QP_ONLY || process.env.QP_ONLY === "reveal") await revealSuite(
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "print") await printSuite(URL_BASE, check);
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "host") await hostSuite(URL_BASE, check);
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "embeds") await embedsSuite(URL_BASE, check);
+if (!process.env.QP_ONLY || process.env.QP_ONLY === "soak") await soakSuite(URL_BASE, check);
+if (!process.env.QP_ONLY || process.env.QP_ONLY === "monkey") await monkeySuite(URL_BASE, check);
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);

@@ -2,7 +2,7 @@
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, stillShot, quiet, press, settles } from "./lib.mjs";
+import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, stillShot, quiet, press, settles, selfAsk } from "./lib.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const DIST = process.env.QP_DIST || path.resolve(here, "../../dist");
@@ -26,23 +26,7 @@ async function still(page) {
 }
 
 /** The page's own answer to `qp:get` (posted to itself, as a host would to its frame). */
-async function selfState(page) {
-  return page.evaluate(
-    () =>
-      new Promise((resolve, reject) => {
-        const id = Math.random();
-        const timer = setTimeout(() => reject(new Error("no answer to qp:get")), 5000);
-        window.addEventListener("message", function onMessage(e) {
-          if (e.data && e.data.id === id && e.data.type === "qp:state") {
-            window.removeEventListener("message", onMessage);
-            clearTimeout(timer);
-            resolve(e.data);
-          }
-        });
-        window.postMessage({ type: "qp:get", id }, window.location.origin);
-      }),
-  );
-}
+const selfState = (page) => selfAsk(page, { type: "qp:get" });
 
 /** Sends `message` from the host page to the first embedded playground and waits for its answer. */
 async function ask(page, message) {

@@ -5,6 +5,7 @@ use qp_app::lessons::Command;
 
 use crate::bench::Bench;
 use crate::marks::mark;
+use crate::soak::Soak;
 use qp_app::i18n::Lang;
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
@@ -231,6 +232,8 @@ struct WebApp {
     /// `?panic-test`: panic on purpose once running, so the tests see the panic screen.
     panic_test: bool,
     bench: Option<Bench>,
+    /// `?soak=N`: the long play of every animated lesson.
+    soak: Option<Soak>,
     history: History,
     ctx: egui::Context,
     /// The lesson last written to the canvas's `data-lesson` (tests switch lessons by link and read it).
@@ -382,6 +385,11 @@ impl eframe::App for WebApp {
         {
             let _ = self.canvas.set_attribute("data-bench", &report);
         }
+        if let Some(soak) = &mut self.soak
+            && let Some(report) = soak.after_frame(&mut self.inner, ui.ctx(), end)
+        {
+            let _ = self.canvas.set_attribute("data-soak", &report);
+        }
         match self.inner.take_export() {
             Some(qp_app::Export::Png(image)) => {
                 if let Err(e) = save_png(&image) {
@@ -394,8 +402,8 @@ impl eframe::App for WebApp {
         if self.inner.take_fullscreen_request() {
             toggle_fullscreen();
         }
-        // The benchmark drives lessons itself; its states are not worth a link.
-        if self.bench.is_none() {
+        // The benchmark and the soak drive lessons themselves; their states are not worth a link.
+        if self.bench.is_none() && self.soak.is_none() {
             let fragment = self.inner.link();
             let pointer_down = ui.input(|i| i.pointer.any_down());
             let playing = self.inner.is_playing();
@@ -494,15 +502,22 @@ fn current_fragment() -> String {
         .unwrap_or_default()
 }
 
+/// The value of `name` in the page's query (`?soak=1000` gives `"1000"`, `?embed` gives `""`).
+fn query_value(name: &str) -> Option<String> {
+    let query = web_sys::window()?.location().search().ok()?;
+    query.trim_start_matches('?').split('&').find_map(|kv| {
+        let rest = kv.strip_prefix(name)?;
+        if rest.is_empty() {
+            Some(String::new())
+        } else {
+            rest.strip_prefix('=').map(str::to_owned)
+        }
+    })
+}
+
 /// Whether the page's query holds the flag `name` (e.g. `?embed`, `?bench`).
 fn query_flag(name: &str) -> bool {
-    web_sys::window()
-        .and_then(|w| w.location().search().ok())
-        .is_some_and(|q| {
-            q.trim_start_matches('?')
-                .split('&')
-                .any(|kv| kv == name || kv.strip_prefix(name).is_some_and(|r| r.starts_with('=')))
-        })
+    query_value(name).is_some()
 }
 
 /// The handle the page's JavaScript holds on the running app.
@@ -580,8 +595,13 @@ impl WebHandle {
                         log::warn!("share link: {note:?}");
                     }
                     let bench = query_flag("bench").then(|| Bench::new(&mut app));
+                    let soak = query_value("soak")
+                        .and_then(|n| n.parse().ok())
+                        .map(|frames| {
+                            Soak::new(&mut app, frames, query_value("lesson").as_deref())
+                        });
                     let mut history = History::default();
-                    if bench.is_none() {
+                    if bench.is_none() && soak.is_none() {
                         // The first entry gets the canonical link, so back returns to it.
                         let link = app.link();
                         history.write(&link, false, now_ms());
@@ -592,6 +612,7 @@ impl WebHandle {
                         frames: 0,
                         panic_test: query_flag("panic-test"),
                         bench,
+                        soak,
                         history,
                         ctx: cc.egui_ctx.clone(),
                         lesson_shown: "",

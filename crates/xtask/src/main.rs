@@ -24,10 +24,12 @@ fn usage() -> &'static str {
      \x20 update-snapshots     re-render the golden snapshot PNGs on lavapipe and web/strings.js\n\
      \x20 render LINK --out D  render a share link to PNG frames (or a GIF) on lavapipe\n\
      \x20 fuzz-links [N]       the link decoder's garbage test with N cases (default 10^6)\n\
-     \x20 monkey [--events N] [--seed S]\n\
-     \x20                      N random events in every lesson on lavapipe (default 10 000)\n\
-     \x20 soak [--frames N] [--lesson ID]\n\
-     \x20                      N frames of play in every animated lesson, or one (default 200 000)\n"
+     \x20 monkey [--events N] [--seed S] [--page | --page-only]\n\
+     \x20                      N random events in every lesson on lavapipe (default 10 000);\n\
+     \x20                      --page: N more in the page in Chromium\n\
+     \x20 soak [--frames N] [--lesson ID] [--native | --page]\n\
+     \x20                      N frames of play in every animated lesson or one (default 200 000),\n\
+     \x20                      natively and in the page\n"
 }
 
 fn main() -> ExitCode {
@@ -90,73 +92,124 @@ fn fuzz_links(cases: &str) -> Result<(), String> {
         ]))
 }
 
-/// The long run of the monkey test (the test suite runs a few hundred events per lesson).
+/// The long run of the monkey test (the test suite runs a few hundred events per lesson),
+/// natively on lavapipe and then, with `--page` or alone with `--page-only`, in Chromium.
 fn monkey(args: &[String]) -> Result<(), String> {
     let mut events = "10000".to_owned();
     let mut seed = None;
+    let (mut native, mut page) = (true, false);
     let mut it = args.iter();
     while let Some(arg) = it.next() {
-        let value = it
-            .next()
-            .filter(|v| v.parse::<u64>().is_ok() || v.starts_with("0x"));
-        match (arg.as_str(), value) {
-            ("--events", Some(v)) => events.clone_from(v),
-            ("--seed", Some(v)) => seed = Some(v.clone()),
+        match arg.as_str() {
+            "--page" => page = true,
+            "--page-only" => (native, page) = (false, true),
+            "--events" | "--seed" => {
+                let value = it
+                    .next()
+                    .filter(|v| v.parse::<u64>().is_ok() || v.starts_with("0x"))
+                    .ok_or_else(|| format!("monkey: {arg} needs a number"))?;
+                if arg == "--events" {
+                    events.clone_from(value);
+                } else {
+                    seed = Some(value.clone());
+                }
+            }
             _ => {
                 return Err(format!(
-                    "monkey: expected --events N and/or --seed S, got {arg:?}"
+                    "monkey: expected --events N, --seed S, --page or --page-only, got {arg:?}"
                 ));
             }
         }
     }
     setup::ensure_test_tools()?;
-    let mut cmd = cargo();
-    cmd.env("QP_MONKEY_EVENTS", &events).args([
-        "test",
-        "--workspace",
-        "--test",
-        "integration",
-        "monkey::",
-        "--",
-        "--nocapture",
-    ]);
-    if let Some(seed) = seed {
-        cmd.env("QP_MONKEY_SEED", seed);
+    if native {
+        let mut env = vec![("QP_MONKEY_EVENTS", events.clone())];
+        env.extend(seed.clone().map(|s| ("QP_MONKEY_SEED", s)));
+        integration_test("monkey::", &env)?;
     }
-    run(test::test_env(&mut cmd))
+    if page {
+        let mut env = vec![("QP_BROWSER_MONKEY_EVENTS", events)];
+        if let Some(seed) = seed {
+            // The page's generator takes a 32-bit number.
+            let n = seed
+                .strip_prefix("0x")
+                .map_or_else(|| seed.parse::<u64>(), |h| u64::from_str_radix(h, 16))
+                .map_err(|e| format!("monkey: seed {seed}: {e}"))?;
+            env.push(("QP_MONKEY_SEED", (n & 0xffff_ffff).to_string()));
+        }
+        browser_suite("monkey", &env)?;
+    }
+    Ok(())
 }
 
-/// The long run of the soak test, alone in its process so that its memory figures are its own.
+/// The long run of the soak test: natively, alone in its process so that its memory figures
+/// are its own, then in the page in Chromium (`--native` or `--page` keeps one of them).
 fn soak(args: &[String]) -> Result<(), String> {
     let mut frames = "200000".to_owned();
     let mut lesson = None;
+    let (mut native, mut page) = (true, true);
     let mut it = args.iter();
     while let Some(arg) = it.next() {
-        match (arg.as_str(), it.next()) {
-            ("--frames", Some(v)) if v.parse::<u64>().is_ok() => frames.clone_from(v),
-            ("--lesson", Some(v)) => lesson = Some(v.clone()),
+        match arg.as_str() {
+            "--native" => page = false,
+            "--page" => native = false,
+            "--frames" => {
+                frames.clone_from(
+                    it.next()
+                        .filter(|v| v.parse::<u64>().is_ok())
+                        .ok_or("soak: --frames needs a number")?,
+                );
+            }
+            "--lesson" => lesson = Some(it.next().ok_or("soak: --lesson needs an id")?.clone()),
             _ => {
                 return Err(format!(
-                    "soak: expected --frames N and/or --lesson ID, got {arg:?}"
+                    "soak: expected --frames N, --lesson ID, --native or --page, got {arg:?}"
                 ));
             }
         }
     }
     setup::ensure_test_tools()?;
+    let mut env = vec![("QP_SOAK_FRAMES", frames)];
+    env.extend(lesson.map(|l| ("QP_SOAK_LESSON", l)));
+    if native {
+        integration_test("soak::", &env)?;
+    }
+    if page {
+        browser_suite("soak", &env)?;
+    }
+    Ok(())
+}
+
+/// Runs the integration tests matching `filter` natively on lavapipe, with their output.
+fn integration_test(filter: &str, env: &[(&str, String)]) -> Result<(), String> {
     let mut cmd = cargo();
-    cmd.env("QP_SOAK_FRAMES", &frames).args([
+    cmd.args([
         "test",
         "--workspace",
         "--test",
         "integration",
-        "soak::",
+        filter,
         "--",
         "--nocapture",
-    ]);
-    if let Some(lesson) = lesson {
-        cmd.env("QP_SOAK_LESSON", lesson);
-    }
+    ])
+    .envs(env.iter().map(|(k, v)| (*k, v)));
     run(test::test_env(&mut cmd))
+}
+
+/// Builds the page, serves it and runs one suite of `tests/browser/run.mjs` (`QP_ONLY`).
+fn browser_suite(only: &str, env: &[(&str, String)]) -> Result<(), String> {
+    setup::ensure_web_tools()?;
+    let dist = web::build_dist()?;
+    let server = serve::spawn(&dist, 0)?;
+    let mut cmd = Command::new("node");
+    cmd.arg("run.mjs")
+        .envs(setup::chromium().map(|c| ("QP_CHROMIUM", c)))
+        .env("QP_URL", format!("http://127.0.0.1:{}/", server.port))
+        .env("QP_DIST", &dist)
+        .env("QP_ONLY", only)
+        .envs(env.iter().map(|(k, v)| (*k, v)))
+        .current_dir(root().join("tests/browser"));
+    run(&mut cmd)
 }
 
 /// The workspace root (the parent of `crates/`).
