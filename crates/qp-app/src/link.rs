@@ -144,6 +144,30 @@ pub trait Visitor {
             *value = q.map(f64::from);
         }
     }
+    /// A fixed-size list of numbers kept in f64, each in `range`, carried to the last digit.
+    ///
+    /// By default through [`Visitor::floats`] (f32), changed only if the f32 values changed.
+    fn floats_f64(&mut self, key: &'static str, values: &mut [f64], range: RangeInclusive<f64>) {
+        #[allow(
+            clippy::cast_possible_truncation,
+            reason = "the default goes through f32"
+        )]
+        let (before, range) = (
+            values.iter().map(|&v| v as f32).collect::<Vec<f32>>(),
+            (*range.start() as f32)..=(*range.end() as f32),
+        );
+        let mut now = before.clone();
+        self.floats(key, &mut now, range);
+        if now
+            .iter()
+            .map(|v| v.to_bits())
+            .ne(before.iter().map(|v| v.to_bits()))
+        {
+            for (v, n) in values.iter_mut().zip(now) {
+                *v = f64::from(n);
+            }
+        }
+    }
     /// A list of rotations with a length in `len` and angles (degrees) in `degrees`.
     fn turns(
         &mut self,
@@ -214,8 +238,12 @@ impl Visitor for Collector {
     }
 
     fn unit_quat_f64(&mut self, key: &'static str, value: &mut [f64; 4]) {
+        self.floats_f64(key, value, -1.0..=1.0);
+    }
+
+    fn floats_f64(&mut self, key: &'static str, values: &mut [f64], _range: RangeInclusive<f64>) {
         // Display is the shortest text that parses back to the same f64; +0 as in `encode_float`.
-        let text: Vec<String> = value.iter().map(|v| format!("{}", v + 0.0)).collect();
+        let text: Vec<String> = values.iter().map(|v| format!("{}", v + 0.0)).collect();
         self.fields.push((key, text.join(",")));
     }
 
@@ -600,6 +628,25 @@ impl Visitor for Reader {
             && let Some(v) = self.numbers(key, &text, values.len(), &range)
         {
             values.copy_from_slice(&v);
+        }
+    }
+
+    fn floats_f64(&mut self, key: &'static str, values: &mut [f64], range: RangeInclusive<f64>) {
+        let Some(text) = self.take(key) else { return };
+        let numbers: Vec<f64> = text
+            .split(',')
+            .filter_map(|p| p.trim().parse::<f64>().ok())
+            .filter(|v| v.is_finite())
+            .collect();
+        if text.split(',').count() != values.len() || numbers.len() != values.len() {
+            self.notes.push(Note::Unreadable(key.to_owned()));
+        } else if numbers.iter().any(|v| !range.contains(v)) {
+            self.notes.push(Note::OutOfRange(key.to_owned()));
+        } else {
+            for (v, n) in values.iter_mut().zip(numbers) {
+                // "-0" reads as 0 (see `encode_float`).
+                *v = n + 0.0;
+            }
         }
     }
 

@@ -4,13 +4,15 @@
 //! The lecture's memory table (matrix 9, quaternion 4, axis–angle 4, rotation vector 3)
 //! is here as editable numbers: each group is a way of writing the same rotation.
 
+use std::f64::consts::TAU;
+
 use qp_core::euler::{EulerAngles, EulerSequence};
 use qp_core::{AxisAngle, Mat3, Quat, RotationError, RotationVector, Vec3};
 use qp_render::{OrbitCamera, Scene};
 
 use super::common;
 use super::{Command, Lesson, LessonContext};
-use crate::i18n::Strings;
+use crate::i18n::{EN, FR, Strings};
 use crate::link::Visitor;
 use crate::snippets::{self, Library};
 use crate::timeline::Timeline;
@@ -100,6 +102,9 @@ impl Default for RepresentLesson {
         lesson
     }
 }
+
+/// The largest Euler angle (in the unit shown) taken as typed; the link carries up to this.
+const EULER_MAX: f64 = 1e6;
 
 fn sequence(i: u64) -> EulerSequence {
     let all = EulerSequence::all();
@@ -275,16 +280,31 @@ impl RepresentLesson {
                 Ok(RotationVector::new(Vec3::new(v[0], v[1], v[2]) * u).to_quat())
             }
             Group::Euler => {
-                let a = parse::<3>(&self.fields.euler, s).map_err(no_repair)?;
+                let a = self.typed_euler(s).map_err(no_repair)?;
                 Ok(Quat::from_euler(sequence(self.seq), a.map(|x| x * u)))
             }
         }
     }
 
+    /// The Euler angles typed, in the unit shown; one beyond ±[`EULER_MAX`] is reduced to
+    /// the same angle within one turn (far out, a product with the unit would lose the turn).
+    fn typed_euler(&self, s: &Strings) -> Result<[f64; 3], String> {
+        let turn = if self.degrees { 360.0 } else { TAU };
+        parse::<3>(&self.fields.euler, s).map(|a| {
+            a.map(|x| {
+                if x.abs() <= EULER_MAX {
+                    return x;
+                }
+                let r = x.rem_euclid(turn);
+                if r > turn / 2.0 { r - turn } else { r }
+            })
+        })
+    }
+
     /// The Euler angles shown (radians): the fields while they are valid, else the rotation's.
     fn euler_angles(&self, s: &Strings) -> EulerAngles<f64> {
         let seq = sequence(self.seq);
-        match parse::<3>(&self.fields.euler, s) {
+        match self.typed_euler(s) {
             Ok(a) => EulerAngles {
                 seq,
                 angles: a.map(|x| x * self.unit()),
@@ -292,6 +312,27 @@ impl RepresentLesson {
             },
             Err(_) => self.quat().to_euler(seq),
         }
+    }
+
+    /// Writes `angles` (unit shown) into the Euler fields as the shortest text of each f64,
+    /// so that they read back the same angles to the last digit.
+    fn set_euler_text(&mut self, angles: [f64; 3]) {
+        let comma = self.decimal_comma;
+        self.fields.euler = angles.map(|a| {
+            let text = format!("{}", a + 0.0);
+            if comma { text.replace('.', ",") } else { text }
+        });
+    }
+
+    /// The Euler angles typed (unit shown) where they are another triple than the rotation's
+    /// own (the other solution, one in gimbal lock, a turn more): the rings drawn follow them,
+    /// so the link carries them (`e`; absent, or 0,0,0, is the rotation's own).
+    fn other_euler(&self, s: &Strings) -> Option<[f64; 3]> {
+        let typed = self.typed_euler(s).ok()?;
+        let u = self.unit();
+        let own = self.quat().to_euler(sequence(self.seq)).angles.map(|a| a / u);
+        // The fields show six decimals: within that, the typed triple is the rotation's own.
+        (!typed.iter().zip(own).all(|(t, o)| (t - o).abs() <= 1e-6)).then_some(typed)
     }
 
     /// The angles drawn: during the demonstration, angle 1 then angle 3 swing by 40°.
@@ -415,8 +456,13 @@ impl Lesson for RepresentLesson {
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         if self.decimal_comma != s.decimal_comma {
+            // Another triple than the rotation's own stays typed (its rings are drawn).
+            let other = self.other_euler(s);
             self.decimal_comma = s.decimal_comma;
             self.refresh(None);
+            if let Some(other) = other {
+                self.set_euler_text(other);
+            }
         }
         ui.label(s.represent_intro);
         ui.horizontal_wrapped(|ui| {
@@ -645,10 +691,20 @@ impl Lesson for RepresentLesson {
         v.flag("xyzw", &mut self.xyzw);
         self.timeline.visit_link(v);
         super::visit_camera(v, "c", &mut self.camera);
+        let s = if self.decimal_comma { &FR } else { &EN };
+        let before = self.other_euler(s).unwrap_or_default();
+        let mut other = before;
+        v.floats_f64("e", &mut other, -EULER_MAX..=EULER_MAX);
+        let bits = |a: [f64; 3]| a.map(f64::to_bits);
         // Fields follow a loaded link; writing a link leaves the user's typing alone.
         if self.shown != (self.q, self.seq, self.degrees, self.xyzw) {
             self.refusal = None;
             self.refresh(None);
+        }
+        if bits(other) != bits(before) && bits(other) != bits([0.0; 3]) {
+            self.set_euler_text(other);
+            self.refusal = None;
+            self.edited(Group::Euler, s);
         }
     }
 }
@@ -784,5 +840,63 @@ mod tests {
             let a = l.euler_angles(&EN).angles;
             assert!(seq.gimbal_lock_closeness(a[1]) > 0.999, "{seq}");
         }
+    }
+
+    /// The link of `l`, and a fresh lesson that read it.
+    fn reopened(l: &mut RepresentLesson) -> (String, RepresentLesson) {
+        let mut written = crate::link::Collector::default();
+        l.visit_link(&mut written);
+        let text: Vec<String> = written.fields.iter().map(|(k, v)| format!("{k}={v}")).collect();
+        let text = text.join("&");
+        let mut reader = crate::link::Reader::parse(&text);
+        let mut again = lesson();
+        again.visit_link(&mut reader);
+        reader.finish();
+        assert!(reader.notes.is_empty(), "{text}: {:?}", reader.notes);
+        (text, again)
+    }
+
+    #[test]
+    fn another_euler_triple_than_the_rotations_own_is_drawn_again_from_the_link() {
+        // In gimbal lock (the demonstration), the other solution, a turn more: the rings
+        // follow the typed angles, which the rotation alone does not give back. Far out, the
+        // angles reduced within a turn are drawn (here the rotation's own: no `e` needed).
+        // `None`: the lesson's own sequence, intrinsic ZYX.
+        for (seq, typed, other) in [
+            (None, ["35", "90", "-20"], true),
+            (None, ["200", "100", "-170"], true),
+            (Some(6_u64), ["10", "-30", "400"], true),
+            (None, ["1e308", "10", "-1e300"], false),
+        ] {
+            for comma in [false, true] {
+                let mut l = lesson();
+                l.decimal_comma = comma;
+                l.seq = seq.unwrap_or(l.seq);
+                l.refresh(None);
+                l.fields.euler = typed.map(String::from);
+                l.edited(Group::Euler, &EN);
+                assert!(l.refusal.is_none(), "{typed:?}");
+                let drawn = l.drawn_angles(&EN);
+                let (text, again) = reopened(&mut l);
+                assert_eq!(!text.contains("e=0,0,0"), other, "{text}");
+                let redrawn = again.drawn_angles(&EN);
+                if other {
+                    assert_eq!(redrawn.map(f64::to_bits), drawn.map(f64::to_bits), "{text}");
+                } else {
+                    // The rotation's own triple, as computed again: the same within 1e-6°.
+                    let off = (0..3).map(|k| (redrawn[k] - drawn[k]).abs()).fold(0.0, f64::max);
+                    assert!(off.to_degrees() < 1e-6, "{typed:?}: {off:e} rad via {text}");
+                }
+                assert_eq!(again.q.map(f64::to_bits), l.q.map(f64::to_bits), "{text}");
+                let mut again = again;
+                assert_eq!(reopened(&mut again).0, text);
+            }
+        }
+        // The rotation's own triple (as the fields show it) is not written again.
+        let mut l = lesson();
+        l.fields.euler = ["12.5", "-40", "3"].map(String::from);
+        l.edited(Group::Euler, &EN);
+        let (text, _) = reopened(&mut l);
+        assert!(text.contains("e=0,0,0"), "{text}");
     }
 }
