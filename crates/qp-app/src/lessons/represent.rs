@@ -292,11 +292,12 @@ impl RepresentLesson {
         let turn = if self.degrees { 360.0 } else { TAU };
         parse::<3>(&self.fields.euler, s).map(|a| {
             a.map(|x| {
+                // +0: "-0" draws as 0, and the link never carries it.
                 if x.abs() <= EULER_MAX {
-                    return x;
+                    return x + 0.0;
                 }
                 let r = x.rem_euclid(turn);
-                if r > turn / 2.0 { r - turn } else { r }
+                if r > turn / 2.0 { r - turn } else { r + 0.0 }
             })
         })
     }
@@ -329,10 +330,16 @@ impl RepresentLesson {
     /// so the link carries them (`e`; absent, or 0,0,0, is the rotation's own).
     fn other_euler(&self, s: &Strings) -> Option<[f64; 3]> {
         let typed = self.typed_euler(s).ok()?;
+        // The rotation's own, as the fields show it (what a link without `e` opens on).
         let u = self.unit();
-        let own = self.quat().to_euler(sequence(self.seq)).angles.map(|a| a / u);
-        // The fields show six decimals: within that, the typed triple is the rotation's own.
-        (!typed.iter().zip(own).all(|(t, o)| (t - o).abs() <= 1e-6)).then_some(typed)
+        let own = self
+            .quat()
+            .to_euler(sequence(self.seq))
+            .angles
+            .map(|a| show(self.decimal_comma, a / u));
+        let own = parse::<3>(&own, s).ok()?;
+        let bits = |a: [f64; 3]| a.map(f64::to_bits);
+        (bits(typed) != bits(own)).then_some(typed)
     }
 
     /// The angles drawn: during the demonstration, angle 1 then angle 3 swing by 40°.
@@ -858,15 +865,16 @@ mod tests {
 
     #[test]
     fn another_euler_triple_than_the_rotations_own_is_drawn_again_from_the_link() {
-        // In gimbal lock (the demonstration), the other solution, a turn more: the rings
-        // follow the typed angles, which the rotation alone does not give back. Far out, the
-        // angles reduced within a turn are drawn (here the rotation's own: no `e` needed).
-        // `None`: the lesson's own sequence, intrinsic ZYX.
-        for (seq, typed, other) in [
-            (None, ["35", "90", "-20"], true),
-            (None, ["200", "100", "-170"], true),
-            (Some(6_u64), ["10", "-30", "400"], true),
-            (None, ["1e308", "10", "-1e300"], false),
+        // In gimbal lock (the demonstration), the other solution, a turn more, far out (taken
+        // within a turn), more digits than the fields show: the rings follow the typed angles,
+        // which the rotation alone does not give back. `None`: the lesson's sequence, ZYX.
+        for (seq, typed) in [
+            (None, ["35", "90", "-20"]),
+            (None, ["200", "100", "-170"]),
+            (Some(6_u64), ["10", "-30", "400"]),
+            (None, ["1e308", "10", "-1e300"]),
+            (None, ["-0.562327", "-14306819000", "0.166161"]),
+            (None, ["30.0000001", "20", "10"]),
         ] {
             for comma in [false, true] {
                 let mut l = lesson();
@@ -877,18 +885,10 @@ mod tests {
                 l.edited(Group::Euler, &EN);
                 assert!(l.refusal.is_none(), "{typed:?}");
                 let drawn = l.drawn_angles(&EN);
-                let (text, again) = reopened(&mut l);
-                assert_eq!(!text.contains("e=0,0,0"), other, "{text}");
+                let (text, mut again) = reopened(&mut l);
                 let redrawn = again.drawn_angles(&EN);
-                if other {
-                    assert_eq!(redrawn.map(f64::to_bits), drawn.map(f64::to_bits), "{text}");
-                } else {
-                    // The rotation's own triple, as computed again: the same within 1e-6°.
-                    let off = (0..3).map(|k| (redrawn[k] - drawn[k]).abs()).fold(0.0, f64::max);
-                    assert!(off.to_degrees() < 1e-6, "{typed:?}: {off:e} rad via {text}");
-                }
+                assert_eq!(redrawn.map(f64::to_bits), drawn.map(f64::to_bits), "{text}");
                 assert_eq!(again.q.map(f64::to_bits), l.q.map(f64::to_bits), "{text}");
-                let mut again = again;
                 assert_eq!(reopened(&mut again).0, text);
             }
         }
