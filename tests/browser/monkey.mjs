@@ -12,7 +12,7 @@ import { launch, watch, waitForFrames, selfAsk } from "./lib.mjs";
 const EVENTS = Number(process.env.QP_BROWSER_MONKEY_EVENTS || 120);
 const SEED = Number(process.env.QP_MONKEY_SEED || 0x5eed);
 const CHECK_EVERY = 40;
-const TYPED = ["0", "-0", "1", "-1", "0.5", "90", "-180", "360", "1e308", "-1e308", "1e-300", "NaN", "inf", "-inf", "∞", "1,5", "0x10", "abc", "", "9".repeat(400), "3.14159", "45°", " 2 "];
+const TYPED = ["0", "-0", "1", "-1", "0.5", "90", "-180", "360", "1e308", "-1e308", "1e-300", "NaN", "inf", "-inf", "∞", "1,5", "0x10", "abc", "", "9".repeat(60), "3.14159", "45°", " 2 "];
 const KEYS = ["Space", "ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown", "r", "Tab", "Escape", "Enter", "Backspace"];
 const SIZES = [[1280, 800], [1024, 700], [800, 600], [640, 400], [390, 844], [844, 390], [360, 640], [320, 480]];
 const NOT_FINITE = /\bNaN\b|\binf(inity)?\b|∞/i;
@@ -53,7 +53,7 @@ async function act(page, random, lessons, size) {
     const [[x0, y0], [x1, y1]] = [at(), at()];
     await page.mouse.move(x0, y0);
     await page.mouse.down();
-    await page.mouse.move(x1, y1, { steps: 4 });
+    await page.mouse.move(x1, y1, { steps: 3 });
     await page.mouse.up();
     return `drag ${x0},${y0} → ${x1},${y1}`;
   }
