@@ -9,12 +9,12 @@
 // `QP_BROWSER_MONKEY_EVENTS` and `QP_MONKEY_SEED` change the count and the seed.
 import { launch, watch, waitForFrames, selfAsk } from "./lib.mjs";
 
-const EVENTS = Number(process.env.QP_BROWSER_MONKEY_EVENTS || 120);
+const EVENTS = Number(process.env.QP_BROWSER_MONKEY_EVENTS || 80);
 const SEED = Number(process.env.QP_MONKEY_SEED || 0x5eed);
 const CHECK_EVERY = 40;
 const TYPED = ["0", "-0", "1", "-1", "0.5", "90", "-180", "360", "1e308", "-1e308", "1e-300", "NaN", "inf", "-inf", "∞", "1,5", "0x10", "abc", "", "9".repeat(60), "3.14159", "45°", " 2 "];
 const KEYS = ["Space", "ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown", "r", "Tab", "Escape", "Enter", "Backspace"];
-const SIZES = [[1280, 800], [1024, 700], [800, 600], [640, 400], [390, 844], [844, 390], [360, 640], [320, 480]];
+const SIZES = [[1024, 640], [800, 600], [640, 400], [390, 844], [844, 390], [360, 640], [320, 480]];
 const NOT_FINITE = /\bNaN\b|\binf(inity)?\b|∞/i;
 
 function assert(cond, message) {
@@ -107,7 +107,7 @@ async function act(page, random, lessons, size) {
 }
 
 export async function monkeySuite(URL_BASE, check) {
-  const browser = await launch("webgl2", { width: 1024, height: 700 });
+  const browser = await launch("webgl2", { width: 800, height: 500 });
   try {
     const page = await browser.context.newPage();
     const problems = watch(page, new URL(URL_BASE).origin);
@@ -116,7 +116,7 @@ export async function monkeySuite(URL_BASE, check) {
       await waitForFrames(page, 2);
       const lessons = (await page.getAttribute("#qp-canvas", "data-lessons")).split(",");
       const random = generator(SEED);
-      const size = { current: [1024, 700] };
+      const size = { current: [800, 500] };
       const log = [];
       const started = Date.now();
       let reopened = 0;

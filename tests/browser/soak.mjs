@@ -23,8 +23,8 @@ export async function soakSuite(URL_BASE, check) {
   const long = Boolean(process.env.QP_SOAK_FRAMES);
   const frames = Number(process.env.QP_SOAK_FRAMES || SUITE_FRAMES);
   const lesson = long ? process.env.QP_SOAK_LESSON : SUITE_LESSON;
-  // The benchmark mode's size; QP_SOAK_SIZE=WxH another.
-  const [width, height] = (process.env.QP_SOAK_SIZE || "640x400").split("x").map(Number);
+  // Small, so that the software rasteriser of these tests keeps up; QP_SOAK_SIZE=WxH another.
+  const [width, height] = (process.env.QP_SOAK_SIZE || "320x200").split("x").map(Number);
   const browser = await launch("webgl2", { width, height }, 1, {}, FLAGS);
   try {
     const page = await browser.context.newPage();

@@ -127,6 +127,10 @@ pub fn run() -> Result<(), String> {
     );
     tally.check("cargo doc (no warnings)", ok);
 
+    // The native tests are built, then run while the page builds: the release build's
+    // link-time optimisation and wasm-opt keep one core each, the longest tests one too.
+    let _ = run_capture(test_env(cargo().args(["test", "--workspace", "--no-run"])));
+    let page = std::thread::spawn(web::build_dist);
     let (ok, out) = run_capture(test_env(cargo().args(["test", "--workspace"])));
     let (p, f) = libtest_counts(&out);
     tally.passed += p;
@@ -136,7 +140,10 @@ pub fn run() -> Result<(), String> {
         tally.check("cargo test (build or crash)", false);
     }
 
-    match web::build_dist() {
+    match page
+        .join()
+        .unwrap_or_else(|_| Err("the page's build panicked".to_owned()))
+    {
         Ok(dist) => {
             match web::sizes(&dist) {
                 Ok((bundle, offline)) => {
