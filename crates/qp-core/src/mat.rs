@@ -181,6 +181,7 @@ impl<S: Scalar> Mat3<S> {
     /// gets the other three components from sums and differences of the off-diagonal
     /// entries. For a rotation matrix the result is unit up to rounding; a drifted matrix
     /// gives a nearly unit quaternion (call [`Quat::normalize`]).
+    #[inline]
     #[must_use]
     pub fn to_quat(&self) -> Quat<S> {
         let m = &self.m;

@@ -354,6 +354,7 @@ impl<S: Scalar> Quat<S> {
     ///
     /// Q and −Q are the same rotation; this picks one so that equal rotations compare equal.
     /// [`Mat3::to_quat`] returns this form.
+    #[inline]
     #[must_use]
     pub fn canonical(self) -> Self {
         let z = S::ZERO;
@@ -462,6 +463,7 @@ impl<S: Scalar> Quat<S> {
     /// Unchecked: for a matrix that is not a rotation the result is not unit and means
     /// nothing. Use it on matrices built as rotations; for typed or drifted ones use
     /// [`Quat::try_from_mat3`] (refuses) or [`Mat3::nearest_rotation`] first (repairs).
+    #[inline]
     #[must_use]
     pub fn from_mat3(m: &Mat3<S>) -> Self {
         m.to_quat()
