@@ -49,9 +49,9 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
     fn prepare(
         &self,
         device: &wgpu::Device,
-        queue: &wgpu::Queue,
+        _queue: &wgpu::Queue,
         _screen: &egui_wgpu::ScreenDescriptor,
-        encoder: &mut wgpu::CommandEncoder,
+        _encoder: &mut wgpu::CommandEncoder,
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         if let Self::Scene {
@@ -63,7 +63,21 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
             && let Some(renderer) = resources.get_mut::<ViewportRenderer>()
         {
             renderer.set_msaa(device, *msaa);
-            renderer.prepare(device, queue, encoder, *id, *size_px, scene);
+            renderer.prepare(*id, *size_px, scene);
+        }
+        Vec::new()
+    }
+
+    fn finish_prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        // Every view's prepare has run: the first callback to get here draws them all.
+        if let Some(renderer) = resources.get_mut::<ViewportRenderer>() {
+            renderer.flush(device, queue, encoder);
         }
         Vec::new()
     }

@@ -1,8 +1,9 @@
 //! The drawing layer of Quaternion Playground.
 //!
 //! A [`Scene`] (camera + shapes with `world_from_body` transforms) is drawn by a
-//! [`ViewportRenderer`] into an offscreen image with depth and MSAA, then copied
-//! into whatever render pass hosts the viewport (egui's, in the app). The renderer
+//! [`ViewportRenderer`] into an offscreen image with depth and MSAA — every view of a
+//! frame in its own region of one image, in one render pass — then copied into whatever
+//! render pass hosts the viewport (egui's, in the app). The renderer
 //! knows nothing about lessons: they only describe scenes.
 
 pub mod math;
@@ -11,7 +12,7 @@ mod renderer;
 pub mod scene;
 
 pub use math::Mat4;
-pub use renderer::{BLIT_WGSL, FILL_WGSL, MESH_WGSL, ViewportRenderer};
+pub use renderer::{BLIT_WGSL, FILL_WGSL, MESH_WGSL, Packing, ViewportRenderer, pack};
 pub use scene::{BACKGROUND, DrawItem, Label, OrbitCamera, Scene, Shape, WORLD_AXIS_COLOURS};
 /// The wgpu version the renderer is built on, re-exported so hosts use the same one.
 pub use wgpu;

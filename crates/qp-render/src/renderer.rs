@@ -1,4 +1,5 @@
-//! Draws a [`Scene`] offscreen (MSAA, depth) and copies the result into a host render pass.
+//! Draws every [`Scene`] of a frame offscreen in one render pass (MSAA, depth), each in its
+//! own region of one image, and copies each region into a host render pass.
 
 use std::collections::HashMap;
 
@@ -33,27 +34,70 @@ struct Instance {
     params: [f32; 4],
 }
 
+/// Per-view uniforms of the copy, laid out as `Blit` in `blit.wgsl`: where the view's
+/// region is in the image, in texture coordinates.
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct BlitUniforms {
+    /// uv of the region's top-left corner, then its size.
+    offset_scale: [f32; 4],
+    /// Sampling stays within half a texel of the region, so no neighbour bleeds in.
+    clamp: [f32; 4],
+}
+
+/// Dynamic uniform offsets must be multiples of this on every backend (WebGPU's default).
+const UNIFORM_SLOT: u64 = 256;
+
 struct ShapeRange {
     first_index: u32,
     index_count: u32,
 }
 
-struct Target {
+/// A view asked for this frame, waiting for [`ViewportRenderer::flush`].
+struct PendingView {
+    id: u64,
+    size: [u32; 2],
+    /// Sorted: opaque by shape, then translucent in the scene's order.
+    instances: Vec<(Shape, bool, Instance)>,
+    uniforms: FrameUniforms,
+    /// Gamma-encoded RGBA.
+    clear: [f32; 4],
+}
+
+/// Where a view of the last flush is: its uniform slot (also its copy's).
+struct PlacedView {
+    slot: u32,
+}
+
+/// The one offscreen image every view of a frame is drawn into.
+struct Atlas {
     size: [u32; 2],
     msaa_view: Option<wgpu::TextureView>,
     resolve_view: wgpu::TextureView,
     depth_view: wgpu::TextureView,
-    blit_bind_group: wgpu::BindGroup,
+}
+
+/// Buffers shared by the views of a frame, grown as needed.
+struct FrameBuffers {
     instances: wgpu::Buffer,
     instance_capacity: usize,
+    /// One `FrameUniforms` per view, every [`UNIFORM_SLOT`] bytes.
     uniforms: wgpu::Buffer,
+    /// One `BlitUniforms` per view, every [`UNIFORM_SLOT`] bytes.
+    blit_uniforms: wgpu::Buffer,
+    slot_capacity: usize,
     uniform_bind_group: wgpu::BindGroup,
 }
 
-/// GPU state shared by every viewport: pipelines, meshes, and one offscreen target per viewport id.
+/// GPU state shared by every viewport: pipelines, meshes, and the offscreen image all views
+/// of a frame are drawn into.
 pub struct ViewportRenderer {
     opaque_pipeline: wgpu::RenderPipeline,
     translucent_pipeline: wgpu::RenderPipeline,
+    /// A view's background where it differs from the pass's clear colour.
+    clear_pipeline: wgpu::RenderPipeline,
+    fill_module: wgpu::ShaderModule,
+    fill_layout: wgpu::PipelineLayout,
     blit_pipeline: wgpu::RenderPipeline,
     fill_pipeline: wgpu::RenderPipeline,
     target_format: wgpu::TextureFormat,
@@ -64,7 +108,12 @@ pub struct ViewportRenderer {
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,
     shapes: HashMap<Shape, ShapeRange>,
-    targets: HashMap<u64, Target>,
+    atlas: Option<Atlas>,
+    buffers: Option<FrameBuffers>,
+    /// Names the atlas and the buffers: made again with either.
+    blit_bind_group: Option<wgpu::BindGroup>,
+    pending: Vec<PendingView>,
+    placed: HashMap<u64, PlacedView>,
     sample_count: u32,
     /// The most samples the adapter offers for our formats (the count with MSAA on).
     max_sample_count: u32,
@@ -107,7 +156,7 @@ impl ViewportRenderer {
                 visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
                 ty: wgpu::BindingType::Buffer {
                     ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
+                    has_dynamic_offset: true,
                     min_binding_size: None,
                 },
                 count: None,
@@ -132,6 +181,16 @@ impl ViewportRenderer {
                     ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
                     count: None,
                 },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: true,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
             ],
         });
         let mesh_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -144,8 +203,23 @@ impl ViewportRenderer {
             bind_group_layouts: &[Some(&blit_layout)],
             immediate_size: 0,
         });
-        let [opaque_pipeline, translucent_pipeline] =
-            mesh_pipelines(device, &mesh_layout, &mesh_module, sample_count);
+        let fill_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("qp fill shader"),
+            source: wgpu::ShaderSource::Wgsl(FILL_WGSL.into()),
+        });
+        let fill_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("qp fill layout"),
+            bind_group_layouts: &[],
+            immediate_size: 0,
+        });
+        let [opaque_pipeline, translucent_pipeline, clear_pipeline] = offscreen_pipelines(
+            device,
+            &mesh_layout,
+            &mesh_module,
+            &fill_layout,
+            &fill_module,
+            sample_count,
+        );
         // Pipelines that draw one screen-covering triangle into the host's pass.
         let host_pipeline = |label: &str,
                              layout: &wgpu::PipelineLayout,
@@ -189,30 +263,13 @@ impl ViewportRenderer {
             },
             None,
         );
-        let fill_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("qp fill shader"),
-            source: wgpu::ShaderSource::Wgsl(FILL_WGSL.into()),
-        });
-        let fill_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("qp fill layout"),
-            bind_group_layouts: &[],
-            immediate_size: 0,
-        });
         // out = shader's 1 × blend constant + destination × 0: the constant is the colour.
-        let constant = wgpu::BlendComponent {
-            src_factor: wgpu::BlendFactor::Constant,
-            dst_factor: wgpu::BlendFactor::Zero,
-            operation: wgpu::BlendOperation::Add,
-        };
         let fill_pipeline = host_pipeline(
             "qp fill",
             &fill_layout,
             &fill_module,
             "fs_main",
-            Some(wgpu::BlendState {
-                color: constant,
-                alpha: constant,
-            }),
+            Some(CONSTANT_BLEND),
         );
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("qp blit sampler"),
@@ -256,6 +313,9 @@ impl ViewportRenderer {
         Self {
             opaque_pipeline,
             translucent_pipeline,
+            clear_pipeline,
+            fill_module,
+            fill_layout,
             blit_pipeline,
             fill_pipeline,
             target_format,
@@ -266,7 +326,11 @@ impl ViewportRenderer {
             vertices,
             indices,
             shapes,
-            targets: HashMap::new(),
+            atlas: None,
+            buffers: None,
+            blit_bind_group: None,
+            pending: Vec::new(),
+            placed: HashMap::new(),
             sample_count,
             max_sample_count: sample_count,
             mesh_module,
@@ -274,17 +338,40 @@ impl ViewportRenderer {
         }
     }
 
-    /// Turns MSAA on (the adapter's most samples) or off; the mesh pipelines and the
-    /// offscreen targets are made again when that changes the sample count.
+    /// Turns MSAA on (the adapter's most samples) or off; the offscreen pipelines and
+    /// image are made again when that changes the sample count.
     pub fn set_msaa(&mut self, device: &wgpu::Device, on: bool) {
         let count = if on { self.max_sample_count } else { 1 };
         if count == self.sample_count {
             return;
         }
-        [self.opaque_pipeline, self.translucent_pipeline] =
-            mesh_pipelines(device, &self.mesh_layout, &self.mesh_module, count);
+        [
+            self.opaque_pipeline,
+            self.translucent_pipeline,
+            self.clear_pipeline,
+        ] = offscreen_pipelines(
+            device,
+            &self.mesh_layout,
+            &self.mesh_module,
+            &self.fill_layout,
+            &self.fill_module,
+            count,
+        );
         self.sample_count = count;
-        self.targets.clear();
+        self.atlas = None;
+        self.blit_bind_group = None;
+    }
+
+    /// How many views the last flush drew, all in one render pass.
+    #[must_use]
+    pub fn views_drawn(&self) -> usize {
+        self.placed.len()
+    }
+
+    /// Size in pixels of the offscreen image all views are drawn into (`None` before the first flush).
+    #[must_use]
+    pub fn atlas_size(&self) -> Option<[u32; 2]> {
+        self.atlas.as_ref().map(|a| a.size)
     }
 
     /// MSAA sample count in use (1 when the backend offers none for our formats, or MSAA is off).
@@ -314,7 +401,11 @@ impl ViewportRenderer {
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("qp warm-up"),
         });
-        self.prepare(device, queue, &mut encoder, WARM_UP_ID, [1, 1], &scene);
+        // Two views of different backgrounds: the second one's is the clear pipeline's.
+        self.prepare(WARM_UP_ID, [1, 1], &scene);
+        scene.background = [0.5, 0.5, 0.5, 1.0];
+        self.prepare(WARM_UP_ID - 1, [1, 1], &scene);
+        self.flush(device, queue, &mut encoder);
         let host = device
             .create_texture(&wgpu::TextureDescriptor {
                 label: Some("qp warm-up host"),
@@ -349,28 +440,15 @@ impl ViewportRenderer {
             self.paint(&mut pass, WARM_UP_ID);
         }
         queue.submit([encoder.finish()]);
-        self.targets.remove(&WARM_UP_ID);
+        self.placed.clear();
     }
 
-    /// Renders `scene` into the offscreen image of viewport `id`, sized `size_px`, recording into `encoder`.
+    /// Asks for `scene` to be drawn as viewport `id`, sized `size_px`, at the next [`Self::flush`].
     ///
-    /// Items whose transform is not finite are skipped, so a NaN never reaches the GPU.
-    #[allow(clippy::too_many_lines, reason = "one render pass, recorded in order")]
-    pub fn prepare(
-        &mut self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        encoder: &mut wgpu::CommandEncoder,
-        id: u64,
-        size_px: [u32; 2],
-        scene: &Scene,
-    ) {
+    /// Items whose transform or tint is not finite are skipped, so a NaN never reaches the GPU.
+    /// A second request for the same `id` before the flush replaces the first.
+    pub fn prepare(&mut self, id: u64, size_px: [u32; 2], scene: &Scene) {
         let size = [size_px[0].clamp(1, MAX_SIDE), size_px[1].clamp(1, MAX_SIDE)];
-        let needs_new = self.targets.get(&id).is_none_or(|t| t.size != size);
-        if needs_new {
-            let target = self.create_target(device, size, 64);
-            self.targets.insert(id, target);
-        }
         let mut instances: Vec<(Shape, bool, Instance)> = scene
             .items
             .iter()
@@ -397,14 +475,6 @@ impl ViewportRenderer {
         instances.sort_by_key(|(shape, translucent, _)| {
             (*translucent, if *translucent { None } else { Some(*shape) })
         });
-        if self.targets[&id].instance_capacity < instances.len() {
-            let capacity = instances.len().next_power_of_two();
-            let target = self.create_target(device, size, capacity);
-            self.targets.insert(id, target);
-        }
-        let target = &self.targets[&id];
-        let data: Vec<Instance> = instances.iter().map(|(_, _, i)| *i).collect();
-        queue.write_buffer(&target.instances, 0, bytemuck::cast_slice(&data));
         let aspect = size[0] as f32 / size[1] as f32;
         let eye = scene.camera.eye();
         let uniforms = FrameUniforms {
@@ -413,8 +483,7 @@ impl ViewportRenderer {
             light_dir: [eye.x * 0.6 + 1.0, eye.y * 0.6 - 1.5, eye.z * 0.6 + 3.0, 0.0],
             eye: [eye.x, eye.y, eye.z, 1.0],
         };
-        queue.write_buffer(&target.uniforms, 0, bytemuck::bytes_of(&uniforms));
-
+        // The colour image stores gamma-encoded values, so encode the background too.
         let bg = scene.background.map(|c| {
             if c.is_finite() {
                 c.clamp(0.0, 1.0)
@@ -422,30 +491,99 @@ impl ViewportRenderer {
                 0.0
             }
         });
-        // The colour target stores gamma-encoded values, so encode the clear colour too.
-        let clear = wgpu::Color {
-            r: f64::from(linear_to_srgb(bg[0])),
-            g: f64::from(linear_to_srgb(bg[1])),
-            b: f64::from(linear_to_srgb(bg[2])),
-            a: f64::from(bg[3]),
+        let clear = [
+            linear_to_srgb(bg[0]),
+            linear_to_srgb(bg[1]),
+            linear_to_srgb(bg[2]),
+            bg[3],
+        ];
+        self.pending.retain(|v| v.id != id);
+        self.pending.push(PendingView {
+            id,
+            size,
+            instances,
+            uniforms,
+            clear,
+        });
+    }
+
+    /// Draws every view asked for since the last flush into its region of the offscreen
+    /// image, in one render pass recorded into `encoder`; [`Self::paint`] then copies them.
+    ///
+    /// Does nothing when no view was asked for (egui-wgpu calls it once per callback).
+    pub fn flush(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+    ) {
+        if self.pending.is_empty() {
+            return;
+        }
+        let pending = std::mem::take(&mut self.pending);
+        let sizes: Vec<[u32; 2]> = pending.iter().map(|v| v.size).collect();
+        let packing = pack(&sizes, MAX_SIDE);
+        let instance_count: usize = pending.iter().map(|v| v.instances.len()).sum();
+        let new_buffers = self.ensure_buffers(device, instance_count, pending.len());
+        let new_atlas = self.ensure_atlas(device, packing.size);
+        if new_buffers || new_atlas || self.blit_bind_group.is_none() {
+            self.blit_bind_group = self.create_blit_bind_group(device);
+        }
+        let (Some(atlas), Some(buffers)) = (&self.atlas, &self.buffers) else {
+            return;
         };
-        let (view, resolve) = match &target.msaa_view {
-            Some(msaa) => (msaa, Some(&target.resolve_view)),
-            None => (&target.resolve_view, None),
+
+        let instances: Vec<Instance> = pending
+            .iter()
+            .flat_map(|v| v.instances.iter().map(|(_, _, i)| *i))
+            .collect();
+        queue.write_buffer(&buffers.instances, 0, bytemuck::cast_slice(&instances));
+        let slot = UNIFORM_SLOT as usize;
+        let mut frame_bytes = vec![0_u8; pending.len() * slot];
+        let mut blit_bytes = vec![0_u8; pending.len() * slot];
+        let [aw, ah] = atlas.size.map(|v| v as f32);
+        for (k, (view, rect)) in pending.iter().zip(&packing.rects).enumerate() {
+            let uniforms = bytemuck::bytes_of(&view.uniforms);
+            frame_bytes[k * slot..k * slot + uniforms.len()].copy_from_slice(uniforms);
+            let [x, y, w, h] = rect.map(|v| v as f32);
+            let blit = BlitUniforms {
+                offset_scale: [x / aw, y / ah, w / aw, h / ah],
+                clamp: [
+                    (x + 0.5) / aw,
+                    (y + 0.5) / ah,
+                    (x + w - 0.5) / aw,
+                    (y + h - 0.5) / ah,
+                ],
+            };
+            let blit = bytemuck::bytes_of(&blit);
+            blit_bytes[k * slot..k * slot + blit.len()].copy_from_slice(blit);
+        }
+        queue.write_buffer(&buffers.uniforms, 0, &frame_bytes);
+        queue.write_buffer(&buffers.blit_uniforms, 0, &blit_bytes);
+
+        let first_clear = pending[0].clear;
+        let (view, resolve) = match &atlas.msaa_view {
+            Some(msaa) => (msaa, Some(&atlas.resolve_view)),
+            None => (&atlas.resolve_view, None),
         };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("qp viewport"),
+            label: Some("qp viewports"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
                 view,
                 resolve_target: resolve,
                 ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(clear),
+                    load: wgpu::LoadOp::Clear(wgpu::Color {
+                        r: f64::from(first_clear[0]),
+                        g: f64::from(first_clear[1]),
+                        b: f64::from(first_clear[2]),
+                        a: f64::from(first_clear[3]),
+                    }),
                     store: wgpu::StoreOp::Store,
                 },
                 depth_slice: None,
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &target.depth_view,
+                view: &atlas.depth_view,
                 depth_ops: Some(wgpu::Operations {
                     load: wgpu::LoadOp::Clear(1.0),
                     store: wgpu::StoreOp::Discard,
@@ -454,41 +592,67 @@ impl ViewportRenderer {
             }),
             ..wgpu::RenderPassDescriptor::default()
         });
-        pass.set_bind_group(0, &target.uniform_bind_group, &[]);
         pass.set_vertex_buffer(0, self.vertices.slice(..));
-        pass.set_vertex_buffer(1, target.instances.slice(..));
+        pass.set_vertex_buffer(1, buffers.instances.slice(..));
         pass.set_index_buffer(self.indices.slice(..), wgpu::IndexFormat::Uint32);
-        let mut translucent_bound = false;
-        pass.set_pipeline(&self.opaque_pipeline);
-        // One instanced draw per run of consecutive instances of the same shape and kind.
-        let mut first = 0;
-        while first < instances.len() {
-            let (shape, translucent, _) = instances[first];
-            let run = instances[first..]
-                .iter()
-                .take_while(|(s, t, _)| *s == shape && *t == translucent)
-                .count();
-            if translucent && !translucent_bound {
-                pass.set_pipeline(&self.translucent_pipeline);
-                translucent_bound = true;
+        self.placed.clear();
+        let mut base = 0_u32;
+        for (k, (view, rect)) in pending.iter().zip(&packing.rects).enumerate() {
+            let [x, y, w, h] = *rect;
+            pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+            pass.set_scissor_rect(x, y, w, h);
+            if view.clear.map(f32::to_bits) != first_clear.map(f32::to_bits) {
+                pass.set_pipeline(&self.clear_pipeline);
+                let [r, g, b, a] = view.clear.map(f64::from);
+                pass.set_blend_constant(wgpu::Color { r, g, b, a });
+                pass.draw(0..3, 0..1);
             }
-            let range = &self.shapes[&shape];
-            pass.draw_indexed(
-                range.first_index..range.first_index + range.index_count,
+            pass.set_bind_group(
                 0,
-                first as u32..(first + run) as u32,
+                &buffers.uniform_bind_group,
+                &[k as u32 * UNIFORM_SLOT as u32],
             );
-            first += run;
+            let mut bound = None;
+            // One instanced draw per run of consecutive instances of the same shape and kind.
+            let mut first = 0;
+            while first < view.instances.len() {
+                let (shape, translucent, _) = view.instances[first];
+                let run = view.instances[first..]
+                    .iter()
+                    .take_while(|(s, t, _)| *s == shape && *t == translucent)
+                    .count();
+                if bound != Some(translucent) {
+                    pass.set_pipeline(if translucent {
+                        &self.translucent_pipeline
+                    } else {
+                        &self.opaque_pipeline
+                    });
+                    bound = Some(translucent);
+                }
+                let range = &self.shapes[&shape];
+                let start = base + first as u32;
+                pass.draw_indexed(
+                    range.first_index..range.first_index + range.index_count,
+                    0,
+                    start..start + run as u32,
+                );
+                first += run;
+            }
+            base += view.instances.len() as u32;
+            self.placed.insert(view.id, PlacedView { slot: k as u32 });
         }
+        // WebGL2 resolves the MSAA image at the pass's end under the current scissor: make it
+        // the whole image, or only the last view would be resolved.
+        pass.set_scissor_rect(0, 0, atlas.size[0], atlas.size[1]);
     }
 
-    /// Draws the offscreen image of viewport `id` into `pass`, filling its current viewport.
+    /// Draws the image of viewport `id` from the last flush into `pass`, filling its current viewport.
     ///
-    /// Does nothing if `prepare` was never called for `id`.
+    /// Does nothing if the last flush did not draw `id`.
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>, id: u64) {
-        if let Some(target) = self.targets.get(&id) {
+        if let (Some(placed), Some(bind_group)) = (self.placed.get(&id), &self.blit_bind_group) {
             pass.set_pipeline(&self.blit_pipeline);
-            pass.set_bind_group(0, &target.blit_bind_group, &[]);
+            pass.set_bind_group(0, bind_group, &[placed.slot * UNIFORM_SLOT as u32]);
             pass.draw(0..3, 0..1);
         }
     }
@@ -523,17 +687,85 @@ impl ViewportRenderer {
         pass.draw(0..3, 0..1);
     }
 
-    /// Forgets the offscreen images of viewports not in `keep`, freeing their memory.
-    pub fn retain_viewports(&mut self, keep: &[u64]) {
-        self.targets.retain(|id, _| keep.contains(id));
+    /// Makes the offscreen image again when `needed` does not fit it, or fills less than a
+    /// quarter of it (a window made smaller); sides are rounded up to 64 pixels so that a
+    /// window resized by a few pixels keeps its image. Returns whether it was made again.
+    fn ensure_atlas(&mut self, device: &wgpu::Device, needed: [u32; 2]) -> bool {
+        let fits = self.atlas.as_ref().is_some_and(|a| {
+            let [w, h] = a.size;
+            needed[0] <= w
+                && needed[1] <= h
+                && u64::from(needed[0]) * u64::from(needed[1]) * 4 >= u64::from(w) * u64::from(h)
+        });
+        if fits {
+            return false;
+        }
+        let round = |v: u32| v.div_ceil(64).saturating_mul(64).min(MAX_SIDE).max(v);
+        self.atlas = Some(self.create_atlas(device, [round(needed[0]), round(needed[1])]));
+        true
     }
 
-    fn create_target(
+    /// Grows the shared buffers to hold `instances` instances and `views` views; returns
+    /// whether they were made again.
+    fn ensure_buffers(&mut self, device: &wgpu::Device, instances: usize, views: usize) -> bool {
+        let (have_instances, have_slots) = self
+            .buffers
+            .as_ref()
+            .map_or((0, 0), |b| (b.instance_capacity, b.slot_capacity));
+        if self.buffers.is_some() && instances <= have_instances && views <= have_slots {
+            return false;
+        }
+        let instance_capacity = instances.max(have_instances).max(64).next_power_of_two();
+        let slot_capacity = views.max(have_slots).max(8).next_power_of_two();
+        self.buffers = Some(self.create_buffers(device, instance_capacity, slot_capacity));
+        true
+    }
+
+    fn create_buffers(
         &self,
         device: &wgpu::Device,
-        size: [u32; 2],
         instance_capacity: usize,
-    ) -> Target {
+        slot_capacity: usize,
+    ) -> FrameBuffers {
+        let instances = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("qp instances"),
+            size: (instance_capacity * std::mem::size_of::<Instance>()) as u64,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let uniform_buffer = |label: &str| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: slot_capacity as u64 * UNIFORM_SLOT,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })
+        };
+        let uniforms = uniform_buffer("qp frame uniforms");
+        let blit_uniforms = uniform_buffer("qp blit uniforms");
+        let uniform_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("qp frame uniforms"),
+            layout: &self.uniform_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &uniforms,
+                    offset: 0,
+                    size: wgpu::BufferSize::new(std::mem::size_of::<FrameUniforms>() as u64),
+                }),
+            }],
+        });
+        FrameBuffers {
+            instances,
+            instance_capacity,
+            uniforms,
+            blit_uniforms,
+            slot_capacity,
+            uniform_bind_group,
+        }
+    }
+
+    fn create_atlas(&self, device: &wgpu::Device, size: [u32; 2]) -> Atlas {
         let extent = wgpu::Extent3d {
             width: size[0],
             height: size[1],
@@ -554,7 +786,7 @@ impl ViewportRenderer {
                 .create_view(&wgpu::TextureViewDescriptor::default())
         };
         let resolve_view = texture(
-            "qp viewport colour",
+            "qp viewports colour",
             COLOR_FORMAT,
             1,
             wgpu::TextureUsages::RENDER_ATTACHMENT
@@ -563,63 +795,108 @@ impl ViewportRenderer {
         );
         let msaa_view = (self.sample_count > 1).then(|| {
             texture(
-                "qp viewport colour msaa",
+                "qp viewports colour msaa",
                 COLOR_FORMAT,
                 self.sample_count,
                 wgpu::TextureUsages::RENDER_ATTACHMENT,
             )
         });
         let depth_view = texture(
-            "qp viewport depth",
+            "qp viewports depth",
             DEPTH_FORMAT,
             self.sample_count,
             wgpu::TextureUsages::RENDER_ATTACHMENT,
         );
-        let blit_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        Atlas {
+            size,
+            msaa_view,
+            resolve_view,
+            depth_view,
+        }
+    }
+
+    /// The copy's bind group: the image, its sampler and the per-view copy uniforms.
+    fn create_blit_bind_group(&self, device: &wgpu::Device) -> Option<wgpu::BindGroup> {
+        let (atlas, buffers) = (self.atlas.as_ref()?, self.buffers.as_ref()?);
+        Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("qp blit"),
             layout: &self.blit_layout,
             entries: &[
                 wgpu::BindGroupEntry {
                     binding: 0,
-                    resource: wgpu::BindingResource::TextureView(&resolve_view),
+                    resource: wgpu::BindingResource::TextureView(&atlas.resolve_view),
                 },
                 wgpu::BindGroupEntry {
                     binding: 1,
                     resource: wgpu::BindingResource::Sampler(&self.sampler),
                 },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                        buffer: &buffers.blit_uniforms,
+                        offset: 0,
+                        size: wgpu::BufferSize::new(std::mem::size_of::<BlitUniforms>() as u64),
+                    }),
+                },
             ],
-        });
-        let instances = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("qp instances"),
-            size: (instance_capacity.max(1) * std::mem::size_of::<Instance>()) as u64,
-            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("qp frame uniforms"),
-            size: std::mem::size_of::<FrameUniforms>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let uniform_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("qp frame uniforms"),
-            layout: &self.uniform_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniforms.as_entire_binding(),
-            }],
-        });
-        Target {
-            size,
-            msaa_view,
-            resolve_view,
-            depth_view,
-            blit_bind_group,
-            instances,
-            instance_capacity: instance_capacity.max(1),
-            uniforms,
-            uniform_bind_group,
+        }))
+    }
+}
+
+/// Where each view goes in the offscreen image: `[x, y, width, height]` in pixels.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Packing {
+    /// The image's size that holds them all.
+    pub size: [u32; 2],
+    /// One rectangle per view, in the order given; none overlaps another.
+    pub rects: Vec<[u32; 4]>,
+}
+
+/// Packs views of the given sizes into shelves no wider than the widest view (or
+/// `max_side`), tallest first; views are scaled down together when the shelves would be
+/// taller than `max_side` (the copy scales them back up).
+#[must_use]
+pub fn pack(sizes: &[[u32; 2]], max_side: u32) -> Packing {
+    let max_side = max_side.max(1);
+    let mut scaled: Vec<[u32; 2]> = sizes
+        .iter()
+        .map(|s| [s[0].clamp(1, max_side), s[1].clamp(1, max_side)])
+        .collect();
+    loop {
+        let packing = shelves(&scaled, max_side);
+        if packing.size[1] <= max_side {
+            return packing;
         }
+        // Shrink by the ratio of the heights' excess, at least one pixel each time.
+        let f = f64::from(max_side) / f64::from(packing.size[1]);
+        let f = f.sqrt().min(0.99);
+        for s in &mut scaled {
+            *s = s.map(|v| ((f64::from(v) * f).floor() as u32).max(1));
+        }
+    }
+}
+
+fn shelves(sizes: &[[u32; 2]], max_side: u32) -> Packing {
+    let mut order: Vec<usize> = (0..sizes.len()).collect();
+    order.sort_by_key(|&k| std::cmp::Reverse(sizes[k][1]));
+    let limit = sizes.iter().map(|s| s[0]).max().unwrap_or(1).min(max_side);
+    let mut rects = vec![[0; 4]; sizes.len()];
+    let (mut x, mut y, mut shelf_height, mut width) = (0_u32, 0_u32, 0_u32, 1_u32);
+    for k in order {
+        let [w, h] = sizes[k];
+        if x > 0 && x + w > limit {
+            y += shelf_height;
+            x = 0;
+            shelf_height = 0;
+        }
+        rects[k] = [x, y, w, h];
+        x += w;
+        width = width.max(x);
+        shelf_height = shelf_height.max(h);
+    }
+    Packing {
+        size: [width, (y + shelf_height).max(1)],
+        rects,
     }
 }
 
@@ -639,13 +916,29 @@ fn linear_to_srgb(c: f32) -> f32 {
     }
 }
 
-/// The opaque and the translucent mesh pipelines for `sample_count` samples.
-fn mesh_pipelines(
+/// out = shader's 1 × blend constant + destination × 0: the constant is the colour.
+const CONSTANT_BLEND: wgpu::BlendState = {
+    let constant = wgpu::BlendComponent {
+        src_factor: wgpu::BlendFactor::Constant,
+        dst_factor: wgpu::BlendFactor::Zero,
+        operation: wgpu::BlendOperation::Add,
+    };
+    wgpu::BlendState {
+        color: constant,
+        alpha: constant,
+    }
+};
+
+/// The offscreen pipelines for `sample_count` samples: opaque meshes, translucent meshes,
+/// and a view's background (a flat fill that leaves the depth as cleared).
+fn offscreen_pipelines(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
     module: &wgpu::ShaderModule,
+    fill_layout: &wgpu::PipelineLayout,
+    fill_module: &wgpu::ShaderModule,
     sample_count: u32,
-) -> [wgpu::RenderPipeline; 2] {
+) -> [wgpu::RenderPipeline; 3] {
     let vertex_layout = wgpu::VertexBufferLayout {
         array_stride: std::mem::size_of::<Vertex>() as u64,
         step_mode: wgpu::VertexStepMode::Vertex,
@@ -701,9 +994,45 @@ fn mesh_pipelines(
             cache: None,
         })
     };
+    let clear = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("qp view background"),
+        layout: Some(fill_layout),
+        vertex: wgpu::VertexState {
+            module: fill_module,
+            entry_point: Some("vs_main"),
+            buffers: &[],
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(false),
+            depth_compare: Some(wgpu::CompareFunction::Always),
+            stencil: wgpu::StencilState::default(),
+            bias: wgpu::DepthBiasState::default(),
+        }),
+        multisample: wgpu::MultisampleState {
+            count: sample_count,
+            mask: !0,
+            alpha_to_coverage_enabled: false,
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: fill_module,
+            entry_point: Some("fs_main"),
+            targets: &[Some(wgpu::ColorTargetState {
+                format: COLOR_FORMAT,
+                blend: Some(CONSTANT_BLEND),
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+        }),
+        multiview_mask: None,
+        cache: None,
+    });
     [
         mesh_pipeline("qp opaque meshes", true),
         mesh_pipeline("qp translucent meshes", false),
+        clear,
     ]
 }
 
@@ -719,5 +1048,59 @@ fn pick_sample_count(adapter: &wgpu::Adapter) -> u32 {
         4
     } else {
         1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pack;
+
+    fn overlaps(a: [u32; 4], b: [u32; 4]) -> bool {
+        a[0] < b[0] + b[2] && b[0] < a[0] + a[2] && a[1] < b[1] + b[3] && b[1] < a[1] + a[3]
+    }
+
+    fn check(sizes: &[[u32; 2]], max_side: u32) -> super::Packing {
+        let p = pack(sizes, max_side);
+        assert_eq!(p.rects.len(), sizes.len());
+        assert!(p.size[0] <= max_side && p.size[1] <= max_side, "{p:?}");
+        for (i, a) in p.rects.iter().enumerate() {
+            assert!(
+                a[0] + a[2] <= p.size[0] && a[1] + a[3] <= p.size[1],
+                "{a:?} in {p:?}"
+            );
+            assert!(a[2] >= 1 && a[3] >= 1);
+            for b in &p.rects[i + 1..] {
+                assert!(!overlaps(*a, *b), "{a:?} and {b:?} overlap");
+            }
+        }
+        p
+    }
+
+    #[test]
+    fn views_that_fit_keep_their_size_and_waste_little() {
+        // The interpolation lesson: one large view and four small ones.
+        let sizes = [[600, 300], [150, 120], [150, 120], [150, 120], [150, 120]];
+        let p = check(&sizes, 4096);
+        for (rect, size) in p.rects.iter().zip(&sizes) {
+            assert_eq!([rect[2], rect[3]], *size);
+        }
+        assert_eq!(p.size, [600, 420], "the small ones share one shelf");
+        // Five equal views: one column, no waste.
+        let p = check(&[[320, 200]; 5], 4096);
+        assert_eq!(p.size, [320, 1000]);
+        // One view is the whole image.
+        assert_eq!(pack(&[[7, 9]], 4096).rects, vec![[0, 0, 7, 9]]);
+    }
+
+    #[test]
+    fn views_too_large_together_are_scaled_down_to_fit() {
+        let p = check(&[[4096, 4096]; 3], 4096);
+        for r in &p.rects {
+            assert!(r[2] < 4096 && r[2] > 1000, "{r:?}");
+        }
+        check(&[[5000, 1]; 40], 4096);
+        check(&[[1, 9000]; 3], 64);
+        check(&[[0, 0], [u32::MAX, u32::MAX]], 4096);
+        assert_eq!(check(&[], 4096).size, [1, 1]);
     }
 }

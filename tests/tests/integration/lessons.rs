@@ -746,6 +746,30 @@ fn the_browser_exercise_is_what_the_native_page_says() {
 }
 
 #[test]
+fn every_view_of_a_lesson_is_drawn_in_one_pass_into_one_image() {
+    let drawn = |rs: &egui_wgpu::RenderState| {
+        let renderer = rs.renderer.read();
+        let r = renderer
+            .callback_resources
+            .get::<qp_render::ViewportRenderer>()
+            .expect("the renderer");
+        (r.views_drawn(), r.atlas_size().expect("an image"))
+    };
+    for (lesson, views) in [("rotate", 1), ("compose", 2), ("interpolate", 5)] {
+        let render_state = qp_tests::lavapipe_render_state();
+        let mut app = PlaygroundApp::new(Lang::En, GpuInfo::install(&render_state));
+        assert!(app.select_lesson(lesson));
+        let mut h = qp_tests::app_harness(app, (1000.0, 640.0), render_state.clone());
+        h.run_steps(2);
+        h.render().expect("a frame");
+        let (n, [w, h]) = drawn(&render_state);
+        assert_eq!(n, views, "{lesson}: views drawn by the last flush");
+        // The image holds the views (which share the window) and little more.
+        assert!(w * h <= 1000 * 640, "{lesson}: image {w}x{h}");
+    }
+}
+
+#[test]
 fn software_rendering_lowers_the_quality_which_the_reader_and_the_link_can_override() {
     let s = &qp_app::i18n::EN;
     let render_state = qp_tests::lavapipe_render_state();
