@@ -952,26 +952,28 @@ fn offscreen_pipelines(
             7 => Float32x4, 8 => Float32x4
         ],
     };
-    let mesh_pipeline = |label: &str, depth_write: bool| {
+    // Every offscreen pipeline: the image's formats and sample count, differing in what they draw.
+    let pipeline = |label: &str,
+                    layout: &wgpu::PipelineLayout,
+                    module: &wgpu::ShaderModule,
+                    buffers: &[Option<wgpu::VertexBufferLayout<'_>>],
+                    primitive: wgpu::PrimitiveState,
+                    depth: (bool, wgpu::CompareFunction),
+                    blend: wgpu::BlendState| {
         device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some(label),
             layout: Some(layout),
             vertex: wgpu::VertexState {
                 module,
                 entry_point: Some("vs_main"),
-                buffers: &[Some(vertex_layout.clone()), Some(instance_layout.clone())],
+                buffers,
                 compilation_options: wgpu::PipelineCompilationOptions::default(),
             },
-            primitive: wgpu::PrimitiveState {
-                topology: wgpu::PrimitiveTopology::TriangleList,
-                // Thin parts are two-sided; the shader flips back-face normals.
-                cull_mode: None,
-                ..wgpu::PrimitiveState::default()
-            },
+            primitive,
             depth_stencil: Some(wgpu::DepthStencilState {
                 format: DEPTH_FORMAT,
-                depth_write_enabled: Some(depth_write),
-                depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                depth_write_enabled: Some(depth.0),
+                depth_compare: Some(depth.1),
                 stencil: wgpu::StencilState::default(),
                 bias: wgpu::DepthBiasState::default(),
             }),
@@ -985,7 +987,7 @@ fn offscreen_pipelines(
                 entry_point: Some("fs_main"),
                 targets: &[Some(wgpu::ColorTargetState {
                     format: COLOR_FORMAT,
-                    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                    blend: Some(blend),
                     write_mask: wgpu::ColorWrites::ALL,
                 })],
                 compilation_options: wgpu::PipelineCompilationOptions::default(),
@@ -994,45 +996,37 @@ fn offscreen_pipelines(
             cache: None,
         })
     };
-    let clear = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("qp view background"),
-        layout: Some(fill_layout),
-        vertex: wgpu::VertexState {
-            module: fill_module,
-            entry_point: Some("vs_main"),
-            buffers: &[],
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-        },
-        primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: Some(wgpu::DepthStencilState {
-            format: DEPTH_FORMAT,
-            depth_write_enabled: Some(false),
-            depth_compare: Some(wgpu::CompareFunction::Always),
-            stencil: wgpu::StencilState::default(),
-            bias: wgpu::DepthBiasState::default(),
-        }),
-        multisample: wgpu::MultisampleState {
-            count: sample_count,
-            mask: !0,
-            alpha_to_coverage_enabled: false,
-        },
-        fragment: Some(wgpu::FragmentState {
-            module: fill_module,
-            entry_point: Some("fs_main"),
-            targets: &[Some(wgpu::ColorTargetState {
-                format: COLOR_FORMAT,
-                blend: Some(CONSTANT_BLEND),
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-        }),
-        multiview_mask: None,
-        cache: None,
-    });
+    let meshes = [Some(vertex_layout), Some(instance_layout)];
+    let triangles = wgpu::PrimitiveState {
+        topology: wgpu::PrimitiveTopology::TriangleList,
+        // Thin parts are two-sided; the shader flips back-face normals.
+        cull_mode: None,
+        ..wgpu::PrimitiveState::default()
+    };
+    let mesh_pipeline = |label: &str, depth_write: bool| {
+        pipeline(
+            label,
+            layout,
+            module,
+            &meshes,
+            triangles,
+            (depth_write, wgpu::CompareFunction::LessEqual),
+            wgpu::BlendState::ALPHA_BLENDING,
+        )
+    };
     [
         mesh_pipeline("qp opaque meshes", true),
         mesh_pipeline("qp translucent meshes", false),
-        clear,
+        // A view's background: a flat fill that leaves the depth as cleared.
+        pipeline(
+            "qp view background",
+            fill_layout,
+            fill_module,
+            &[],
+            wgpu::PrimitiveState::default(),
+            (false, wgpu::CompareFunction::Always),
+            CONSTANT_BLEND,
+        ),
     ]
 }
 
