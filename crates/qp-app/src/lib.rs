@@ -40,6 +40,9 @@ pub struct GpuInfo {
     /// The adapter draws in software (a CPU device, `SwiftShader`, llvmpipe…): the app
     /// lowers the 3D views' quality unless told otherwise.
     pub software: bool,
+    /// The window's target stores gamma-encoded colours (not an sRGB format), so a clear
+    /// colour in egui's colour space is drawn as is.
+    pub gamma_target: bool,
 }
 
 /// Whether an adapter draws in software, from what it says of itself.
@@ -81,6 +84,7 @@ impl GpuInfo {
             software: is_software_adapter(&info),
             adapter: info.name,
             msaa,
+            gamma_target: !render_state.target_format.is_srgb(),
         }
     }
 }
@@ -162,6 +166,11 @@ pub struct PlaygroundApp {
     /// The reader's (or the link's `fast`) choice of quality: `Some(true)` reduced,
     /// `Some(false)` full, `None` as the adapter suggests.
     quality_choice: Option<bool>,
+    /// The host (eframe) clears the window to [`PlaygroundApp::clear_color`] before each frame,
+    /// so the window's background needs no fill of its own.
+    host_clears: bool,
+    /// The 3D pictures are drawn (left out for the benchmarks' floor, the page's `?no3d`).
+    draw_scenes: bool,
     /// The text size and touch sizes last given to egui's style (`None`: not yet).
     text_style_applied: Option<(bool, bool)>,
     /// Whether the side panel lists the lessons (a lesson's own snapshot leaves the list out).
@@ -233,6 +242,8 @@ impl PlaygroundApp {
             large_text: false,
             adaptive_quality: false,
             quality_choice: None,
+            host_clears: false,
+            draw_scenes: true,
             text_style_applied: None,
             lesson_list: true,
             layout: Layout::Desktop,
@@ -366,12 +377,33 @@ impl PlaygroundApp {
             .collect()
     }
 
+    /// Draws the 3D pictures of the views, or leaves them out (their labels and the rest of
+    /// the page stay): the floor of the page's frame-rate benchmarks.
+    pub fn set_draw_scenes(&mut self, on: bool) {
+        self.draw_scenes = on;
+    }
+
+    /// Says whether the host clears the window to [`Self::clear_color`] before each frame
+    /// (eframe does; a test harness clears to transparent), which spares the window's
+    /// background fill: on a software rasteriser a window-sized fill is a cost of its own.
+    pub fn set_host_clears(&mut self, on: bool) {
+        self.host_clears = on;
+    }
+
+    /// The colour the host should clear the window to: the panels' background, when the
+    /// window's target takes it as is (gamma-encoded); else eframe's default.
+    #[must_use]
+    pub fn clear_color(&self, visuals: &egui::Visuals) -> Option<[f32; 4]> {
+        (self.gpu.gamma_target && self.gpu.backend.is_some())
+            .then(|| visuals.panel_fill.to_normalized_gamma_f32())
+    }
+
     /// Lowers the 3D views' quality when the adapter draws in software (see [`GpuInfo`]).
     pub fn set_adaptive_quality(&mut self, on: bool) {
         self.adaptive_quality = on;
     }
 
-    /// Whether the 3D views are drawn with reduced quality (no MSAA, half resolution).
+    /// Whether the 3D views are drawn with reduced quality (no MSAA, half resolution, coarse meshes).
     #[must_use]
     pub fn reduced_quality(&self) -> bool {
         self.quality_choice
@@ -577,6 +609,7 @@ impl PlaygroundApp {
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         let s = self.lang.strings();
         viewport::set_reduced(ui.ctx(), self.reduced_quality());
+        viewport::set_scenes_drawn(ui.ctx(), self.draw_scenes);
         self.buttons.clear();
         self.lesson_widgets = share::take_lesson_widgets(ui.ctx());
         let mut keys = shortcuts(ui.ctx());
@@ -640,12 +673,15 @@ impl PlaygroundApp {
                 ui.ctx().pixels_per_point(),
             )));
         }
-        // The window's background in one flat fill; panels draw no fill of their own.
-        ui.painter().add(viewport::background(
-            ui.max_rect(),
-            ui.visuals().panel_fill,
-            cx.has_renderer,
-        ));
+        // The window's background in one flat fill, unless the host's clear already drew
+        // it; panels draw no fill of their own.
+        if !(self.host_clears && self.clear_color(ui.visuals()).is_some()) {
+            ui.painter().add(viewport::background(
+                ui.max_rect(),
+                ui.visuals().panel_fill,
+                cx.has_renderer,
+            ));
+        }
         if self.embed {
             self.embed_ui(ui, &cx);
             self.open_requested_lesson(ui.ctx());
@@ -1104,6 +1140,12 @@ impl eframe::App for PlaygroundApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         PlaygroundApp::ui(self, ui);
     }
+
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        PlaygroundApp::clear_color(self, visuals).unwrap_or_else(|| {
+            egui::Color32::from_rgba_unmultiplied(12, 12, 12, 180).to_normalized_gamma_f32()
+        })
+    }
 }
 
 /// Builds the app from eframe's creation context (native and web).
@@ -1117,5 +1159,6 @@ pub fn create(cc: &eframe::CreationContext<'_>, lang: Lang) -> PlaygroundApp {
         .unwrap_or_default();
     let mut app = PlaygroundApp::new(lang, gpu);
     app.set_adaptive_quality(true);
+    app.set_host_clears(true);
     app
 }

@@ -38,8 +38,8 @@ enum ViewportCallback {
         id: u64,
         size_px: [u32; 2],
         scene: Scene,
-        /// Multisampled (full quality) or not (reduced).
-        msaa: bool,
+        /// Reduced quality: no MSAA and coarse meshes.
+        reduced: bool,
     },
     /// A flat background, gamma-encoded RGBA.
     Fill([f32; 4]),
@@ -58,11 +58,16 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
             id,
             size_px,
             scene,
-            msaa,
+            reduced,
         } = self
             && let Some(renderer) = resources.get_mut::<ViewportRenderer>()
         {
-            renderer.set_msaa(device, *msaa);
+            renderer.set_msaa(device, !*reduced);
+            renderer.set_detail(if *reduced {
+                qp_render::mesh::Detail::Coarse
+            } else {
+                qp_render::mesh::Detail::Full
+            });
             renderer.prepare(*id, *size_px, scene);
         }
         Vec::new()
@@ -92,7 +97,9 @@ impl egui_wgpu::CallbackTrait for ViewportCallback {
             return;
         };
         match self {
-            Self::Scene { id, .. } => renderer.paint(pass, *id),
+            Self::Scene { id, .. } => {
+                renderer.paint(pass, *id);
+            }
             Self::Fill(rgba) => renderer.paint_fill(pass, *rgba),
         }
     }
@@ -127,6 +134,16 @@ fn reduced_id() -> egui::Id {
 /// resolution, for software rendering) or full quality.
 pub fn set_reduced(ctx: &egui::Context, reduced: bool) {
     ctx.data_mut(|d| d.insert_temp(reduced_id(), reduced));
+}
+
+fn no_scenes_id() -> egui::Id {
+    egui::Id::unique("qp_viewport_no_scenes")
+}
+
+/// Leaves the 3D pictures out of the views of the frames that follow (their labels stay):
+/// the floor the page's frame rate is measured against (`?no3d`).
+pub fn set_scenes_drawn(ctx: &egui::Context, drawn: bool) {
+    ctx.data_mut(|d| d.insert_temp(no_scenes_id(), !drawn));
 }
 
 fn locked_id() -> egui::Id {
@@ -188,15 +205,18 @@ pub fn show(
         (rect.width() * ppp).round().max(1.0) as u32,
         (rect.height() * ppp).round().max(1.0) as u32,
     ];
-    ui.painter().add(egui_wgpu::Callback::new_paint_callback(
-        rect,
-        ViewportCallback::Scene {
-            id,
-            size_px,
-            scene,
-            msaa: !reduced,
-        },
-    ));
+    // Left out for the benchmarks' floor (`?no3d`).
+    if !ui.data(|d| d.get_temp(no_scenes_id())).unwrap_or(false) {
+        ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+            rect,
+            ViewportCallback::Scene {
+                id,
+                size_px,
+                scene,
+                reduced,
+            },
+        ));
+    }
     paint_labels(ui, rect, camera, &labels);
     response.on_hover_text(s.viewport_hint)
 }

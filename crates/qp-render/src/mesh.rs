@@ -234,9 +234,40 @@ fn normalize3(v: [f32; 3]) -> [f32; 3] {
     Vec3::from_array(v).normalize_or(Vec3::Z).to_array()
 }
 
+/// How finely curved surfaces are divided.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Detail {
+    /// As drawn at full quality.
+    Full,
+    /// Half the segments around and along: about a quarter of a sphere's triangles, for
+    /// software rendering, where each vertex costs CPU time.
+    Coarse,
+}
+
+impl Detail {
+    fn divide(self, full: u32) -> u32 {
+        match self {
+            Self::Full => full,
+            Self::Coarse => (full / 2).max(3),
+        }
+    }
+}
+
+/// The mesh of `shape` at `detail`.
+#[must_use]
+pub fn for_shape(shape: crate::Shape, detail: Detail) -> Mesh {
+    match shape {
+        crate::Shape::Aeroplane => aeroplane(detail),
+        crate::Shape::Arrow => arrow(detail),
+        crate::Shape::Sphere => sphere(detail),
+        crate::Shape::Dot => dot(detail),
+        crate::Shape::Cylinder => cylinder(detail),
+    }
+}
+
 /// The aeroplane: nose +x (orange), left wing +y (red), right wing −y (green), fin +z (yellow).
 #[must_use]
-pub fn aeroplane() -> Mesh {
+pub fn aeroplane(detail: Detail) -> Mesh {
     let mut m = Mesh::default();
     let hull_top = srgb_hex(0xF2F2EE);
     let hull_side = srgb_hex(0xC9CCD3);
@@ -254,8 +285,8 @@ pub fn aeroplane() -> Mesh {
             hull_side, hull_side, hull_side, hull_side, hull_top, hull_belly,
         ],
     );
-    m.add_cone(0, 0.8, 1.18, 0.13, 0.0, 24, nose);
-    m.add_cone(0, -1.05, -0.8, 0.05, 0.13, 24, hull_side);
+    m.add_cone(0, 0.8, 1.18, 0.13, 0.0, detail.divide(24), nose);
+    m.add_cone(0, -1.05, -0.8, 0.05, 0.13, detail.divide(24), hull_side);
     let wing = |c: [f32; 4]| [c, c, c, c, c, [c[0] * 0.6, c[1] * 0.6, c[2] * 0.6, 1.0]];
     m.add_box([0.05, 0.55, 0.0], [0.24, 0.42, 0.03], wing(port));
     m.add_box([0.05, -0.55, 0.0], [0.24, 0.42, 0.03], wing(starboard));
@@ -267,35 +298,53 @@ pub fn aeroplane() -> Mesh {
 
 /// A unit arrow along +z from the origin: shaft and head, for axes and vectors.
 #[must_use]
-pub fn arrow() -> Mesh {
+pub fn arrow(detail: Detail) -> Mesh {
     let mut m = Mesh::default();
     let white = [1.0, 1.0, 1.0, 1.0];
-    m.add_cone(2, 0.0, 0.86, 0.018, 0.018, 12, white);
-    m.add_cone(2, 0.86, 1.0, 0.05, 0.0, 16, white);
+    m.add_cone(2, 0.0, 0.86, 0.018, 0.018, detail.divide(12), white);
+    m.add_cone(2, 0.86, 1.0, 0.05, 0.0, detail.divide(16), white);
     m
 }
 
 /// A unit sphere, white (tinted per instance).
 #[must_use]
-pub fn sphere() -> Mesh {
+pub fn sphere(detail: Detail) -> Mesh {
     let mut m = Mesh::default();
-    m.add_sphere(1.0, 24, 48, [1.0, 1.0, 1.0, 1.0]);
+    m.add_sphere(
+        1.0,
+        detail.divide(24),
+        detail.divide(48),
+        [1.0, 1.0, 1.0, 1.0],
+    );
     m
 }
 
-/// A coarse unit sphere, white: the joints of tubes, matching the cylinders' 12 sides.
+/// A coarse unit sphere, white: the joints of tubes, matching the cylinders' sides.
 #[must_use]
-pub fn dot() -> Mesh {
+pub fn dot(detail: Detail) -> Mesh {
     let mut m = Mesh::default();
-    m.add_sphere(1.0, 6, 12, [1.0, 1.0, 1.0, 1.0]);
+    m.add_sphere(
+        1.0,
+        detail.divide(6),
+        detail.divide(12),
+        [1.0, 1.0, 1.0, 1.0],
+    );
     m
 }
 
 /// A cylinder of radius 1 along +z from 0 to 1, white (tinted per instance).
 #[must_use]
-pub fn cylinder() -> Mesh {
+pub fn cylinder(detail: Detail) -> Mesh {
     let mut m = Mesh::default();
-    m.add_cone(2, 0.0, 1.0, 1.0, 1.0, 12, [1.0, 1.0, 1.0, 1.0]);
+    m.add_cone(
+        2,
+        0.0,
+        1.0,
+        1.0,
+        1.0,
+        detail.divide(12),
+        [1.0, 1.0, 1.0, 1.0],
+    );
     m
 }
 
@@ -304,8 +353,21 @@ mod tests {
     use super::*;
 
     #[test]
-    fn meshes_are_well_formed() {
-        for mesh in [aeroplane(), arrow(), sphere(), dot(), cylinder()] {
+    fn meshes_are_well_formed_and_coarse_ones_smaller() {
+        for shape in crate::Shape::ALL {
+            let [full, coarse] = [Detail::Full, Detail::Coarse].map(|d| for_shape(shape, d));
+            assert!(
+                shape == crate::Shape::Aeroplane && coarse.indices.len() < full.indices.len()
+                    || coarse.indices.len() * 2 <= full.indices.len(),
+                "{shape:?}: {} indices coarse, {} full",
+                coarse.indices.len(),
+                full.indices.len()
+            );
+        }
+        for mesh in crate::Shape::ALL
+            .into_iter()
+            .flat_map(|s| [for_shape(s, Detail::Full), for_shape(s, Detail::Coarse)])
+        {
             assert_eq!(mesh.indices.len() % 3, 0);
             assert!(
                 mesh.indices
@@ -322,7 +384,7 @@ mod tests {
     #[test]
     fn aeroplane_is_asymmetric() {
         // Left (+y) and right (−y) wings differ in colour; the fin is only above.
-        let m = aeroplane();
+        let m = aeroplane(Detail::Full);
         let colour_at = |pred: &dyn Fn([f32; 3]) -> bool| {
             m.vertices
                 .iter()

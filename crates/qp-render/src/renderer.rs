@@ -6,7 +6,7 @@ use std::collections::HashMap;
 use bytemuck::{Pod, Zeroable};
 use wgpu::util::DeviceExt as _;
 
-use crate::mesh::{self, Mesh, Vertex};
+use crate::mesh::{self, Detail, Mesh, Vertex};
 use crate::scene::{Scene, Shape};
 
 /// Colour format of the offscreen image: gamma-encoded values in a plain unorm texture.
@@ -107,7 +107,9 @@ pub struct ViewportRenderer {
     sampler: wgpu::Sampler,
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,
-    shapes: HashMap<Shape, ShapeRange>,
+    shapes: HashMap<(Shape, Detail), ShapeRange>,
+    /// The meshes drawn: coarse ones with reduced quality.
+    detail: Detail,
     atlas: Option<Atlas>,
     buffers: Option<FrameBuffers>,
     /// Names the atlas and the buffers: made again with either.
@@ -280,20 +282,17 @@ impl ViewportRenderer {
 
         let mut all = Mesh::default();
         let mut shapes = HashMap::new();
-        for shape in Shape::ALL {
-            let m = match shape {
-                Shape::Aeroplane => mesh::aeroplane(),
-                Shape::Arrow => mesh::arrow(),
-                Shape::Sphere => mesh::sphere(),
-                Shape::Dot => mesh::dot(),
-                Shape::Cylinder => mesh::cylinder(),
-            };
+        for (shape, detail) in Shape::ALL
+            .into_iter()
+            .flat_map(|s| [(s, Detail::Full), (s, Detail::Coarse)])
+        {
+            let m = mesh::for_shape(shape, detail);
             let base = all.vertices.len() as u32;
             let first_index = all.indices.len() as u32;
             all.vertices.extend_from_slice(&m.vertices);
             all.indices.extend(m.indices.iter().map(|i| i + base));
             shapes.insert(
-                shape,
+                (shape, detail),
                 ShapeRange {
                     first_index,
                     index_count: m.indices.len() as u32,
@@ -326,6 +325,7 @@ impl ViewportRenderer {
             vertices,
             indices,
             shapes,
+            detail: Detail::Full,
             atlas: None,
             buffers: None,
             blit_bind_group: None,
@@ -366,6 +366,12 @@ impl ViewportRenderer {
     #[must_use]
     pub fn views_drawn(&self) -> usize {
         self.placed.len()
+    }
+
+    /// Draws the coarse meshes (about a quarter of the triangles) or the full ones: for a
+    /// software rasteriser, where vertices cost CPU time.
+    pub fn set_detail(&mut self, detail: Detail) {
+        self.detail = detail;
     }
 
     /// Size in pixels of the offscreen image all views are drawn into (`None` before the first flush).
@@ -629,7 +635,7 @@ impl ViewportRenderer {
                     });
                     bound = Some(translucent);
                 }
-                let range = &self.shapes[&shape];
+                let range = &self.shapes[&(shape, self.detail)];
                 let start = base + first as u32;
                 pass.draw_indexed(
                     range.first_index..range.first_index + range.index_count,

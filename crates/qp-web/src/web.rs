@@ -595,6 +595,8 @@ impl WebHandle {
                         log::warn!("share link: {note:?}");
                     }
                     let bench = query_flag("bench").then(|| Bench::new(&mut app));
+                    // The floor of the frame-rate benchmarks: the same page without its 3D views.
+                    app.set_draw_scenes(!query_flag("no3d"));
                     let soak = query_value("soak")
                         .and_then(|n| n.parse().ok())
                         .map(|frames| {

@@ -324,6 +324,8 @@ fn a_rendered_link_is_the_picture_the_app_draws_in_the_tests() {
                 let mut app = qp_app::create(cc, Lang::En);
                 // The render command draws at full quality, even on lavapipe.
                 app.set_adaptive_quality(false);
+                // kittest clears the window to transparent, not to the app's clear colour.
+                app.set_host_clears(false);
                 assert!(app.apply_link(link).is_empty(), "{link}");
                 app
             });
@@ -742,6 +744,30 @@ fn the_browser_exercise_is_what_the_native_page_says() {
         json,
         "run with UPDATE_SNAPSHOTS=1 to rewrite {}",
         path.display()
+    );
+}
+
+#[test]
+fn the_host_clears_to_the_panels_colour_only_on_a_target_that_takes_it_as_is() {
+    let visuals = egui::Visuals::dark();
+    let gpu = |gamma_target| GpuInfo {
+        backend: Some("WebGL2".to_owned()),
+        gamma_target,
+        ..GpuInfo::default()
+    };
+    let app = PlaygroundApp::new(Lang::En, gpu(true));
+    assert_eq!(
+        app.clear_color(&visuals),
+        Some(visuals.panel_fill.to_normalized_gamma_f32())
+    );
+    // An sRGB target would encode the colour again; without a GPU nothing clears.
+    assert_eq!(
+        PlaygroundApp::new(Lang::En, gpu(false)).clear_color(&visuals),
+        None
+    );
+    assert_eq!(
+        PlaygroundApp::new(Lang::En, GpuInfo::default()).clear_color(&visuals),
+        None
     );
 }
 
