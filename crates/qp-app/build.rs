@@ -30,8 +30,9 @@ const BLOCKS: [(u32, u32); 15] = [
 /// ttfautohint's parameters (`TTFA`) and an obsolete signature (`DSIG`).
 const UNREAD_TABLES: [&[u8; 4]; 5] = [b"hdmx", b"VDMX", b"LTSH", b"TTFA", b"DSIG"];
 
-/// `full` with only the glyphs of [`BLOCKS`]; shaping (GSUB, GPOS) and hinting are kept, so
-/// the subset lays text out and rasterises it as the full font does.
+/// `full` with only the glyphs of [`BLOCKS`]; shaping (GSUB, GPOS) is kept, so the subset
+/// lays text out as the full font does. Hinting is dropped: the app draws text unhinted
+/// (`style::setup_context`), and its programs cost bytes.
 fn subset(full: &[u8]) -> Result<Vec<u8>, String> {
     use fontcull_klippa::{DEFAULT_LAYOUT_FEATURES, Plan, SubsetFlags, subset_font};
     use fontcull_read_fonts::collections::IntSet;
@@ -45,7 +46,7 @@ fn subset(full: &[u8]) -> Result<Vec<u8>, String> {
         &IntSet::<GlyphId>::empty(),
         &unicodes,
         &font,
-        SubsetFlags::default(),
+        SubsetFlags::SUBSET_FLAGS_NO_HINTING,
         &drop_tables,
         &IntSet::<Tag>::all(),
         &features,

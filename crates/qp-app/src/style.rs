@@ -138,6 +138,9 @@ pub fn setup_context(ctx: &egui::Context) {
     ctx.set_theme(egui::ThemePreference::Dark);
     ctx.set_fonts(fonts());
     set_text_style(ctx, false, false);
+    // Unhinted glyphs: running the fonts' hinting programs took about half of the first
+    // frame's text layout in the page (wasm), for text that looks nearly the same.
+    ctx.all_styles_mut(|style| style.visuals.text_options.font_hinting = false);
 }
 
 /// Text sizes and colours: every style at least the body size (egui's small text is 9 points,
