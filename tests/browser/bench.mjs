@@ -18,6 +18,7 @@ const SETTLE_MS = 3000;
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 // `?bare` is the same bundle showing one egui label and nothing of ours: eframe's, wgpu's
 // and the browser's floor for any page built like this one.
+const playground = {};
 for (const [backend, query, what, settle] of [
   ["webgl2", "", "the playground", true],
   ["webgl2", "?bare", "bare eframe page, one label", true],
@@ -54,6 +55,11 @@ for (const [backend, query, what, settle] of [
   const when = settle ? `opened ${SETTLE_MS / 1000} s after the browser's launch` : "opened at the browser's launch";
   console.log(`first frame (${backend}, ${what}, ${when}): median ${median(times).toFixed(0)} ms over ${runs} loads [${times.map((t) => t.toFixed(0)).join(", ")}]`);
   for (const [name, xs] of Object.entries(parts)) console.log(`  ${name}: median ${median(xs).toFixed(0)} ms`);
+  // The bare page follows the playground of its backend: their ratio, the issue's measure.
+  if (query === "?bare" && playground[backend]) {
+    console.log(`  the playground / the bare page (${backend}, same run): ${(playground[backend] / median(times)).toFixed(2)}x`);
+  }
+  if (query === "" && settle) playground[backend] = median(times);
 }
 
 // The browser's own share: a bare WebGL2 page (tests/browser/baseline/) measured the same way.
