@@ -301,6 +301,11 @@ fn now_ms() -> f64 {
 }
 
 impl eframe::App for WebApp {
+    // The app's own clear colour: the window's background is the clear (no fill of its own).
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        eframe::App::clear_color(&self.inner, visuals)
+    }
+
     fn raw_input_hook(&mut self, _ctx: &egui::Context, raw_input: &mut egui::RawInput) {
         if touch_gated() {
             raw_input.events.retain(|e| !is_pointer_event(e));
