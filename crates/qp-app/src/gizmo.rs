@@ -68,7 +68,7 @@ pub fn direction_gizmo(
             project(w),
             egui::Align2::CENTER_CENTER,
             name,
-            egui::FontId::proportional(crate::style::BODY_SIZE),
+            crate::style::view_font(painter.ctx(), crate::style::BODY_SIZE),
             c,
         );
     }

@@ -193,8 +193,8 @@ pub struct PlaygroundApp {
     /// keyboard opens, a field is tapped), the focused field is scrolled into view.
     last_screen: egui::Rect,
     last_focus: Option<egui::Id>,
-    /// The focused field's rectangle, to scroll into view this frame.
-    scroll_to: Option<egui::Rect>,
+    /// The lesson whose controls the phone's sheet showed last (another one starts at the top).
+    sheet_lesson: Option<usize>,
     /// Whether the window changed size last frame with a field focused.
     scroll_after_resize: bool,
 }
@@ -255,7 +255,7 @@ impl PlaygroundApp {
             motion_held: false,
             last_screen: egui::Rect::NOTHING,
             last_focus: None,
-            scroll_to: None,
+            sheet_lesson: None,
             scroll_after_resize: false,
         }
     }
@@ -641,18 +641,16 @@ impl PlaygroundApp {
         }
         let screen = ui.ctx().content_rect();
         let focus = ui.ctx().memory(egui::Memory::focused);
-        // A phone's keyboard takes the lower half of the screen: the focused field is
-        // scrolled into what is left (from inside the controls' scroll area, the one that
-        // holds it). After a resize the field's last rectangle is the old layout's, so the
-        // scroll waits one frame for the new one.
+        // A phone's keyboard takes the lower half of the screen: when it opens (the window
+        // shrinks) or another field takes the focus, the focused field brings itself into
+        // what is left of its own scroll area (see `keep_focused_in_view`).
         if screen != self.last_screen && focus.is_some() {
             self.scroll_after_resize = true;
             ui.ctx().request_repaint();
-        } else if (focus != self.last_focus || std::mem::take(&mut self.scroll_after_resize))
-            && let Some(field) = focus.and_then(|id| ui.ctx().read_response(id))
-        {
-            self.scroll_to = Some(field.rect);
         }
+        let scroll_focused = focus.is_some()
+            && (focus != self.last_focus || std::mem::take(&mut self.scroll_after_resize));
+        set_keep_focused_in_view(ui.ctx(), scroll_focused);
         (self.last_screen, self.last_focus) = (screen, focus);
         // Clamp dt: after a background tab or a breakpoint, jump at most one frame's worth.
         let dt = ui.input(|i| i.stable_dt).min(0.1);
@@ -661,6 +659,7 @@ impl PlaygroundApp {
             has_renderer: self.gpu.backend.is_some(),
             dt,
             keys,
+            phone: !self.embed && Layout::for_window(ui.max_rect().size()) == Layout::Phone,
             _marker: std::marker::PhantomData,
         };
         let moving = self.lessons[self.current].tick(&cx);
@@ -866,14 +865,6 @@ impl PlaygroundApp {
                 ui.colored_label(ui.visuals().error_fg_color, s.no_gpu);
             }
         }
-        if let Some(rect) = self.scroll_to.take() {
-            // At once: the field's rectangle is last frame's, true only while nothing scrolls.
-            ui.scroll_to_rect_animation(
-                rect,
-                Some(egui::Align::Center),
-                egui::style::ScrollAnimation::none(),
-            );
-        }
     }
 
     /// The lesson's picture in what is left of the window.
@@ -937,7 +928,13 @@ impl PlaygroundApp {
                 self.sheet_open = !self.sheet_open;
             }
             if self.sheet_open {
-                egui::ScrollArea::vertical().show(ui, |ui| {
+                // Each lesson's controls start at the top, its introduction first.
+                let mut area = egui::ScrollArea::vertical();
+                if self.sheet_lesson != Some(self.current) {
+                    self.sheet_lesson = Some(self.current);
+                    area = area.vertical_scroll_offset(0.0);
+                }
+                area.show(ui, |ui| {
                     self.controls_ui(ui, cx);
                 });
             }
@@ -1057,7 +1054,9 @@ impl PlaygroundApp {
             }
             ui.spacing_mut().slider_width = (left(ui) - 130.0).clamp(60.0, 480.0);
             let end = timeline.end;
-            ui.add(
+            crate::num::add(
+                ui,
+                s,
                 crate::num::slider(s, &mut timeline.t, 0.0..=end)
                     .text(label)
                     .max_decimals(2),
@@ -1161,4 +1160,25 @@ pub fn create(cc: &eframe::CreationContext<'_>, lang: Lang) -> PlaygroundApp {
     app.set_adaptive_quality(true);
     app.set_host_clears(true);
     app
+}
+
+fn keep_focused_in_view_id() -> egui::Id {
+    egui::Id::unique("qp_keep_focused_in_view")
+}
+
+/// Asks the focused field to bring itself into view this frame (or not).
+fn set_keep_focused_in_view(ctx: &egui::Context, on: bool) {
+    ctx.data_mut(|d| d.insert_temp(keep_focused_in_view_id(), on));
+}
+
+/// Called by every text field after it is added: when the page asked for it this frame and
+/// the field has the focus, it scrolls the scroll area that holds it (egui gives a request
+/// to the innermost one around the asking widget) just enough that it is inside; a field
+/// already in view moves nothing.
+pub(crate) fn keep_focused_in_view(ui: &egui::Ui, response: &egui::Response) {
+    let asked = ui.data(|d| d.get_temp::<bool>(keep_focused_in_view_id()));
+    if asked == Some(true) && response.has_focus() {
+        set_keep_focused_in_view(ui.ctx(), false);
+        ui.scroll_to_rect_animation(response.rect, None, egui::style::ScrollAnimation::none());
+    }
 }

@@ -65,6 +65,8 @@ pub enum Note {
     OutOfRange(String),
     /// A quaternion that was not unit and was normalised.
     Normalised(String),
+    /// An axis that is the zero vector, which names no direction.
+    ZeroAxis(String),
     /// A key given twice (the last one is used).
     Repeated(String),
 }
@@ -82,6 +84,7 @@ impl Note {
             Self::Unreadable(k) => format!("{} {}", s.note_unreadable, s.quote(k)),
             Self::OutOfRange(k) => format!("{} {}", s.note_out_of_range, s.quote(k)),
             Self::Normalised(k) => format!("{} {}", s.note_normalised, s.quote(k)),
+            Self::ZeroAxis(k) => format!("{} {}", s.note_zero_axis, s.quote(k)),
             Self::Repeated(k) => format!("{} {k}", s.tag(s.note_repeated)),
         }
     }
@@ -118,6 +121,9 @@ pub trait Visitor {
     fn floats(&mut self, key: &'static str, values: &mut [f32], range: RangeInclusive<f32>);
     /// A flag.
     fn flag(&mut self, key: &'static str, value: &mut bool);
+    /// An axis: three numbers in `range`, not all zero (a reader refuses a zero one, with a
+    /// note, and keeps the field as it was).
+    fn axis(&mut self, key: &'static str, value: &mut [f32; 3], range: RangeInclusive<f32>);
     /// A fixed-size set of flags.
     fn flags(&mut self, key: &'static str, values: &mut [bool]);
     /// A set of flags that grows at its end as the page gains options (exercise kinds): a
@@ -217,6 +223,10 @@ impl Visitor for Collector {
 
     fn floats(&mut self, key: &'static str, values: &mut [f32], _range: RangeInclusive<f32>) {
         self.fields.push((key, encode_floats(values)));
+    }
+
+    fn axis(&mut self, key: &'static str, value: &mut [f32; 3], _range: RangeInclusive<f32>) {
+        self.fields.push((key, encode_floats(value)));
     }
 
     fn flag(&mut self, key: &'static str, value: &mut bool) {
@@ -631,6 +641,18 @@ impl Visitor for Reader {
         }
     }
 
+    fn axis(&mut self, key: &'static str, value: &mut [f32; 3], range: RangeInclusive<f32>) {
+        if let Some(text) = self.take(key)
+            && let Some(v) = self.numbers(key, &text, 3, &range)
+        {
+            if v.iter().all(|c| *c == 0.0) {
+                self.notes.push(Note::ZeroAxis(key.to_owned()));
+            } else {
+                value.copy_from_slice(&v);
+            }
+        }
+    }
+
     fn floats_f64(&mut self, key: &'static str, values: &mut [f64], range: RangeInclusive<f64>) {
         let Some(text) = self.take(key) else { return };
         let numbers: Vec<f64> = text
@@ -801,6 +823,13 @@ impl Visitor for Randomizer {
     fn floats(&mut self, _key: &'static str, values: &mut [f32], range: RangeInclusive<f32>) {
         for v in values {
             *v = self.in_range(&range);
+        }
+    }
+
+    fn axis(&mut self, _key: &'static str, value: &mut [f32; 3], range: RangeInclusive<f32>) {
+        *value = [0.0; 3];
+        while value.iter().all(|c| c.abs() < 1e-3) {
+            *value = [(); 3].map(|()| self.in_range(&range));
         }
     }
 

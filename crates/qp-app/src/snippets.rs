@@ -5,6 +5,8 @@
 //! left-handed with y up, so its numbers are those of the same physical rotation after
 //! the change of frame (x, y, z) → (x, z, y).
 
+use crate::i18n::Strings;
+
 /// A library the rotation can be copied for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Library {
@@ -60,19 +62,25 @@ fn num(v: f64) -> String {
     trimmed(v, 9)
 }
 
-/// The rotation `q` = (w, x, y, z) of this page's frame, as code for `lib`.
+/// The rotation `q` = (w, x, y, z) of this page's frame, as code for `lib`, its comments in
+/// the page's language.
 #[must_use]
-pub fn snippet(lib: Library, q: [f64; 4]) -> String {
+pub fn snippet(s: &Strings, lib: Library, q: [f64; 4]) -> String {
     let [w, x, y, z] = q.map(num);
     match lib {
         Library::Glam => {
-            format!("// scalar last\nlet q = glam::Quat::from_xyzw({x}, {y}, {z}, {w});")
+            format!(
+                "// {}\nlet q = glam::Quat::from_xyzw({x}, {y}, {z}, {w});",
+                s.code_scalar_last
+            )
         }
         Library::Nalgebra => format!(
-            "// scalar first\nlet q = nalgebra::UnitQuaternion::from_quaternion(\n    nalgebra::Quaternion::new({w}, {x}, {y}, {z}),\n);"
+            "// {}\nlet q = nalgebra::UnitQuaternion::from_quaternion(\n    nalgebra::Quaternion::new({w}, {x}, {y}, {z}),\n);",
+            s.code_scalar_first
         ),
         Library::Three => format!(
-            "// scalar last; the same axes as the page (z up: set camera.up to (0, 0, 1))\nconst q = new THREE.Quaternion({x}, {y}, {z}, {w});"
+            "// {}; {}\nconst q = new THREE.Quaternion({x}, {y}, {z}, {w});",
+            s.code_scalar_last, s.code_three_axes
         ),
         Library::Unity => {
             // A change of frame by a reflection M (swap y and z) maps the rotation R to M R M,
@@ -80,11 +88,13 @@ pub fn snippet(lib: Library, q: [f64; 4]) -> String {
             let [_, qx, qy, qz] = q;
             let (ux, uy, uz) = (num(-qx), num(-qz), num(-qy));
             format!(
-                "// Unity is left-handed with y up: the page's (x, y, z) is Unity's (x, z, y)\nvar q = new Quaternion({ux}, {uy}, {uz}, {w});"
+                "// {}\nvar q = new Quaternion({ux}, {uy}, {uz}, {w});",
+                s.code_unity_frame
             )
         }
         Library::Scipy => format!(
-            "from scipy.spatial.transform import Rotation\nr = Rotation.from_quat([{x}, {y}, {z}, {w}])  # scalar last"
+            "from scipy.spatial.transform import Rotation\nr = Rotation.from_quat([{x}, {y}, {z}, {w}])  # {}",
+            s.code_scalar_last
         ),
     }
 }
@@ -116,8 +126,13 @@ mod tests {
             let q = Quat::from_axis_angle(axis, rng.uniform(-3.1, 3.1)).expect("unit axis");
             let wxyz = [q.w, q.x, q.y, q.z];
             for lib in Library::ALL {
-                let n = numbers(&snippet(lib, wxyz));
-                assert_eq!(n.len(), 4, "{lib:?}: {}", snippet(lib, wxyz));
+                let n = numbers(&snippet(&crate::i18n::EN, lib, wxyz));
+                assert_eq!(
+                    n.len(),
+                    4,
+                    "{lib:?}: {}",
+                    snippet(&crate::i18n::FR, lib, wxyz)
+                );
                 let back = match lib {
                     Library::Nalgebra => Quat::new(n[0], n[1], n[2], n[3]),
                     Library::Glam | Library::Three | Library::Scipy => {

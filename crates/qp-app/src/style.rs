@@ -184,6 +184,20 @@ pub fn set_text_style(ctx: &egui::Context, large: bool, touch: bool) {
     });
 }
 
+/// How much larger than [`BODY_SIZE`] the page's text is now (Large text, touch): text a
+/// lesson paints itself (letters in the views, view titles, the algebra table) grows by it too.
+#[must_use]
+pub fn text_scale(ctx: &egui::Context) -> f32 {
+    let body = egui::TextStyle::Body.resolve(&ctx.global_style()).size;
+    body / BODY_SIZE
+}
+
+/// The proportional font of `size` points at normal text size, scaled by [`text_scale`].
+#[must_use]
+pub fn view_font(ctx: &egui::Context, size: f32) -> egui::FontId {
+    egui::FontId::proportional(size * text_scale(ctx))
+}
+
 /// The WCAG contrast ratio of two colours, from 1 (none) to 21 (black on white).
 #[must_use]
 pub fn contrast(a: egui::Color32, b: egui::Color32) -> f32 {

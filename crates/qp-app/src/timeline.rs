@@ -139,12 +139,16 @@ impl Timeline {
             }
             ui.checkbox(&mut self.looping, s.looping);
         });
-        ui.add(
+        crate::num::add(
+            ui,
+            s,
             crate::num::slider(s, &mut self.t, 0.0..=self.end)
                 .text(t_label)
                 .max_decimals(3),
         );
-        ui.add(
+        crate::num::add(
+            ui,
+            s,
             crate::num::slider(s, &mut self.speed, 0.05..=2.0)
                 .logarithmic(true)
                 .text(s.speed)

@@ -233,7 +233,7 @@ fn paint_labels(
         return;
     }
     let painter = ui.painter_at(rect);
-    let font = egui::FontId::proportional(crate::style::BODY_SIZE + 3.0);
+    let font = crate::style::view_font(ui.ctx(), crate::style::BODY_SIZE + 3.0);
     for label in labels {
         let Some([x, y]) = camera.project(label.position, rect.aspect_ratio()) else {
             continue;
@@ -241,7 +241,7 @@ fn paint_labels(
         let at = rect.center() + egui::vec2(x * rect.width(), -y * rect.height()) * 0.5;
         // Kept whole inside the view, below the row where lessons write a view's caption.
         let at = at.clamp(
-            rect.min + egui::vec2(10.0, 34.0),
+            rect.min + egui::vec2(10.0, 34.0 * crate::style::text_scale(ui.ctx())),
             rect.max - egui::vec2(10.0, 10.0),
         );
         let [r, g, b, _] = label.tint;

@@ -615,6 +615,11 @@ impl Problem {
             Kind::Product => {
                 quat(Mistake::ReversedOrder, b * a);
                 let (va, vb) = (a.vector(), b.vector());
+                // i² = j² = k² = +1 flips the sign of V·V′ in the scalar aa′ − V·V′ only.
+                quat(
+                    Mistake::SquareAsPlusOne,
+                    Quat::from_scalar_vector(a.w * b.w + va.dot(vb), (a * b).vector()),
+                );
                 quat(
                     Mistake::NoCrossProduct,
                     Quat::from_scalar_vector(a.w * b.w - va.dot(vb), vb * a.w + va * b.w),
@@ -871,6 +876,20 @@ mod tests {
         };
         assert_eq!(
             ii.check([1.0, 0.0, 0.0, 0.0]),
+            Verdict::Wrong(Some(Mistake::SquareAsPlusOne))
+        );
+        // Q·Q′ with aa′ + V·V′ as its scalar: the squares taken as +1 (the user test's case).
+        let product = Problem {
+            kind: Kind::Product,
+            operands: [
+                Quat::new(2.0, -1.0, -1.0, 1.0),
+                Quat::new(0.0, -2.0, 2.0, 2.0),
+            ],
+            ..base
+        };
+        assert_eq!(product.check([-2.0, -8.0, 4.0, 0.0]), Verdict::Right);
+        assert_eq!(
+            product.check([2.0, -8.0, 4.0, 0.0]),
             Verdict::Wrong(Some(Mistake::SquareAsPlusOne))
         );
         // 90° about z: Q = cos 45° + sin 45° k; cos 90° + sin 90° k = k is the full angle.

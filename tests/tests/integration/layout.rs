@@ -117,3 +117,140 @@ fn no_text_is_cut_at_the_edge_of_its_panel_and_no_embed_is_blank_in_any_lesson_o
         found.join("\n")
     );
 }
+
+/// Every node's rectangle by its AccessKit id, text runs left out (a field's own text).
+fn rects(
+    h: &Harness<'static, PlaygroundApp>,
+) -> std::collections::HashMap<String, ([i32; 4], String)> {
+    h.query_all(egui_kittest::kittest::by())
+        .filter_map(|node| {
+            let n = node.accesskit_node();
+            if n.role() == egui::Role::TextRun {
+                return None;
+            }
+            let b = n.bounding_box()?;
+            let r = [b.x0, b.y0, b.x1, b.y1].map(|v| v.round() as i32);
+            let what = format!(
+                "{:?} {:?}",
+                n.role(),
+                n.label().or_else(|| n.value()).unwrap_or_default()
+            );
+            Some((format!("{:?}", n.id()), (r, what)))
+        })
+        .collect()
+}
+
+#[test]
+fn clicking_a_field_in_view_or_pressing_enter_in_it_moves_no_other_widget() {
+    let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
+    let mut moved = Vec::new();
+    let mut clicks = 0;
+    for (size, touch) in [((1280.0, 800.0), false), ((390.0, 844.0), true)] {
+        for id in &ids {
+            let open = |sheet_open: bool| {
+                let rs = qp_tests::lavapipe_render_state();
+                let mut app = PlaygroundApp::new(Lang::En, GpuInfo::install(&rs));
+                app.set_touch_screen(touch);
+                app.set_sheet_open(sheet_open);
+                assert!(app.select_lesson(id));
+                let mut h = qp_tests::app_harness(app, size, rs);
+                h.run_steps(3);
+                h
+            };
+            // AccessKit's bounds are not clipped by scroll areas: a field is in view when it
+            // lies inside the region it belongs to. On a phone the picture's fields are those
+            // still there with the sheet closed.
+            let fields_of = |h: &Harness<'static, PlaygroundApp>| -> Vec<(String, egui::Rect)> {
+                h.query_all(egui_kittest::kittest::by())
+                    .filter_map(|node| {
+                        let n = node.accesskit_node();
+                        if !matches!(n.role(), egui::Role::SpinButton | egui::Role::TextInput) {
+                            return None;
+                        }
+                        let b = n.bounding_box()?;
+                        let rect = egui::Rect::from_min_max(
+                            egui::pos2(b.x0 as f32, b.y0 as f32),
+                            egui::pos2(b.x1 as f32, b.y1 as f32),
+                        );
+                        Some((format!("{:?}", n.id()), rect))
+                    })
+                    .collect()
+            };
+            let h = open(true);
+            let (panel, central) = h.state().regions();
+            let in_picture: Vec<String> = if touch {
+                fields_of(&open(false))
+                    .into_iter()
+                    .map(|(k, _)| k)
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            let fields: Vec<(String, egui::Rect)> = fields_of(&h)
+                .into_iter()
+                .filter(|(k, rect)| {
+                    let region = if in_picture.contains(k) || !panel.contains(rect.center()) {
+                        central
+                    } else {
+                        panel
+                    };
+                    // Clear of the regions' edges, where a field is partly out of view.
+                    region.shrink(24.0).contains_rect(*rect)
+                })
+                .collect();
+            drop(h);
+            // The first, a middle and the last field in view.
+            let picks: std::collections::BTreeSet<usize> =
+                [0, fields.len() / 2, fields.len().saturating_sub(1)]
+                    .into_iter()
+                    .filter(|&i| i < fields.len())
+                    .collect();
+            for i in picks {
+                clicks += 1;
+                let (field, rect) = &fields[i];
+                let mut h = open(true);
+                let before = rects(&h);
+                h.event(egui::Event::PointerMoved(rect.center()));
+                for pressed in [true, false] {
+                    h.event(egui::Event::PointerButton {
+                        pos: rect.center(),
+                        button: egui::PointerButton::Primary,
+                        pressed,
+                        modifiers: egui::Modifiers::default(),
+                    });
+                }
+                h.run_steps(3);
+                let clicked = rects(&h);
+                h.key_press(egui::Key::Enter);
+                h.run_steps(3);
+                let entered = rects(&h);
+                for (when, after) in [("click", &clicked), ("Enter", &entered)] {
+                    let shifted: Vec<String> = before
+                        .iter()
+                        .filter(|(k, r)| {
+                            // A field being typed in is as wide as its text: its own row may
+                            // shift sideways by that; nothing moves up or down, no other row moves.
+                            let same_row = r.0[1] < rect.max.y as i32 && r.0[3] > rect.min.y as i32;
+                            let moved = |a: &[i32; 4]| {
+                                a[1] != r.0[1] || a[3] != r.0[3] || (!same_row && a != &r.0)
+                            };
+                            *k != field && after.get(*k).is_some_and(|a| moved(&a.0))
+                        })
+                        .map(|(k, r)| format!("{} {:?} -> {:?}", r.1, r.0, after[k].0))
+                        .collect();
+                    if !shifted.is_empty() {
+                        moved.push(format!(
+                            "{id} {}×{} field {i} ({rect:?}), after {when}: {} widgets moved: {:?}",
+                            size.0,
+                            size.1,
+                            shifted.len(),
+                            &shifted[..shifted.len().min(3)]
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    assert!(clicks >= 30, "only {clicks} fields in view were clicked");
+    assert!(moved.is_empty(), "{}", moved.join("\n"));
+}

@@ -232,6 +232,78 @@ fn french_decimal_point(role: egui::Role, text: &str) -> bool {
     !code && qp_app::num::has_decimal_point(text)
 }
 
+/// Typography the page's composed texts break (`lang` is the page's language): a hyphen for
+/// a minus sign, `1.6e-5` for 1.6 × 10⁻⁵, and in French a colon without its no-break space
+/// and whole numbers of four digits or more without their thin spaces. Code and links are
+/// not prose.
+fn typography_errors(lang: Lang, role: egui::Role, text: &str) -> Vec<String> {
+    let code = role == egui::Role::MultilineTextInput
+        || ["v=1", "http", "::", "from_", "<iframe", "LLVM", "//", "#"]
+            .iter()
+            .any(|c| text.contains(c))
+        || text.trim_end().ends_with(");");
+    if code {
+        return Vec::new();
+    }
+    let chars: Vec<char> = text.chars().collect();
+    let mut errors = Vec::new();
+    let at = |i: usize| chars.get(i).copied().unwrap_or(' ');
+    for (i, &c) in chars.iter().enumerate() {
+        let before = if i == 0 { ' ' } else { at(i - 1) };
+        if c == '-' && at(i + 1).is_ascii_digit() && matches!(before, ' ' | '(' | '=' | '[') {
+            errors.push(format!("hyphen for a minus in {text:?}"));
+        }
+        if before.is_ascii_digit()
+            && matches!(c, 'e' | 'E')
+            && (at(i + 1).is_ascii_digit()
+                || (matches!(at(i + 1), '-' | '+') && at(i + 2).is_ascii_digit()))
+        {
+            errors.push(format!("e notation in {text:?}"));
+        }
+        if lang == Lang::Fr && c == ':' && !matches!(before, '\u{a0}' | '\u{202f}') {
+            errors.push(format!("no no-break space before ':' in {text:?}"));
+        }
+    }
+    if lang == Lang::Fr {
+        // A run of four digits or more that is not the decimals of a number.
+        let mut run = 0;
+        for (i, &c) in chars.iter().enumerate() {
+            if c.is_ascii_digit() {
+                run += 1;
+                continue;
+            }
+            let start = i - run;
+            let decimals = start > 0 && at(start - 1) == ',';
+            if run >= 4 && !decimals {
+                errors.push(format!("{run} digits without a thin space in {text:?}"));
+            }
+            run = 0;
+        }
+        let start = chars.len() - run;
+        if run >= 4 && !(start > 0 && at(start - 1) == ',') {
+            errors.push(format!("{run} digits without a thin space in {text:?}"));
+        }
+    }
+    errors
+}
+
+#[test]
+fn the_typography_checker_finds_what_it_should() {
+    let label = egui::Role::Label;
+    let fr = |t| typography_errors(Lang::Fr, label, t).len();
+    assert_eq!(fr("Φ = 45,00°: cos Φ"), 1);
+    assert_eq!(fr("Φ = 45,00°\u{a0}: cos Φ"), 0);
+    assert_eq!(fr("Q′ = -1 + 2i"), 1);
+    assert_eq!(fr("1,64e-5 et 0,0e0"), 2);
+    assert_eq!(fr("Après N = 20000"), 1);
+    assert_eq!(fr("Après N = 20\u{202f}000, 1,00001"), 0);
+    assert_eq!(
+        typography_errors(Lang::En, label, "N: x = 20000, 3e-5").len(),
+        1
+    );
+    assert_eq!(fr("v=1&l=rotate: -1"), 0);
+}
+
 #[test]
 fn no_label_shows_a_negative_zero_nan_infinity_or_a_french_decimal_point_in_random_states() {
     use qp_app::link::Randomizer;
@@ -259,6 +331,9 @@ fn no_label_shows_a_negative_zero_nan_infinity_or_a_french_decimal_point_in_rand
                     let point = lang == Lang::Fr && french_decimal_point(role, &text);
                     if qp_app::num::has_negative_zero(&text) || not_a_number || point {
                         bad.push(format!("{link}: {text:?}"));
+                    }
+                    for e in typography_errors(lang, role, &text) {
+                        bad.push(format!("{link}: {e}"));
                     }
                 }
             }
@@ -622,7 +697,7 @@ fn predict_then_reveal_hides_q2_q1_until_a_prediction_is_typed() {
     type_fields(&mut h, &["1", "i", "j", "k"], &[0.5, 0.5, 0.5, 0.5]);
     h.get_by_label(s.reveal).click();
     h.run_steps(2);
-    assert!(h.query_by_label(s.predict_wrong).is_some());
+    assert!(h.query_by_label(s.predict_other_order).is_some());
     assert_eq!(
         texts_with(&h, "The page: Q2·Q1 = (+0.500, +0.500, +0.500, −0.500)").len(),
         1
@@ -632,6 +707,9 @@ fn predict_then_reveal_hides_q2_q1_until_a_prediction_is_typed() {
             .link()
             .contains("&pr=1&pg=0.5,0.5,0.5,0.5&rv=1")
     );
+    // The named mistake takes two lines: the button is below the panel's fold.
+    h.get_by_label(s.predict_again).scroll_to_me();
+    h.run();
     h.get_by_label(s.predict_again).click();
     h.run_steps(2);
     type_fields(&mut h, &["k"], &[-0.5]);
@@ -677,6 +755,69 @@ fn predict_then_reveal_hides_u_prime_and_slerp_half_way() {
     h.get_by_label(s.reveal).click();
     h.run_steps(2);
     assert!(h.query_by_label(s.predict_right).is_some());
+}
+
+/// A lesson, its state in the link, a prediction, and what the page says of it.
+type PredictionCase = (
+    &'static str,
+    &'static str,
+    [f32; 4],
+    fn(&qp_app::i18n::Strings) -> &'static str,
+);
+
+#[test]
+fn a_prediction_that_is_a_classic_mistake_is_named_in_both_languages() {
+    let (c, sn) = (22.5_f32.to_radians().cos(), 22.5_f32.to_radians().sin());
+    let (w45, z45) = (45_f32.to_radians().cos(), 45_f32.to_radians().sin());
+    let long = (1.0 - w45).hypot(z45);
+    let cases: [PredictionCase; 6] = [
+        // Default chain: Q1·Q2 = (1/2)(1 + i + j + k) is the other order; Q2·Q1 ends in −k.
+        ("compose", "", [0.5, 0.5, 0.5, 0.5], |s| {
+            s.predict_other_order
+        }),
+        ("compose", "", [0.5, 0.5, -0.5, 0.5], |s| s.predict_wrong),
+        // 90° about z turns U = (0, 1.3, 0.5) into (−1.3, 0, 0.5); (1.3, 0, 0.5) is Q*(0+U)Q.
+        ("rotate", "&n=0,0,1&a=90", [1.3, 0.0, 0.5, 0.0], |s| {
+            s.predict_inverse
+        }),
+        // From 1 to 90° about z: slerp half-way is (cos 22.5°, 0, 0, sin 22.5°).
+        (
+            "interpolate",
+            "&a=0,0,1,0&b=0,0,1,90",
+            [c, 0.0, 0.0, sn],
+            |s| s.predict_right,
+        ),
+        (
+            "interpolate",
+            "&a=0,0,1,0&b=0,0,1,90",
+            [0.5 * (1.0 + w45), 0.0, 0.0, 0.5 * z45],
+            |s| s.predict_not_normalised,
+        ),
+        (
+            "interpolate",
+            "&a=0,0,1,0&b=0,0,1,90",
+            [(1.0 - w45) / long, 0.0, 0.0, -z45 / long],
+            |s| s.predict_other_path,
+        ),
+    ];
+    for (lang, s) in [("en", &qp_app::i18n::EN), ("fr", &qp_app::i18n::FR)] {
+        for (lesson, state, guess, said) in cases {
+            let mut h = harness(lesson);
+            let n = if lesson == "rotate" { 3 } else { 4 };
+            let pg: Vec<String> = guess[..n].iter().map(f32::to_string).collect();
+            let link = format!(
+                "v=1&l={lesson}&lang={lang}{state}&pr=1&pg={}&rv=1",
+                pg.join(",")
+            );
+            assert!(h.state_mut().apply_link(&link).is_empty(), "{link}");
+            h.run_steps(2);
+            assert!(
+                h.query_by_label(said(s)).is_some(),
+                "{link}: expected {:?}",
+                said(s)
+            );
+        }
+    }
 }
 
 /// `text` as a JSON string.
@@ -839,4 +980,59 @@ fn software_rendering_lowers_the_quality_which_the_reader_and_the_link_can_overr
     assert!(h.state().reduced_quality());
     h.render().expect("a frame");
     assert_eq!(samples(&render_state), Some(1));
+}
+
+/// The sizes (points, rounded to 0.01) of every text painted in the last frame, widgets' and
+/// the lessons' own (letters in the views, view titles), found in the shapes themselves.
+fn painted_text_sizes(h: &Harness<'static, PlaygroundApp>) -> std::collections::BTreeSet<u32> {
+    fn collect(shape: &egui::Shape, out: &mut std::collections::BTreeSet<u32>) {
+        match shape {
+            egui::Shape::Text(text) => {
+                for section in &text.galley.job.sections {
+                    out.insert((section.format.font_id.size * 100.0).round() as u32);
+                }
+            }
+            egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| collect(s, out)),
+            _ => {}
+        }
+    }
+    let mut sizes = std::collections::BTreeSet::new();
+    for clipped in &h.output().shapes {
+        collect(&clipped.shape, &mut sizes);
+    }
+    sizes
+}
+
+#[test]
+fn large_text_makes_every_text_larger_by_its_factor_in_the_views_too() {
+    let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
+    let k = qp_app::style::LARGE_TEXT_SCALE;
+    for id in &ids {
+        let mut sizes = Vec::new();
+        for big in ["0", "1"] {
+            let mut h = harness(id);
+            let link = format!("v=1&l={id}&big={big}");
+            assert!(h.state_mut().apply_link(&link).is_empty(), "{link}");
+            h.state_mut().set_playing(false);
+            h.run_steps(3);
+            sizes.push(painted_text_sizes(&h));
+        }
+        let expected: std::collections::BTreeSet<u32> = sizes[0]
+            .iter()
+            .map(|&n| (n as f32 * k).round() as u32)
+            .collect();
+        // Rounding: a size × 1.35 may land a hundredth away.
+        let near = |a: u32, b: u32| a.abs_diff(b) <= 2;
+        let missing: Vec<f32> = sizes[1]
+            .iter()
+            .filter(|&&n| !expected.iter().any(|&e| near(e, n)))
+            .map(|&n| n as f32 / 100.0)
+            .collect();
+        assert!(
+            missing.is_empty() && sizes[0].len() == sizes[1].len(),
+            "{id}: normal {:?}, large {:?}: not × {k}: {missing:?}",
+            sizes[0],
+            sizes[1]
+        );
+    }
 }

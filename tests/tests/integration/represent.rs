@@ -47,7 +47,7 @@ fn an_axis_and_an_angle_move_the_quaternion_the_matrix_and_the_euler_angles() {
     type_into(&mut h, "Angle", 0, "90");
     assert_eq!(value(&h, "w", 0), "0.707107");
     assert_eq!(value(&h, "z", 0), "0.707107");
-    assert_eq!(value(&h, "row 1", 1), "-1");
+    assert_eq!(value(&h, "row 1", 1), "−1");
     assert_eq!(value(&h, "z", 2), "90");
     // ZYX: a quarter turn of yaw.
     assert_eq!(value(&h, "1st, about Z (moving axis)", 0), "90");
@@ -80,7 +80,7 @@ fn a_bad_entry_is_refused_and_a_non_unit_quaternion_can_be_normalised() {
     h.run();
     assert_eq!(value(&h, "w", 0), "0.707107");
     assert_eq!(value(&h, "x", 0), "0.707107");
-    assert_eq!(value(&h, "row 2", 2), "-1");
+    assert_eq!(value(&h, "row 2", 2), "−1");
     assert!(h.query_by_label_contains("Not a unit quaternion").is_none());
 }
 

@@ -131,6 +131,7 @@ impl Lesson for AlgebraLesson {
         egui::Frame::central_panel(ui.style())
             .fill(egui::Color32::TRANSPARENT)
             .show(ui, |ui| {
+                let k = crate::style::text_scale(ui.ctx());
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     ui.heading(s.table_title);
                     ui.label(s.table_hint);
@@ -146,7 +147,7 @@ impl Lesson for AlgebraLesson {
                                 ui.strong(Unit::ALL[r].symbol());
                                 for (c, &(sign, u)) in row.iter().enumerate() {
                                     let text =
-                                        egui::RichText::new(signed(sign, u)).monospace().size(18.0);
+                                        egui::RichText::new(signed(sign, u)).monospace().size(18.0 * k);
                                     let label = format!(
                                         "{}·{}",
                                         Unit::ALL[r].symbol(),
@@ -154,7 +155,7 @@ impl Lesson for AlgebraLesson {
                                     );
                                     let b = ui
                                         .add_sized(
-                                            [44.0, 32.0],
+                                            [44.0 * k, 32.0 * k],
                                             egui::Button::selectable(self.cell == (r, c), text),
                                         )
                                         .on_hover_text(&label);
@@ -175,7 +176,7 @@ impl Lesson for AlgebraLesson {
                             signed(sign, u),
                             why(s, r, c)
                         ))
-                        .size(16.0),
+                        .size(16.0 * k),
                     );
                     ui.separator();
                     self.product_steps(ui, s);

@@ -87,13 +87,14 @@ impl AxisAngleInput {
                 }
                 changed |= axis_fields(ui, s, &mut self.axis);
             });
-            changed |= ui
-                .add(
-                    crate::num::slider(s, &mut self.degrees, -360.0..=360.0)
-                        .suffix("°")
-                        .text(s.angle_short),
-                )
-                .changed();
+            changed |= crate::num::add(
+                ui,
+                s,
+                crate::num::slider(s, &mut self.degrees, -360.0..=360.0)
+                    .suffix("°")
+                    .text(s.angle_short),
+            )
+            .changed();
         });
         if changed {
             self.revalidate(s);
@@ -111,14 +112,14 @@ pub fn axis_fields(ui: &mut egui::Ui, s: &'static Strings, axis: &mut [f32; 3]) 
     ui.label(s.axis);
     for (value, name) in axis.iter_mut().zip([s.axis_x, s.axis_y, s.axis_z]) {
         let label = ui.label(name);
-        let field = ui
-            .add(
-                crate::num::drag_value(s, value)
-                    .speed(0.01)
-                    .range(-1.0..=1.0)
-                    .max_decimals(3),
-            )
-            .labelled_by(label.id);
+        let field = crate::num::add(
+            ui,
+            s,
+            crate::num::drag_value(s, value, -1.0..=1.0)
+                .speed(0.01)
+                .max_decimals(3),
+        )
+        .labelled_by(label.id);
         // The browser tests type into the first axis's x by this name.
         if name == s.axis_x {
             crate::label_widget(ui, s.axis_x_field, field.rect);
@@ -280,7 +281,7 @@ pub fn number_row(
     number_row_with_speed(ui, s, values, labels, range, 0.02)
 }
 
-/// [`number_row`] with a drag moving by `speed` a point (degrees and counts move faster).
+/// [`number_row`] with a drag moving by `speed` a point (degrees move faster).
 pub fn number_row_with_speed(
     ui: &mut egui::Ui,
     s: &Strings,
@@ -289,18 +290,41 @@ pub fn number_row_with_speed(
     range: std::ops::RangeInclusive<f32>,
     speed: f64,
 ) -> bool {
+    fields_row(ui, s, values, labels, range, speed, 3)
+}
+
+/// A row of fields of whole numbers from 0 to `max` (operation counts), written without decimals.
+pub fn count_row(
+    ui: &mut egui::Ui,
+    s: &Strings,
+    values: &mut [f32],
+    labels: &[&'static str],
+    max: f32,
+) -> bool {
+    fields_row(ui, s, values, labels, 0.0..=max, 0.2, 0)
+}
+
+fn fields_row(
+    ui: &mut egui::Ui,
+    s: &Strings,
+    values: &mut [f32],
+    labels: &[&'static str],
+    range: std::ops::RangeInclusive<f32>,
+    speed: f64,
+    max_decimals: usize,
+) -> bool {
     let mut changed = false;
     ui.horizontal_wrapped(|ui| {
         for (x, label) in values.iter_mut().zip(labels) {
             let l = ui.label(*label);
-            let field = ui
-                .add(
-                    crate::num::drag_value(s, x)
-                        .speed(speed)
-                        .range(range.clone())
-                        .max_decimals(3),
-                )
-                .labelled_by(l.id);
+            let field = crate::num::add(
+                ui,
+                s,
+                crate::num::drag_value(s, x, range.clone())
+                    .speed(speed)
+                    .max_decimals(max_decimals),
+            )
+            .labelled_by(l.id);
             crate::share::label_widget(ui, label, field.rect);
             changed |= field.changed();
         }
@@ -338,6 +362,16 @@ pub struct Prediction<const N: usize> {
     pub revealed: bool,
 }
 
+/// What a prediction is compared with: the answer's numbers, and the numbers each classic
+/// mistake gives with the sentence that names it.
+#[derive(Clone, Copy)]
+pub struct Answer<'a, const N: usize> {
+    /// The answer.
+    pub numbers: [f32; N],
+    /// A classic mistake's numbers and its name, in the order they are tried.
+    pub mistakes: &'a [([f32; N], &'static str)],
+}
+
 impl<const N: usize> Default for Prediction<N> {
     fn default() -> Self {
         Self {
@@ -364,16 +398,22 @@ impl<const N: usize> Prediction<N> {
     }
 
     /// While hidden: the fields for the prediction of `what` and Reveal. Once revealed: the
-    /// prediction beside `answer`, whether they agree (`agree`), and Predict again.
+    /// prediction beside `answer`, whether they agree (`agree`), the named mistake of the
+    /// first of `mistakes` (numbers a classic mistake gives, and what it is) it agrees with
+    /// otherwise, and Predict again.
     pub fn ui(
         &mut self,
         ui: &mut egui::Ui,
         s: &'static Strings,
         what: &str,
         labels: &[&'static str],
-        answer: [f32; N],
+        answer: Answer<'_, N>,
         agree: impl Fn([f32; N], [f32; N]) -> bool,
     ) {
+        let Answer {
+            numbers: answer,
+            mistakes,
+        } = answer;
         if !self.on {
             return;
         }
@@ -392,7 +432,11 @@ impl<const N: usize> Prediction<N> {
             if agree(self.guess, answer) {
                 ui.colored_label(crate::style::palette::HOLDS, s.predict_right);
             } else {
-                ui.colored_label(ui.visuals().error_fg_color, s.predict_wrong);
+                let named = mistakes
+                    .iter()
+                    .find(|(numbers, _)| agree(self.guess, *numbers))
+                    .map_or(s.predict_wrong, |(_, text)| *text);
+                ui.colored_label(ui.visuals().error_fg_color, named);
             }
             if ui.button(s.predict_again).clicked() {
                 self.revealed = false;

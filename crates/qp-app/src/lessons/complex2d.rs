@@ -89,8 +89,7 @@ impl Lesson for ComplexLesson {
         ui.label(s.complex_intro);
         self.timeline.ui(ui, s, s.extra_turn);
         let mut d1 = self.theta1.to_degrees();
-        if ui
-            .add(
+        if crate::num::add(ui, s,
                 crate::num::slider(s, &mut d1, -180.0..=180.0)
                     .suffix("°")
                     .text("arg z1"),
@@ -100,8 +99,7 @@ impl Lesson for ComplexLesson {
             self.theta1 = d1.to_radians();
         }
         let mut d2 = self.theta2.to_degrees();
-        if ui
-            .add(
+        if crate::num::add(ui, s,
                 crate::num::slider(s, &mut d2, -180.0..=180.0)
                     .suffix("°")
                     .text("arg z2"),
@@ -178,7 +176,7 @@ impl Lesson for ComplexLesson {
             to_screen([1.3, 0.0]) + egui::vec2(0.0, -4.0),
             egui::Align2::RIGHT_BOTTOM,
             "Re",
-            egui::FontId::proportional(14.0),
+            crate::style::view_font(painter.ctx(), 14.0),
             crate::style::WEAK_TEXT,
         );
         // Left of the axis (points are named on their right), below the hint's line.
@@ -187,7 +185,7 @@ impl Lesson for ComplexLesson {
             egui::pos2(im_at.x - 6.0, im_at.y.max(painter.clip_rect().top() + 30.0)),
             egui::Align2::RIGHT_TOP,
             "Im",
-            egui::FontId::proportional(14.0),
+            crate::style::view_font(painter.ctx(), 14.0),
             crate::style::WEAK_TEXT,
         );
         let shape = |z: Complex<f32>, color: egui::Color32, fill: bool| {
@@ -256,14 +254,14 @@ impl Lesson for ComplexLesson {
                 q + egui::vec2(10.0, -10.0),
                 egui::Align2::LEFT_BOTTOM,
                 name,
-                egui::FontId::proportional(16.0),
+                crate::style::view_font(painter.ctx(), 16.0),
                 color,
             );
         }
         // Wrapped at the view's width: a phone is narrower than the hint.
         let hint = painter.layout(
             s.complex_canvas_hint.to_owned(),
-            egui::FontId::proportional(14.0),
+            crate::style::view_font(painter.ctx(), 14.0),
             egui::Color32::from_gray(190),
             rect.width() - 24.0,
         );

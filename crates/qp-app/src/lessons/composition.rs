@@ -311,21 +311,24 @@ impl Lesson for CompositionLesson {
         let qs = self.quats();
         let forward = product(&qs);
         let n = qs.len();
+        let mut reversed_qs = qs.clone();
+        reversed_qs.reverse();
+        let backward = product(&reversed_qs);
         self.predict.ui(
             ui,
             s,
             &Self::names(n),
             &["1", "i", "j", "k"],
-            forward.to_wxyz(),
+            common::Answer {
+                numbers: forward.to_wxyz(),
+                mistakes: &[(backward.to_wxyz(), s.predict_other_order)],
+            },
             common::same_rotation_numbers,
         );
         if self.predict.hides() {
             legend(ui, s);
             return;
         }
-        let mut reversed_qs = qs.clone();
-        reversed_qs.reverse();
-        let backward = product(&reversed_qs);
         let matrix = qs
             .iter()
             .fold(qp_core::Mat3::identity(), |acc, q| q.to_mat3() * acc);
@@ -406,7 +409,7 @@ impl Lesson for CompositionLesson {
                     response.rect.left_top() + egui::vec2(10.0, 8.0),
                     egui::Align2::LEFT_TOP,
                     caption,
-                    egui::FontId::proportional(15.0),
+                    crate::style::view_font(ui.ctx(), 15.0),
                     egui::Color32::WHITE,
                 );
             }

@@ -248,11 +248,13 @@ impl Lesson for CostLesson {
                     }
                     let many = cost::rotate_many_cost(1000);
                     ui.label(format!(
-                        "{} 1000 ×{} {} ×, {} + −  ({})",
+                        "{} {} ×{} {} ×{}{} + −  ({})",
                         s.tag(s.many_vectors),
+                        crate::num::whole(s, 1000_u64),
                         s.colon,
-                        many.mul,
-                        many.add,
+                        crate::num::whole(s, many.mul),
+                        s.list_separator,
+                        crate::num::whole(s, many.add),
                         s.many_vectors_formula
                     ));
                     ui.separator();

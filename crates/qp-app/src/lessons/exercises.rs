@@ -151,14 +151,30 @@ fn cost_words(s: &'static Strings, function: &str) -> &'static str {
 }
 
 /// `a + bi + cj + dk` with whole numbers, as a prompt writes Q.
+/// A quaternion of whole numbers as the lecture writes one: `2 − i − j + k`, `−2i + 2j`
+/// (no zero term, no coefficient 1, true minus signs).
+#[allow(
+    clippy::float_cmp,
+    reason = "the components are whole numbers, exact in f64"
+)]
 fn fmt_whole(q: Quat<f64>) -> String {
-    let mut out = format!("{}", q.w);
-    for (v, unit) in [(q.x, "i"), (q.y, "j"), (q.z, "k")] {
-        out.push_str(if v < 0.0 { " − " } else { " + " });
-        out.push_str(&v.abs().to_string());
+    let mut out = String::new();
+    for (v, unit) in [(q.w, ""), (q.x, "i"), (q.y, "j"), (q.z, "k")] {
+        if v == 0.0 {
+            continue;
+        }
+        out.push_str(match (out.is_empty(), v < 0.0) {
+            (true, true) => "−",
+            (true, false) => "",
+            (false, true) => " − ",
+            (false, false) => " + ",
+        });
+        if v.abs() != 1.0 || unit.is_empty() {
+            out.push_str(&v.abs().to_string());
+        }
         out.push_str(unit);
     }
-    out
+    if out.is_empty() { "0".to_owned() } else { out }
 }
 
 /// The symbol of a basis unit (i, j or k) from its quaternion.
@@ -298,6 +314,8 @@ impl ExercisesLesson {
 
     /// The answer with the steps that lead to it.
     fn steps(s: &'static Strings, p: &Problem) -> Vec<String> {
+        // Between clauses that hold numbers: a comma would read as a French decimal comma.
+        let sep = s.list_separator;
         let [a, b] = p.operands;
         let quat = |q: Quat<f64>| common::format_quat(s, q.cast());
         let answer = quat(p.target());
@@ -321,7 +339,7 @@ impl ExercisesLesson {
             }
             Kind::AxisAngle | Kind::ReachGhost => vec![
                 format!(
-                    "N = {}, 2Φ = {}°, Φ = {}°",
+                    "N = {}{sep}2Φ = {}°{sep}Φ = {}°",
                     fmt_axis(s, p.axes[0]),
                     num::fixed(s, p.degrees[0], 0),
                     num::fixed(s, p.degrees[0] / 2.0, 1)
@@ -334,14 +352,15 @@ impl ExercisesLesson {
                 format!("Q2·Q1 = {answer}"),
             ],
             Kind::PickComposition => vec![
-                format!("Q1 = {}, Q2 = {}", quat(a), quat(b)),
+                format!("Q1 = {}{sep}Q2 = {}", quat(a), quat(b)),
                 format!("Q2·Q1 = {answer} → {}", picture()),
             ],
             Kind::Slerp => vec![
                 format!("q0 = {}", quat(a)),
                 format!("q1 = {}", quat(b)),
                 format!(
-                    "slerp(q0, q1, 1/2): 2Φ = {}°, q = {answer}",
+                    "{} 2Φ = {}°{sep}q = {answer}",
+                    s.tag("slerp(q0, q1, 1/2)"),
                     num::fixed(s, f64::midpoint(p.degrees[0], p.degrees[1]), 1)
                 ),
             ],
@@ -374,7 +393,7 @@ impl ExercisesLesson {
                 let yes = p.matrix_case == MatrixCase::Rotation;
                 vec![
                     format!(
-                        "RᵀR − I: {}",
+                        "‖RᵀR − I‖ = {}",
                         num::fixed(s, p.matrix.orthogonality_error(), 3)
                     ),
                     format!("det R = {}", num::fixed(s, p.matrix.determinant(), 3)),
@@ -460,7 +479,7 @@ impl ExercisesLesson {
             Form::AxisDegrees => {
                 let (axis, angle) = answer.split_at_mut(3);
                 let mut changed =
-                    common::number_row(ui, s, axis, &["N: x", "y", "z"], -10.0..=10.0);
+                    common::number_row(ui, s, axis, &[s.ex_axis_x, "y", "z"], -10.0..=10.0);
                 changed |=
                     common::number_row_with_speed(ui, s, angle, &["2Φ (°)"], -720.0..=720.0, 1.0);
                 changed
@@ -473,14 +492,7 @@ impl ExercisesLesson {
                 -360.0..=360.0,
                 1.0,
             ),
-            Form::Counts => common::number_row_with_speed(
-                ui,
-                s,
-                &mut answer[..2],
-                &[s.ex_mul, s.ex_add],
-                0.0..=200.0,
-                0.2,
-            ),
+            Form::Counts => common::count_row(ui, s, &mut answer[..2], &[s.ex_mul, s.ex_add], 200.0),
             Form::YesNo | Form::Choice => {
                 let before = answer[0];
                 ui.horizontal_wrapped(|ui| {
@@ -650,25 +662,35 @@ impl Lesson for ExercisesLesson {
         let score = self.marks(s).swap_remove(0);
         ui.strong(score);
         ui.separator();
-        ui.strong(s.ex_teacher);
         let before = (self.kinds, self.count, self.seed);
-        for (k, kind) in Kind::ALL.into_iter().enumerate() {
-            if ui.checkbox(&mut self.kinds[k], kind_name(s, kind)).changed()
-                && !self.kinds.contains(&true)
-            {
-                // One kind at least: unticking the last one keeps it.
-                self.kinds[k] = true;
-            }
-        }
-        ui.add(num::slider(s, &mut self.count, 1..=MAX as u64).text(s.ex_count));
-        if ui.button(s.ex_new_numbers).clicked() {
-            self.seed = (self.seed + 1) % 1_000_000;
-            self.variants = [0; MAX];
-        }
+        // On a phone the sheet is a student's first sight of the lesson: the teacher's
+        // choices fold away below the score.
+        egui::CollapsingHeader::new(egui::RichText::new(s.ex_teacher).strong())
+            .id_salt("ex_teacher")
+            .default_open(!cx.phone)
+            .show(ui, |ui| {
+                for (k, kind) in Kind::ALL.into_iter().enumerate() {
+                    if ui.checkbox(&mut self.kinds[k], kind_name(s, kind)).changed()
+                        && !self.kinds.contains(&true)
+                    {
+                        // One kind at least: unticking the last one keeps it.
+                        self.kinds[k] = true;
+                    }
+                }
+                crate::num::add(
+                    ui,
+                    s,
+                    crate::num::slider(s, &mut self.count, 1..=MAX as u64).text(s.ex_count),
+                );
+                if ui.button(s.ex_new_numbers).clicked() {
+                    self.seed = (self.seed + 1) % 1_000_000;
+                    self.variants = [0; MAX];
+                }
+                ui.small(s.ex_share_hint);
+            });
         if (self.kinds, self.count, self.seed) != before {
             self.forget_answers();
         }
-        ui.small(s.ex_share_hint);
     }
 
     fn central(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
@@ -738,7 +760,11 @@ mod tests {
 
     #[test]
     fn whole_quaternions_are_written_as_the_lecture_writes_them() {
-        assert_eq!(fmt_whole(Quat::new(1.0, -2.0, 0.0, 3.0)), "1 − 2i + 0j + 3k");
+        assert_eq!(fmt_whole(Quat::new(1.0, -2.0, 0.0, 3.0)), "1 − 2i + 3k");
+        assert_eq!(fmt_whole(Quat::new(2.0, -1.0, -1.0, 1.0)), "2 − i − j + k");
+        assert_eq!(fmt_whole(Quat::new(0.0, -2.0, 2.0, 2.0)), "−2i + 2j + 2k");
+        assert_eq!(fmt_whole(Quat::new(-1.0, 0.0, 0.0, 0.0)), "−1");
+        assert_eq!(fmt_whole(Quat::new(0.0, 0.0, 0.0, 0.0)), "0");
     }
 
     #[test]

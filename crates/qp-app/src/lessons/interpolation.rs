@@ -534,7 +534,7 @@ impl Lesson for InterpolationLesson {
                 response.rect.left_top() + egui::vec2(10.0, 8.0),
                 egui::Align2::LEFT_TOP,
                 m.name(cx.s),
-                egui::FontId::proportional(15.0),
+                crate::style::view_font(child.ctx(), 15.0),
                 m.color(),
             );
         }
@@ -593,12 +593,34 @@ impl InterpolationLesson {
         ));
         self.predict.toggle_ui(ui, s);
         let half = self.rotation_at(Shown::Slerp, 0.5).cast::<f32>();
+        let (q0, q1) = (self.start.quat.cast::<f64>(), self.end.quat.cast::<f64>());
+        let (path, other) = if self.long_path {
+            (qp_core::Path::Long, qp_core::Path::Shortest)
+        } else {
+            (qp_core::Path::Shortest, qp_core::Path::Long)
+        };
+        // The averaged endpoints, signed as the chosen path takes them, left unnormalised.
+        let toward = if (q0.dot(q1) < 0.0) == (path == qp_core::Path::Shortest) {
+            -q1
+        } else {
+            q1
+        };
+        let mistakes = [
+            (((q0 + toward) * 0.5).cast::<f32>().to_wxyz(), s.predict_not_normalised),
+            (
+                interp::slerp(q0, q1, 0.5, other).cast::<f32>().to_wxyz(),
+                s.predict_other_path,
+            ),
+        ];
         self.predict.ui(
             ui,
             s,
             "slerp q(1/2)",
             &["1", "i", "j", "k"],
-            half.to_wxyz(),
+            common::Answer {
+                numbers: half.to_wxyz(),
+                mistakes: &mistakes,
+            },
             common::same_rotation_numbers,
         );
         ui.separator();

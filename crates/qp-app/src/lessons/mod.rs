@@ -21,6 +21,8 @@ pub struct LessonContext<'a> {
     pub dt: f32,
     /// Keyboard shortcuts this frame, already filtered (none while a text field has focus).
     pub keys: Shortcuts,
+    /// The phone's layout: the picture on top, the side panel's controls in a sheet below.
+    pub phone: bool,
     /// Marker to keep the struct extensible without breaking lessons.
     pub _marker: std::marker::PhantomData<&'a ()>,
 }

@@ -99,9 +99,11 @@ impl PolarLesson {
         let phi = p.half_angle.to_degrees();
         ui.monospace(format!("q = ‖Q‖ = {}", num::fixed(s, p.norm, 4)));
         ui.monospace(format!(
-            "Φ = {}°: cos Φ = a/q = {}, sin Φ = ‖V‖/q = {}",
+            "Φ = {}°{} cos Φ = a/q = {}{}sin Φ = ‖V‖/q = {}",
             num::fixed(s, phi, 2),
+            s.colon,
             num::signed(s, q.w / p.norm, 4),
+            s.list_separator,
             num::fixed(s, q.vector().length() / p.norm, 4)
         ));
         match p.axis {

@@ -111,10 +111,12 @@ fn sequence(i: u64) -> EulerSequence {
     all[(i as usize).min(all.len() - 1)]
 }
 
-/// A number as the fields show it: six decimals, no trailing zeros, never "-0"; `comma`: 0,5.
+/// A number as the fields show it: six decimals, no trailing zeros, never "-0", a true minus
+/// sign; `comma`: 0,5 and thin spaces between digit groups (French).
 fn show(comma: bool, v: f64) -> String {
-    let text = snippets::trimmed(v, 6);
-    if comma { text.replace('.', ",") } else { text }
+    // The notation the fields were written in: French is the language with a decimal comma.
+    let notation = if comma { &FR } else { &EN };
+    crate::num::localised(notation, &snippets::trimmed(v, 6)).replacen('-', "−", 1)
 }
 
 /// Reads typed numbers; the message says which one and why.
@@ -318,11 +320,10 @@ impl RepresentLesson {
     /// Writes `angles` (unit shown) into the Euler fields as the shortest text of each f64,
     /// so that they read back the same angles to the last digit.
     fn set_euler_text(&mut self, angles: [f64; 3]) {
-        let comma = self.decimal_comma;
-        self.fields.euler = angles.map(|a| {
-            let text = format!("{}", a + 0.0);
-            if comma { text.replace('.', ",") } else { text }
-        });
+        let notation = if self.decimal_comma { &FR } else { &EN };
+        // Every digit, as the link holds it, in the fields' notation.
+        self.fields.euler = angles
+            .map(|a| crate::num::localised(notation, &format!("{}", a + 0.0)).replacen('-', "−", 1));
     }
 
     /// The Euler angles typed (unit shown) where they are another triple than the rotation's
@@ -432,10 +433,11 @@ fn number_fields(ui: &mut egui::Ui, id: &str, texts: &mut [String], names: &[&st
             ui.end_row();
             for (text, label) in texts.iter_mut().zip(labels) {
                 let height = ui.spacing().interact_size.y;
-                changed |= ui
+                let field = ui
                     .add_sized([each, height], egui::TextEdit::singleline(text))
-                    .labelled_by(label.id)
-                    .changed();
+                    .labelled_by(label.id);
+                crate::keep_focused_in_view(ui, &field);
+                changed |= field.changed();
             }
             ui.end_row();
         }
@@ -512,11 +514,11 @@ impl Lesson for RepresentLesson {
                 let each = ((ui.available_width() - 3.0 * 3.0 * gap) / 3.0).max(78.0);
                 for c in 0..3 {
                     let text = &mut self.fields.matrix[3 * r + c];
-                    if ui
+                    let field = ui
                         .add(egui::TextEdit::singleline(text).desired_width(each))
-                        .labelled_by(label.id)
-                        .changed()
-                    {
+                        .labelled_by(label.id);
+                    crate::keep_focused_in_view(ui, &field);
+                    if field.changed() {
                         edited = Some(Group::Matrix);
                     }
                 }
@@ -531,11 +533,11 @@ impl Lesson for RepresentLesson {
         }
         ui.horizontal_wrapped(|ui| {
             let label = ui.label(s.angle_short);
-            if ui
+            let field = ui
                 .add(egui::TextEdit::singleline(&mut self.fields.angle).desired_width(80.0))
-                .labelled_by(label.id)
-                .changed()
-            {
+                .labelled_by(label.id);
+            crate::keep_focused_in_view(ui, &field);
+            if field.changed() {
                 edited = Some(Group::AxisAngle);
             }
             ui.label(if self.degrees { "°" } else { "rad" });
@@ -595,11 +597,11 @@ impl Lesson for RepresentLesson {
                     seq.axes[k].letter(seq.intrinsic),
                     frame
                 ));
-                if ui
+                let field = ui
                     .add(egui::TextEdit::singleline(&mut self.fields.euler[k]).desired_width(80.0))
-                    .labelled_by(label.id)
-                    .changed()
-                {
+                    .labelled_by(label.id);
+                crate::keep_focused_in_view(ui, &field);
+                if field.changed() {
                     edited = Some(Group::Euler);
                 }
             });
@@ -666,7 +668,7 @@ impl Lesson for RepresentLesson {
                 .labelled_by(label.id);
         });
         let q = self.quat();
-        let mut code = snippets::snippet(Library::ALL[self.library.min(4)], [q.w, q.x, q.y, q.z]);
+        let mut code = snippets::snippet(s, Library::ALL[self.library.min(4)], [q.w, q.x, q.y, q.z]);
         if ui.button(s.copy_code).clicked() {
             ui.ctx().copy_text(code.clone());
         }
@@ -759,7 +761,7 @@ mod tests {
             l.fields.quat,
             ["0.707107", "0", "0", "0.707107"].map(String::from)
         );
-        assert_eq!(l.fields.matrix[1], "-1");
+        assert_eq!(l.fields.matrix[1], "−1");
         assert_eq!(l.fields.rotvec, ["0", "0", "90"].map(String::from));
     }
 

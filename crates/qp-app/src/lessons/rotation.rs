@@ -14,6 +14,8 @@ use crate::viewport;
 pub struct RotationLesson {
     /// The axis as typed (not necessarily unit).
     axis_input: [f32; 3],
+    /// The last valid entry, which the link carries (a refused one stays in the fields only).
+    axis_entry: [f32; 3],
     /// The last valid unit axis N.
     axis: Vec3<f32>,
     /// The rotation angle 2Φ in degrees as the timeline's time (as typed and as linked;
@@ -35,6 +37,7 @@ impl Default for RotationLesson {
         let axis_input = [1.0, 1.0, 1.0];
         Self {
             axis_input,
+            axis_entry: axis_input,
             axis: Vec3::new(1.0, 1.0, 1.0)
                 .normalize()
                 .unwrap_or(Vec3::new(0.0, 0.0, 1.0)),
@@ -101,6 +104,7 @@ impl RotationLesson {
         match Vec3::new(x, y, z).normalize() {
             Ok(n) => {
                 self.axis = n;
+                self.axis_entry = self.axis_input;
                 self.error = None;
             }
             Err(_) => self.error = Some(s.err_zero_axis),
@@ -165,7 +169,7 @@ impl Lesson for RotationLesson {
         if let Some(err) = self.error {
             ui.colored_label(ui.visuals().error_fg_color, err);
         }
-        ui.add(
+        crate::num::add(ui, s,
             crate::num::slider(s, &mut self.timeline.t, 0.0..=720.0)
                 .suffix("°")
                 .text(s.angle),
@@ -192,7 +196,7 @@ impl Lesson for RotationLesson {
             if ui.button(label).clicked() {
                 self.timeline.playing = !self.timeline.playing;
             }
-            ui.add(
+            crate::num::add(ui, s,
                 crate::num::slider(s, &mut self.timeline.speed, 5.0..=360.0)
                     .suffix(s.speed_unit)
                     .text(s.speed),
@@ -213,9 +217,22 @@ impl Lesson for RotationLesson {
                 crate::num::signed_tuple(s, v.to_array().map(f64::from), 3)
             ));
         }
-        self.predict.ui(ui, s, "U′", &["U′x", "U′y", "U′z"], v.to_array(), |a, b| {
-            Vec3::from_array(a).max_abs_diff(Vec3::from_array(b)) <= 0.01
-        });
+        // Q*(0+U)Q: the sandwich the other way round, the inverse rotation.
+        let inverse = self
+            .quat()
+            .conjugate()
+            .rotate_sandwich(Vec3::from_array(self.u));
+        self.predict.ui(
+            ui,
+            s,
+            "U′",
+            &["U′x", "U′y", "U′z"],
+            common::Answer {
+                numbers: v.to_array(),
+                mistakes: &[(inverse.to_array(), s.predict_inverse)],
+            },
+            |a, b| Vec3::from_array(a).max_abs_diff(Vec3::from_array(b)) <= 0.01,
+        );
         ui.strong(if self.negate {
             s.quaternion_negated
         } else {
@@ -249,7 +266,8 @@ impl Lesson for RotationLesson {
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {
-        v.floats("n", &mut self.axis_input, -1.0..=1.0);
+        let mut entry = self.axis_entry;
+        v.axis("n", &mut entry, -1.0..=1.0);
         v.float("a", &mut self.timeline.t, 0.0..=720.0);
         v.flag("neg", &mut self.negate);
         v.floats("u", &mut self.u, -1.5..=1.5);
@@ -258,10 +276,12 @@ impl Lesson for RotationLesson {
         self.timeline.t = self.timeline.t.clamp(0.0, self.timeline.end);
         super::visit_camera(v, "c", &mut self.camera);
         self.predict.visit(v);
-        // The axis follows the entry when it is valid (a zero entry keeps the last axis).
-        if let Ok(n) =
-            Vec3::new(self.axis_input[0], self.axis_input[1], self.axis_input[2]).normalize()
+        // A reader or randomiser changed the entry: fields, axis and link agree again.
+        if entry.map(f32::to_bits) != self.axis_entry.map(f32::to_bits)
+            && let Ok(n) = Vec3::from_array(entry).normalize()
         {
+            self.axis_input = entry;
+            self.axis_entry = entry;
             self.axis = n;
             self.error = None;
         }
@@ -300,6 +320,31 @@ mod tests {
         lesson.set_axis_from_input(&EN);
         assert_eq!(lesson.error, None);
         assert!((lesson.axis.z - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_refused_axis_never_enters_the_link_and_a_linked_zero_axis_is_noted() {
+        let mut lesson = RotationLesson {
+            axis_input: [0.0, 0.5, 0.0],
+            ..RotationLesson::default()
+        };
+        lesson.set_axis_from_input(&EN);
+        lesson.axis_input = [0.0, 0.0, 0.0];
+        lesson.set_axis_from_input(&EN);
+        let mut written = crate::link::Collector::default();
+        lesson.visit_link(&mut written);
+        let n = written.fields.iter().find(|(k, _)| *k == "n");
+        assert_eq!(n.map(|(_, v)| v.as_str()), Some("0,0.5,0"));
+
+        let mut read = RotationLesson::default();
+        let mut reader = crate::link::Reader::parse("n=0,0,0");
+        read.visit_link(&mut reader);
+        assert_eq!(
+            reader.notes,
+            [crate::link::Note::ZeroAxis("n".to_owned())]
+        );
+        let fields = Vec3::from_array(read.axis_input).normalize();
+        assert_eq!(fields.ok(), Some(read.axis), "the fields show the axis drawn");
     }
 
     #[test]

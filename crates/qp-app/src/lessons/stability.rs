@@ -61,7 +61,7 @@ fn claim(s: &'static Strings, last: &StabilityStep) -> String {
     } else {
         s.stab_claim_holds
     };
-    text.replace("{n}", &last.step.to_string())
+    text.replace("{n}", &crate::num::whole(s, last.step as u64))
         .replace("{ratio}", &crate::num::fixed(s, ratio, 2))
 }
 
@@ -95,19 +95,19 @@ impl Lesson for StabilityLesson {
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.stability_intro);
-        ui.add(
+        crate::num::add(ui, s,
             crate::num::slider(s, &mut self.steps, 100..=200_000)
                 .logarithmic(true)
                 .text(s.stab_steps),
         );
-        ui.add(
+        crate::num::add(ui, s,
             crate::num::slider(s, &mut self.max_angle_deg, 0.1..=30.0)
                 .suffix("°")
                 .text(s.stab_angle),
         );
         ui.horizontal_wrapped(|ui| {
             let l = ui.label(s.stab_seed);
-            ui.add(egui::DragValue::new(&mut self.seed))
+            crate::num::add(ui, s, crate::num::drag_value(s, &mut self.seed, 0..=u64::MAX))
                 .labelled_by(l.id);
         });
         // At the link's precision (f32), so that a shared link reruns this very run.
@@ -126,7 +126,11 @@ impl Lesson for StabilityLesson {
             .on_hover_text(s.stab_repair_hint);
         if let Some(last) = self.run.as_ref().and_then(|r| r.last()) {
             ui.separator();
-            ui.strong(format!("{} N = {}", s.stab_after, last.step));
+            ui.strong(format!(
+                "{} N = {}",
+                s.stab_after,
+                crate::num::whole(s, last.step as u64)
+            ));
             egui::Grid::new("stab_last").striped(true).show(ui, |ui| {
                 let rows = [
                     ("‖RᵀR − I‖", last.matrix_orthogonality, false),
