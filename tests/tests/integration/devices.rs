@@ -236,3 +236,110 @@ fn a_focused_field_stays_in_view_when_the_on_screen_keyboard_takes_half_the_phon
         "the field {b:?} is outside the sheet {panel:?}"
     );
 }
+
+#[test]
+fn in_every_lesson_the_lowest_field_of_each_scroll_area_stays_in_view_and_focused_under_the_keyboard()
+ {
+    use egui_kittest::kittest::{NodeT as _, by};
+    let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
+    let fields = |h: &Harness<'static, PlaygroundApp>| -> Vec<(String, f64)> {
+        h.query_all(by())
+            .filter(|n| {
+                matches!(
+                    n.accesskit_node().role(),
+                    egui::Role::TextInput | egui::Role::SpinButton
+                )
+            })
+            .filter_map(|n| {
+                let node = n.accesskit_node();
+                node.bounding_box()
+                    .map(|b| (format!("{:?}", node.id()), b.y0))
+            })
+            .collect()
+    };
+    let mut tried = 0;
+    let mut failures = Vec::new();
+    for id in &ids {
+        // The picture's fields are those still there with the sheet closed.
+        let mut closed = harness(id, (390.0, 844.0), true);
+        closed.state_mut().set_sheet_open(false);
+        closed.run_steps(3);
+        let in_picture: Vec<String> = fields(&closed).into_iter().map(|(k, _)| k).collect();
+        drop(closed);
+        let h = harness(id, (390.0, 844.0), true);
+        let all = fields(&h);
+        drop(h);
+        let lowest = |picture: bool| {
+            all.iter()
+                .filter(|(k, _)| in_picture.contains(k) == picture)
+                .max_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(k, _)| k.clone())
+        };
+        for (picture, field) in [(false, lowest(false)), (true, lowest(true))] {
+            let Some(field) = field else { continue };
+            tried += 1;
+            let mut h = harness(id, (390.0, 844.0), true);
+            let find = |h: &Harness<'static, PlaygroundApp>| {
+                h.query_all(by())
+                    .find(|n| format!("{:?}", n.accesskit_node().id()) == field)
+                    .map(|n| (n.accesskit_node().bounding_box(), n.is_focused()))
+            };
+            h.query_all(by())
+                .find(|n| format!("{:?}", n.accesskit_node().id()) == field)
+                .expect("the field")
+                .focus();
+            h.run_steps(4);
+            // The keyboard takes 40 % of the window (interactive-widget=resizes-content).
+            h.set_size(egui::vec2(390.0, 506.0));
+            h.run_steps(6);
+            let (panel, central) = h.state().regions();
+            let region = if picture { central } else { panel };
+            match find(&h) {
+                Some((Some(b), true))
+                    if b.y0 >= f64::from(region.min.y) - 1.0
+                        && b.y1 <= f64::from(region.max.y) + 1.0 => {}
+                other => failures.push(format!(
+                    "{id} ({}): {other:?} outside {region:?} or not focused",
+                    if picture { "picture" } else { "sheet" }
+                )),
+            }
+        }
+    }
+    assert!(tried >= 10, "only {tried} fields tried");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn on_a_phone_each_lesson_s_controls_start_at_the_top_and_the_exercises_come_first() {
+    use egui_kittest::kittest::NodeT as _;
+    let s = Lang::En.strings();
+    let mut h = harness("rotate", (390.0, 844.0), true);
+    // Scrolled to the foot of the rotation lesson's controls.
+    h.get_by_label(s.reset).scroll_to_me();
+    h.run();
+    let intro_y = |h: &Harness<'static, PlaygroundApp>, text: &str| {
+        h.get_by_label(text)
+            .accesskit_node()
+            .bounding_box()
+            .map(|b| b.y0)
+            .unwrap_or(f64::MAX)
+    };
+    assert!(intro_y(&h, s.rotation_intro) < f64::from(h.state().regions().0.min.y));
+    h.state_mut().select_lesson("compose");
+    h.run_steps(3);
+    let sheet = h.state().regions().0;
+    let y = intro_y(&h, s.composition_intro);
+    assert!(
+        y >= f64::from(sheet.min.y) && y < f64::from(sheet.max.y),
+        "the next lesson's introduction at {y} is outside the sheet {sheet:?}"
+    );
+    // The exercises: the teacher's choices folded on a phone, open on a desktop.
+    let kind = Lang::En.strings().ex_kind_units;
+    let phone = harness("exercises", (390.0, 844.0), true);
+    assert!(
+        phone.query_by_label(kind).is_none(),
+        "the teacher's checkboxes show first"
+    );
+    let desktop = harness("exercises", (1280.0, 800.0), false);
+    assert!(desktop.query_by_label(kind).is_some());
+}

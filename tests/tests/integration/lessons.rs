@@ -1036,3 +1036,80 @@ fn large_text_makes_every_text_larger_by_its_factor_in_the_views_too() {
         );
     }
 }
+
+#[test]
+fn a_typed_entry_that_is_refused_or_clamped_says_so_and_changes_nothing_else() {
+    for (lang, s) in [("en", &qp_app::i18n::EN), ("fr", &qp_app::i18n::FR)] {
+        let mut h = harness("exercises");
+        // One exercise: a quaternion to type, its fields named 1, i, j, k, from −100 to 100.
+        let link = format!("v=1&l=exercises&lang={lang}&ex=100000000000&n=1&a0=0.5,0,0,0");
+        assert!(h.state_mut().apply_link(&link).is_empty(), "{link}");
+        h.run_steps(2);
+        let link_before = h.state_mut().link();
+        let clamped = s.typed_clamped.split("{typed}").nth(1).unwrap_or_default();
+        let clamped = clamped.split("{to}").next().unwrap_or_default().to_owned();
+        for typed in ["NaN", "inf", "abc", ""] {
+            let field = h.get_by_label("1");
+            field.focus();
+            h.run();
+            h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+            h.run();
+            if !typed.is_empty() {
+                h.get_by_label("1").type_text(typed);
+            } else {
+                h.key_press(egui::Key::Backspace);
+            }
+            h.run();
+            h.key_press(egui::Key::Enter);
+            h.run_steps(2);
+            let said = if typed.is_empty() {
+                s.typed_empty
+            } else {
+                s.typed_refused
+            };
+            assert!(
+                h.query_by_label(said).is_some(),
+                "{lang} {typed:?}: no notice"
+            );
+            assert_eq!(
+                h.state_mut().link(),
+                link_before,
+                "{lang} {typed:?} changed the state"
+            );
+        }
+        let field = h.get_by_label("1");
+        field.focus();
+        h.run();
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        h.run();
+        h.get_by_label("1").type_text("1e308");
+        h.run();
+        h.key_press(egui::Key::Enter);
+        h.run_steps(2);
+        let notices = texts_with(&h, &clamped);
+        assert_eq!(notices.len(), 1, "{lang}: {notices:?}");
+        assert!(
+            notices[0].ends_with(&format!("{}.", "100")),
+            "{lang}: {notices:?}"
+        );
+        assert!(
+            h.state_mut().link().contains("a0=100,0,0,0"),
+            "{}",
+            h.state_mut().link()
+        );
+        // A valid entry takes the notice away.
+        let field = h.get_by_label("1");
+        field.focus();
+        h.run();
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        h.run();
+        h.get_by_label("1").type_text("2");
+        h.run();
+        h.key_press(egui::Key::Enter);
+        h.run_steps(2);
+        assert!(
+            texts_with(&h, &clamped).is_empty(),
+            "{lang}: the notice stayed"
+        );
+    }
+}
