@@ -321,8 +321,7 @@ fn on_a_phone_each_lesson_s_controls_start_at_the_top_and_the_exercises_come_fir
         h.get_by_label(text)
             .accesskit_node()
             .bounding_box()
-            .map(|b| b.y0)
-            .unwrap_or(f64::MAX)
+            .map_or(f64::MAX, |b| b.y0)
     };
     assert!(intro_y(&h, s.rotation_intro) < f64::from(h.state().regions().0.min.y));
     h.state_mut().select_lesson("compose");

@@ -1054,10 +1054,10 @@ fn a_typed_entry_that_is_refused_or_clamped_says_so_and_changes_nothing_else() {
             h.run();
             h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
             h.run();
-            if !typed.is_empty() {
-                h.get_by_label("1").type_text(typed);
-            } else {
+            if typed.is_empty() {
                 h.key_press(egui::Key::Backspace);
+            } else {
+                h.get_by_label("1").type_text(typed);
             }
             h.run();
             h.key_press(egui::Key::Enter);
