@@ -150,13 +150,8 @@ fn cost_words(s: &'static Strings, function: &str) -> &'static str {
     }
 }
 
-/// `a + bi + cj + dk` with whole numbers, as a prompt writes Q.
 /// A quaternion of whole numbers as the lecture writes one: `2 − i − j + k`, `−2i + 2j`
 /// (no zero term, no coefficient 1, true minus signs).
-#[allow(
-    clippy::float_cmp,
-    reason = "the components are whole numbers, exact in f64"
-)]
 fn fmt_whole(q: Quat<f64>) -> String {
     let mut out = String::new();
     for (v, unit) in [(q.w, ""), (q.x, "i"), (q.y, "j"), (q.z, "k")] {
@@ -169,7 +164,7 @@ fn fmt_whole(q: Quat<f64>) -> String {
             (false, true) => " − ",
             (false, false) => " + ",
         });
-        if v.abs() != 1.0 || unit.is_empty() {
+        if (v.abs() - 1.0).abs() > 1e-9 || unit.is_empty() {
             out.push_str(&v.abs().to_string());
         }
         out.push_str(unit);
