@@ -33,7 +33,41 @@ function showError(title, what, tryThis, detail, reload = false) {
   document.body.dataset.state = "error";
 }
 
+// A start that stops before its first frame gets one more, in the same link, before the
+// crash screen: WebKit's wasm engine corrupts about one start in a hundred (docs/testing.md).
+const RESTART_KEY = "qp-restarted-at-start";
+
+/** Whether this start is the second one of this link; false where there is no storage. */
+function secondStart() {
+  try {
+    return sessionStorage.getItem(RESTART_KEY) === location.href;
+  } catch (_) {
+    return false;
+  }
+}
+
+function restartOnce() {
+  const frames = Number($("qp-canvas").dataset.frames || 0);
+  if (frames > 0 || secondStart()) return false;
+  try {
+    sessionStorage.setItem(RESTART_KEY, location.href);
+  } catch (_) {
+    return false; // No storage (an opaque origin): a reload could loop, so none.
+  }
+  console.warn("Quaternion Playground: the app stopped before its first frame; starting it again");
+  location.reload();
+  return true;
+}
+
 function crashed(detail) {
+  if (!failed && restartOnce()) {
+    failed = true;
+    return;
+  }
+  try {
+    // The crash screen's own Reload (or the reader's) gets its second chance again.
+    sessionStorage.removeItem(RESTART_KEY);
+  } catch (_) {}
   let message = detail;
   try {
     if (handle && handle.hasPanicked()) message = handle.panicMessage() || detail;
@@ -132,6 +166,12 @@ async function inflate(script) {
 }
 
 async function main() {
+  if (secondStart()) {
+    // This start is the second chance: say so until it draws.
+    document.body.dataset.restartedAtStart = "1";
+    $("qp-gpu-notice").textContent = text.restartedAtStart;
+    $("qp-gpu-notice").hidden = false;
+  }
   filterEguiTexturesInHardware();
   watchWebGpuDevices();
   let bytes;
@@ -169,6 +209,16 @@ async function main() {
   if (window.parent !== window) window.parent.postMessage({ type: "qp:ready", link: handle.link() }, "*");
   // A panic inside an animation frame may not reach window.onerror in every browser: poll too.
   const watchdog = setInterval(() => {
+    if (Number($("qp-canvas").dataset.frames || 0) > 0 && document.body.dataset.restartedAtStart === "1") {
+      // The second start drew: a later stop of this link gets its own second chance.
+      document.body.dataset.restartedAtStart = "drawn";
+      try {
+        sessionStorage.removeItem(RESTART_KEY);
+      } catch (_) {}
+      setTimeout(() => {
+        if (!restarting) $("qp-gpu-notice").hidden = true;
+      }, 4000);
+    }
     if (handle.hasPanicked()) {
       clearInterval(watchdog);
       crashed("panic");

@@ -229,6 +229,35 @@ async function panicScreen() {
       assert(await page.isVisible("#qp-error"), "the message is not visible");
       assert((await page.evaluate(() => getComputedStyle(document.getElementById("qp-canvas")).visibility)) === "hidden", "the frozen canvas is still shown");
     });
+    await check("panic at start: the page starts the app once more in the same link, says so, and draws", async () => {
+      const again = await browser.context.newPage();
+      const link = "?panic-test=start-once#v=1&l=compose";
+      await again.goto(URL_BASE + link);
+      await again.waitForFunction(() => Number(document.getElementById("qp-canvas").dataset.frames || 0) > 2, null, { timeout: 60000 });
+      const seen = await again.evaluate(() => ({
+        navigation: performance.getEntriesByType("navigation")[0].type,
+        restarted: document.body.dataset.restartedAtStart,
+        state: document.body.dataset.state,
+        notice: document.getElementById("qp-gpu-notice").textContent,
+        lesson: document.getElementById("qp-canvas").dataset.lesson,
+        href: location.href,
+      }));
+      assert(seen.navigation === "reload", `not restarted: ${JSON.stringify(seen)}`);
+      assert(["1", "drawn"].includes(seen.restarted) && seen.state === "running", JSON.stringify(seen));
+      assert(/started again/.test(seen.notice), `notice: ${seen.notice}`);
+      assert(seen.lesson === "compose" && seen.href.includes("panic-test=start-once"), JSON.stringify(seen));
+      await again.close();
+    });
+    await check("panic at start twice: after its one restart the page shows the crash screen", async () => {
+      const twice = await browser.context.newPage();
+      await twice.goto(URL_BASE + "?panic-test=start");
+      await twice.waitForFunction(() => document.body.dataset.state === "error", null, { timeout: 60000 });
+      const navigation = await twice.evaluate(() => performance.getEntriesByType("navigation")[0].type);
+      const title = await twice.textContent("#qp-error-title");
+      assert(navigation === "reload", `the crash screen came without a restart (${navigation})`);
+      assert(title === "The app stopped", `title: ${title}`);
+      await twice.close();
+    });
   } finally {
     await browser.close();
   }

@@ -164,6 +164,7 @@ pub struct Strings {
     pub loader_crash_title: &'static str,
     pub loader_crash_what: &'static str,
     pub loader_crash_try: &'static str,
+    pub loader_restarted_at_start: &'static str,
     /// The error screen when the wasm cannot be fetched or compiled.
     pub loader_load_title: &'static str,
     pub loader_load_what: &'static str,
@@ -557,7 +558,7 @@ impl Strings {
 
     /// The page loader's messages, under the names `web/loader.js` reads them by.
     #[must_use]
-    pub fn loader_text(&self) -> [(&'static str, &'static str); 16] {
+    pub fn loader_text(&self) -> [(&'static str, &'static str); 17] {
         [
             ("loading", self.loader_loading),
             ("starting", self.loader_starting),
@@ -567,6 +568,7 @@ impl Strings {
             ("crashTitle", self.loader_crash_title),
             ("crashWhat", self.loader_crash_what),
             ("crashTry", self.loader_crash_try),
+            ("restartedAtStart", self.loader_restarted_at_start),
             ("loadTitle", self.loader_load_title),
             ("loadWhat", self.loader_load_what),
             ("loadTry", self.loader_load_try),
@@ -706,6 +708,7 @@ pub const EN: Strings = Strings {
     loader_crash_title: "The app stopped",
     loader_crash_what: "An internal error stopped the playground.",
     loader_crash_try: "Reload the page. If it happens again, please report it with the detail below.",
+    loader_restarted_at_start: "The app stopped while starting: it was started again.",
     loader_load_title: "Loading failed",
     loader_load_what: "The WebAssembly module could not be downloaded or compiled.",
     loader_load_try: "Check the connection and reload the page; a recent browser is required.",
@@ -1149,6 +1152,7 @@ pub const FR: Strings = Strings {
     loader_crash_title: "L'application s'est arrêtée",
     loader_crash_what: "Une erreur interne a arrêté le playground.",
     loader_crash_try: "Rechargez la page. Si le problème revient, signalez-le avec le détail ci-dessous.",
+    loader_restarted_at_start: "L'application s'est arrêtée au démarrage\u{a0}: elle a été relancée.",
     loader_load_title: "Le chargement a échoué",
     loader_load_what: "Le module WebAssembly n'a pas pu être téléchargé ou compilé.",
     loader_load_try: "Vérifiez la connexion et rechargez la page\u{a0}; un navigateur récent est nécessaire.",

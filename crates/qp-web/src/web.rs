@@ -229,8 +229,10 @@ struct WebApp {
     inner: PlaygroundApp,
     canvas: web_sys::HtmlCanvasElement,
     frames: u64,
-    /// `?panic-test`: panic on purpose once running, so the tests see the panic screen.
-    panic_test: bool,
+    /// `?panic-test`: panic on purpose at this frame, so the tests see the panic screen
+    /// (`?panic-test=start`: before the first frame; `=start-once`: the same, but not on the
+    /// loader's second start, which then draws).
+    panic_test: Option<u64>,
     bench: Option<Bench>,
     /// `?soak=N`: the long play of every animated lesson.
     soak: Option<Soak>,
@@ -314,7 +316,7 @@ impl eframe::App for WebApp {
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         assert!(
-            !(self.panic_test && self.frames == PANIC_TEST_FRAME),
+            self.panic_test != Some(self.frames),
             "deliberate panic asked for by ?panic-test (it checks the page's panic screen)"
         );
         let first = self.frames == 0;
@@ -520,6 +522,22 @@ fn query_value(name: &str) -> Option<String> {
     })
 }
 
+/// The frame `?panic-test` asks to panic at, if any.
+fn panic_test_frame() -> Option<u64> {
+    let second_start = || {
+        web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.body())
+            .and_then(|b| b.get_attribute("data-restarted-at-start"))
+            .is_some()
+    };
+    match query_value("panic-test")?.as_str() {
+        "start-once" if second_start() => None,
+        "start" | "start-once" => Some(0),
+        _ => Some(PANIC_TEST_FRAME),
+    }
+}
+
 /// Whether the page's query holds the flag `name` (e.g. `?embed`, `?bench`).
 fn query_flag(name: &str) -> bool {
     query_value(name).is_some()
@@ -617,7 +635,7 @@ impl WebHandle {
                         inner: app,
                         canvas: canvas_for_app,
                         frames: 0,
-                        panic_test: query_flag("panic-test"),
+                        panic_test: panic_test_frame(),
                         bench,
                         soak,
                         history,

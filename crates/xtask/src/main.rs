@@ -1,6 +1,6 @@
 //! Build helper for Quaternion Playground (the cargo-xtask pattern).
 //!
-//! `cargo xtask serve | dist | test | bench-web | update-snapshots | render | fuzz-links | monkey | soak`. Each command
+//! `cargo xtask serve | dist | test | bench-web | update-snapshots | render | fuzz-links | monkey | soak | webkit-loads`. Each command
 //! installs what it lacks (rustup target, wasm-bindgen CLI at the locked version,
 //! Debian packages, npm packages from the lock file) and skips that quickly when present.
 
@@ -27,6 +27,8 @@ fn usage() -> &'static str {
      \x20 monkey [--events N] [--seed S] [--page | --page-only]\n\
      \x20                      N random events in every lesson on lavapipe (default 10 000);\n\
      \x20                      --page: N more in the page in Chromium\n\
+     \x20 webkit-loads [N]     N fresh loads of the lessons in WebKitGTK (default 200): no crash\n\
+     \x20                      screen, the page's restarts at start counted\n\
      \x20 soak [--frames N] [--lesson ID] [--native | --page]\n\
      \x20                      N frames of play in every animated lesson or one (default 200 000),\n\
      \x20                      natively and in the page\n"
@@ -57,6 +59,7 @@ fn main() -> ExitCode {
         }),
         Some("monkey") => monkey(&args[1..]),
         Some("soak") => soak(&args[1..]),
+        Some("webkit-loads") => webkit_loads(args.get(1).map_or("200", String::as_str)),
         Some("fuzz-links") => fuzz_links(args.get(1).map_or("1000000", String::as_str)),
         Some("-h" | "--help" | "help") => {
             print!("{}", usage());
@@ -178,6 +181,31 @@ fn soak(args: &[String]) -> Result<(), String> {
         browser_suite("soak", &env)?;
     }
     Ok(())
+}
+
+/// Fresh loads of every lesson in `MiniBrowser`, Safari's engine (`tests/browser/webkit-loads.mjs`): none may end
+/// on the crash screen; starts the page had to make again are counted.
+fn webkit_loads(loads: &str) -> Result<(), String> {
+    if loads.parse::<u32>().map_or(true, |n| n == 0) {
+        return Err(format!(
+            "webkit-loads: expected a number of loads, got {loads:?}"
+        ));
+    }
+    setup::ensure_web_tools()?;
+    setup::ensure_webkit()?;
+    let dist = web::build_dist()?;
+    let server = serve::spawn(&dist, 0)?;
+    run(&mut webkit_loads_command(server.port, loads))
+}
+
+/// `xvfb-run node webkit-loads.mjs N` against the page served on `port`.
+#[must_use]
+pub fn webkit_loads_command(port: u16, loads: &str) -> Command {
+    let mut cmd = Command::new("xvfb-run");
+    cmd.args(["-a", "node", "webkit-loads.mjs", loads])
+        .env("QP_URL", format!("http://127.0.0.1:{port}/"))
+        .current_dir(root().join("tests/browser"));
+    cmd
 }
 
 /// Runs the integration tests matching `filter` natively on lavapipe, with their output.

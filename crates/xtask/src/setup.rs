@@ -26,7 +26,13 @@ pub fn ensure_test_tools() -> Result<(), String> {
     ])?;
     ensure_wasm_bindgen()?;
     ensure_rust_components()?;
+    ensure_webkit()?;
     ensure_npm()
+}
+
+/// Safari's engine on Linux, `WebKitWebDriver` and `MiniBrowser`, and Xvfb for their window (`webkit-loads`).
+pub fn ensure_webkit() -> Result<(), String> {
+    ensure_debian(&["webkit2gtk-driver", "xvfb", "xauth"])
 }
 
 /// What `render` needs: Mesa's lavapipe.
@@ -119,10 +125,12 @@ fn dpkg_installed(package: &str) -> bool {
 }
 
 /// Debian packages whose tool may already be on PATH, from any source: then nothing is installed.
-const TOOL_OF_PACKAGE: [(&str, &str); 3] = [
+const TOOL_OF_PACKAGE: [(&str, &str); 5] = [
     ("binaryen", "wasm-opt"),
     ("chromium", "chromium"),
     ("poppler-utils", "pdftoppm"),
+    ("webkit2gtk-driver", "WebKitWebDriver"),
+    ("xvfb", "xvfb-run"),
 ];
 
 /// Whether `command` is an executable file in a directory of PATH.

@@ -166,6 +166,9 @@ pub fn run() -> Result<(), String> {
             let server = crate::serve::spawn(&dist, 0)?;
             let shots = root().join("target/qp-browser-shots");
             let _ = std::fs::remove_dir_all(&shots);
+            // WebKit (every iPhone's engine): fresh loads of the lessons, none on the crash screen.
+            let (ok_webkit, _) = run_capture(&mut crate::webkit_loads_command(server.port, "30"));
+            tally.check("WebKitGTK: 30 fresh loads, no crash screen", ok_webkit);
             let (ok, out) = run_capture(
                 Command::new("node")
                     .arg("run.mjs")
