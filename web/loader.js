@@ -77,7 +77,11 @@ function crashed(detail) {
   showError(text.crashTitle, text.crashWhat, text.crashTry, String(message));
 }
 
-window.addEventListener("error", (e) => crashed(e.message));
+window.addEventListener("error", (e) => {
+  // The browser's note that a resize was handled in the next frame is not an error.
+  if (/ResizeObserver loop/.test(e.message || "")) return;
+  crashed(e.message);
+});
 window.addEventListener("unhandledrejection", (e) => crashed(e.reason));
 
 function formatBytes(n) {

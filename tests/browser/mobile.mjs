@@ -134,6 +134,7 @@ export async function mobileSuite(URL_BASE, check) {
       await browser.close();
     }
   }
+  await tallCanvas(URL_BASE, check);
   await reducedMotion(URL_BASE, check);
   await linkPreview(URL_BASE, check);
 }
@@ -237,6 +238,36 @@ async function embedInALongPage(browser, URL_BASE, check) {
     await frame().waitForFunction(() => /[#&]c=/.test(location.hash), null, { timeout: 10000 });
   });
   await page.close();
+}
+
+async function tallCanvas(URL_BASE, check) {
+  // 390×2800 at ×3 is 8 400 device pixels, past the largest texture of the device egui-wgpu
+  // asks for (8 192, whatever the GPU could do more).
+  const browser = await launch("webgl2", { width: 390, height: 2800 }, 3, { isMobile: true, hasTouch: true });
+  try {
+    const page = await browser.context.newPage();
+    const problems = watch(page, new URL(URL_BASE).origin);
+    await check("a canvas taller than the GPU's largest texture draws, its backing within that size", async () => {
+      await page.goto(URL_BASE + "#v=1&l=rotate");
+      await waitForFrames(page, 3);
+      await quiet(page, 500, 20000);
+      const seen = await page.evaluate(() => {
+        const c = document.getElementById("qp-canvas");
+        return {
+          state: document.body.dataset.state,
+          backing: [c.width, c.height],
+          css: [c.clientWidth, c.clientHeight],
+          max: 8192,
+        };
+      });
+      assert(seen.state === "running", `the page is ${seen.state}: ${JSON.stringify(seen)}`);
+      assert(seen.max > 0 && seen.backing.every((n) => n <= seen.max), `backing past the largest texture: ${JSON.stringify(seen)}`);
+      assert(seen.css[1] * 3 > seen.max * 0.95, `the canvas was made far smaller than it may be: ${JSON.stringify(seen)}`);
+      assert(problems.pageErrors.length === 0, `page errors: ${problems.pageErrors.join(" | ")}`);
+    });
+  } finally {
+    await browser.close();
+  }
 }
 
 async function reducedMotion(URL_BASE, check) {

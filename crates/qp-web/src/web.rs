@@ -240,6 +240,8 @@ struct WebApp {
     ctx: egui::Context,
     /// The lesson last written to the canvas's `data-lesson` (tests switch lessons by link and read it).
     lesson_shown: &'static str,
+    /// The CSS size the canvas is capped at last (see `fit_the_gpu`).
+    canvas_cap: String,
     /// The JSON last written to the canvas's `data-widgets`.
     widgets_shown: String,
     /// A framed playground's still picture for printing (none on a page of its own).
@@ -342,6 +344,9 @@ impl eframe::App for WebApp {
         }
         if self.inner.embed() {
             self.inner.set_fullscreen(fullscreen_state());
+        }
+        if let Some(render_state) = frame.wgpu_render_state() {
+            self.fit_the_gpu(render_state.device.limits().max_texture_dimension_2d);
         }
         let start = now_ms();
         self.inner.ui(ui);
@@ -522,6 +527,32 @@ fn query_value(name: &str) -> Option<String> {
     })
 }
 
+impl WebApp {
+    /// Keeps the canvas's backing within the GPU's largest texture (a tall embed, a portrait
+    /// 4K screen at ×3 go past 8 192 pixels, and the surface cannot be made): its CSS size is
+    /// capped at the largest that fits at this pixel ratio, and a backing already too large
+    /// (the browser sized it before this frame) is brought within it for this frame's paint.
+    fn fit_the_gpu(&mut self, max_side: u32) {
+        let ratio = web_sys::window()
+            .map_or(1.0, |w| w.device_pixel_ratio())
+            .max(0.25);
+        let css = (f64::from(max_side) / ratio).floor() - 1.0;
+        let cap = format!("{css}px");
+        if self.canvas_cap != cap {
+            let style = self.canvas.style();
+            let _ = style.set_property("max-width", &cap);
+            let _ = style.set_property("max-height", &cap);
+            self.canvas_cap = cap;
+        }
+        if self.canvas.width() > max_side {
+            self.canvas.set_width(max_side);
+        }
+        if self.canvas.height() > max_side {
+            self.canvas.set_height(max_side);
+        }
+    }
+}
+
 /// The frame `?panic-test` asks to panic at, if any.
 fn panic_test_frame() -> Option<u64> {
     let second_start = || {
@@ -631,7 +662,7 @@ impl WebHandle {
                         let link = app.link();
                         history.write(&link, false, now_ms());
                     }
-                    Ok(Box::new(WebApp {
+                    let mut web_app = WebApp {
                         inner: app,
                         canvas: canvas_for_app,
                         frames: 0,
@@ -641,9 +672,15 @@ impl WebHandle {
                         history,
                         ctx: cc.egui_ctx.clone(),
                         lesson_shown: "",
+                        canvas_cap: String::new(),
                         widgets_shown: String::new(),
                         still: (query_flag("embed") || in_a_frame()).then(Still::default),
-                    }))
+                    };
+                    // Before the first frame, so that the browser sizes the canvas within it.
+                    if let Some(render_state) = cc.wgpu_render_state.as_ref() {
+                        web_app.fit_the_gpu(render_state.device.limits().max_texture_dimension_2d);
+                    }
+                    Ok(Box::new(web_app))
                 }),
             )
             .await
