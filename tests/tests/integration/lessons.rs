@@ -1037,6 +1037,22 @@ fn large_text_makes_every_text_larger_by_its_factor_in_the_views_too() {
     }
 }
 
+/// Replaces the text of the field named `label` by `text` (nothing: erased) and presses Enter.
+fn retype(h: &mut Harness<'static, PlaygroundApp>, label: &str, text: &str) {
+    h.get_by_label(label).focus();
+    h.run();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.run();
+    if text.is_empty() {
+        h.key_press(egui::Key::Backspace);
+    } else {
+        h.get_by_label(label).type_text(text);
+    }
+    h.run();
+    h.key_press(egui::Key::Enter);
+    h.run_steps(2);
+}
+
 #[test]
 fn a_typed_entry_that_is_refused_or_clamped_says_so_and_changes_nothing_else() {
     for (lang, s) in [("en", &qp_app::i18n::EN), ("fr", &qp_app::i18n::FR)] {
@@ -1049,19 +1065,7 @@ fn a_typed_entry_that_is_refused_or_clamped_says_so_and_changes_nothing_else() {
         let clamped = s.typed_clamped.split("{typed}").nth(1).unwrap_or_default();
         let clamped = clamped.split("{to}").next().unwrap_or_default().to_owned();
         for typed in ["NaN", "inf", "abc", ""] {
-            let field = h.get_by_label("1");
-            field.focus();
-            h.run();
-            h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-            h.run();
-            if typed.is_empty() {
-                h.key_press(egui::Key::Backspace);
-            } else {
-                h.get_by_label("1").type_text(typed);
-            }
-            h.run();
-            h.key_press(egui::Key::Enter);
-            h.run_steps(2);
+            retype(&mut h, "1", typed);
             let said = if typed.is_empty() {
                 s.typed_empty
             } else {
@@ -1077,36 +1081,17 @@ fn a_typed_entry_that_is_refused_or_clamped_says_so_and_changes_nothing_else() {
                 "{lang} {typed:?} changed the state"
             );
         }
-        let field = h.get_by_label("1");
-        field.focus();
-        h.run();
-        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-        h.run();
-        h.get_by_label("1").type_text("1e308");
-        h.run();
-        h.key_press(egui::Key::Enter);
-        h.run_steps(2);
+        retype(&mut h, "1", "1e308");
         let notices = texts_with(&h, &clamped);
         assert_eq!(notices.len(), 1, "{lang}: {notices:?}");
-        assert!(
-            notices[0].ends_with(&format!("{}.", "100")),
-            "{lang}: {notices:?}"
-        );
+        assert!(notices[0].ends_with("100."), "{lang}: {notices:?}");
         assert!(
             h.state_mut().link().contains("a0=100,0,0,0"),
             "{}",
             h.state_mut().link()
         );
         // A valid entry takes the notice away.
-        let field = h.get_by_label("1");
-        field.focus();
-        h.run();
-        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-        h.run();
-        h.get_by_label("1").type_text("2");
-        h.run();
-        h.key_press(egui::Key::Enter);
-        h.run_steps(2);
+        retype(&mut h, "1", "2");
         assert!(
             texts_with(&h, &clamped).is_empty(),
             "{lang}: the notice stayed"
