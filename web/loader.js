@@ -37,18 +37,22 @@ function showError(title, what, tryThis, detail, reload = false) {
 // crash screen: WebKit's wasm engine corrupts about one start in a hundred (docs/testing.md).
 const RESTART_KEY = "qp-restarted-at-start";
 
-/** Whether this start is the second one of this link; false where there is no storage. */
-function secondStart() {
+/** Whether this start is the second one of this link (and forgets it, so that a later
+ * stop of the same link gets its own second chance); false where there is no storage. */
+function takeRestartMark() {
   try {
-    return sessionStorage.getItem(RESTART_KEY) === location.href;
+    const second = sessionStorage.getItem(RESTART_KEY) === location.href;
+    sessionStorage.removeItem(RESTART_KEY);
+    return second;
   } catch (_) {
     return false;
   }
 }
+const secondStart = takeRestartMark();
 
 function restartOnce() {
   const frames = Number($("qp-canvas").dataset.frames || 0);
-  if (frames > 0 || secondStart()) return false;
+  if (frames > 0 || secondStart) return false;
   try {
     sessionStorage.setItem(RESTART_KEY, location.href);
   } catch (_) {
@@ -64,10 +68,6 @@ function crashed(detail) {
     failed = true;
     return;
   }
-  try {
-    // The crash screen's own Reload (or the reader's) gets its second chance again.
-    sessionStorage.removeItem(RESTART_KEY);
-  } catch (_) {}
   let message = detail;
   try {
     if (handle && handle.hasPanicked()) message = handle.panicMessage() || detail;
@@ -170,7 +170,7 @@ async function inflate(script) {
 }
 
 async function main() {
-  if (secondStart()) {
+  if (secondStart) {
     // This start is the second chance: say so until it draws.
     document.body.dataset.restartedAtStart = "1";
     $("qp-gpu-notice").textContent = text.restartedAtStart;
@@ -214,11 +214,7 @@ async function main() {
   // A panic inside an animation frame may not reach window.onerror in every browser: poll too.
   const watchdog = setInterval(() => {
     if (Number($("qp-canvas").dataset.frames || 0) > 0 && document.body.dataset.restartedAtStart === "1") {
-      // The second start drew: a later stop of this link gets its own second chance.
       document.body.dataset.restartedAtStart = "drawn";
-      try {
-        sessionStorage.removeItem(RESTART_KEY);
-      } catch (_) {}
       setTimeout(() => {
         if (!restarting) $("qp-gpu-notice").hidden = true;
       }, 4000);

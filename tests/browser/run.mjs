@@ -248,6 +248,19 @@ async function panicScreen() {
       assert(seen.lesson === "compose" && seen.href.includes("panic-test=start-once"), JSON.stringify(seen));
       await again.close();
     });
+    await check("panic at start, later again: the same link in the same tab gets its second chance each time", async () => {
+      const tab = await browser.context.newPage();
+      const link = URL_BASE + "?panic-test=start-once#v=1&l=sphere3";
+      for (const round of [1, 2]) {
+        await tab.goto("about:blank");
+        await tab.goto(link);
+        // Leave as soon as it draws: the restart must not depend on the page living on.
+        await tab.waitForFunction(() => Number(document.getElementById("qp-canvas").dataset.frames || 0) > 0 || document.body.dataset.state === "error", null, { timeout: 60000 });
+        const seen = await tab.evaluate(() => ({ state: document.body.dataset.state, restarted: document.body.dataset.restartedAtStart || "" }));
+        assert(seen.state === "running" && seen.restarted !== "", `round ${round}: ${JSON.stringify(seen)}`);
+      }
+      await tab.close();
+    });
     await check("panic at start twice: after its one restart the page shows the crash screen", async () => {
       const twice = await browser.context.newPage();
       await twice.goto(URL_BASE + "?panic-test=start");
