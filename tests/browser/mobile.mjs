@@ -154,6 +154,17 @@ async function phoneTouch(page, check, width, height) {
     const changed = changedPixels(shot, decode(await page.screenshot())) / (shot.width * shot.height);
     assert(changed > 0.02, `${(changed * 100).toFixed(1)} % of the pixels changed`);
   });
+  await check("phone: a double tap on the picture resets the camera (real touch events)", async () => {
+    const [x, y, w, h] = (await widgets(page))["qp:picture"];
+    const at = [{ x: x + w / 2, y: y + h / 2 }];
+    assert(camera(await settledHash(page)) !== null, "the camera was not turned before");
+    for (let k = 0; k < 2; k++) {
+      await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: at });
+      await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+    }
+    const after = await settledHash(page);
+    assert(camera(after) === null, `the camera stayed turned: ${after}`);
+  });
   await check("phone: a two-finger pinch zooms the view in, does not orbit, and does not zoom the page", async () => {
     const before = camera(await settledHash(page));
     const [x, y, w, h] = (await widgets(page))["qp:picture"];
@@ -184,6 +195,40 @@ async function phoneTouch(page, check, width, height) {
     assert(/[#&]n=0,1,1(&|$)/.test(after), `link ${before} → ${after}`);
     const focused = await page.evaluate(() => document.activeElement && document.activeElement.tagName);
     assert(focused !== "INPUT", "the keyboard's input kept the focus after Enter");
+  });
+  await check("phone: a field in the lower half keeps the focus and takes typing when the keyboard shrinks the window", async () => {
+    await page.evaluate(() => (location.hash = "#v=1&l=rotate&n=1,1,1"));
+    await settledHash(page);
+    await tap(page, "Axis N x");
+    await page.waitForFunction(() => document.activeElement && document.activeElement.tagName === "INPUT", null, { timeout: 10000 });
+    // The on-screen keyboard, as interactive-widget=resizes-content makes it: 40 % less window.
+    await page.setViewportSize({ width, height: Math.round(height * 0.6) });
+    await page.waitForFunction((h) => innerHeight === h, Math.round(height * 0.6), { timeout: 10000 });
+    await quiet(page, 400, 20000);
+    const field = (await widgets(page))["Axis N x"];
+    const seen = await page.evaluate(() => ({ active: document.activeElement && document.activeElement.tagName, h: innerHeight }));
+    try {
+      assert(seen.active === "INPUT", `the keyboard's input lost the focus: ${JSON.stringify(seen)}`);
+      assert(field && field[1] >= 0 && field[1] + field[3] <= seen.h, `the field is outside the window: ${JSON.stringify(field)} in ${seen.h}`);
+      await page.keyboard.press("Control+A");
+      await page.keyboard.insertText("0.25");
+      await page.keyboard.press("Enter");
+      const after = await settledHash(page);
+      assert(/[#&]n=0.25,1,1(&|$)/.test(after), `typed text did not arrive: ${after}`);
+    } finally {
+      await page.setViewportSize({ width, height });
+    }
+  });
+  await check("phone: a vertical swipe that starts on a number field scrolls the controls and changes no value", async () => {
+    await page.evaluate(() => (location.hash = "#v=1&l=rotate&n=0.3,0.4,0.5"));
+    const before = await settledHash(page);
+    const [x, y, w, h] = await waitForWidget(page, "Axis N x");
+    const from = [x + w / 2, y + h / 2];
+    await touchGesture(cdp, [[from, [from[0] + 4, from[1] - 140]]]);
+    const after = await settledHash(page);
+    assert(after === before, `the swipe changed the state: ${before} → ${after}`);
+    const moved = (await widgets(page))["Axis N x"];
+    assert(!moved || moved[1] < y - 60, `the controls did not scroll: y ${y} → ${moved && moved[1]}`);
   });
   // Turning the phone resizes the page at the same pixel ratio. (A change of the ratio itself
   // cannot be emulated faithfully: Chromium's emulated ratio leaves a ResizeObserver's

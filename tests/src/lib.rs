@@ -81,3 +81,63 @@ pub fn drag(
     h.drop_at(to);
     h.run_steps(1);
 }
+
+/// One frame of a finger's events as eframe's web runner sends them for one touch event
+/// (a pointer event and a touch), `dt` seconds after the frame before.
+fn finger(
+    h: &mut egui_kittest::Harness<'static, qp_app::PlaygroundApp>,
+    phase: egui::TouchPhase,
+    pos: egui::Pos2,
+    dt: f64,
+) {
+    let button = |pressed| egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::NONE,
+    };
+    let mut events = match phase {
+        egui::TouchPhase::Start => vec![button(true)],
+        egui::TouchPhase::Move => vec![egui::Event::PointerMoved(pos)],
+        egui::TouchPhase::End | egui::TouchPhase::Cancel => {
+            vec![button(false), egui::Event::PointerGone]
+        }
+    };
+    events.push(egui::Event::Touch {
+        device_id: egui::TouchDeviceId(1),
+        id: egui::TouchId(0),
+        phase,
+        pos,
+        force: None,
+    });
+    // All in one frame, at a finger's pace (the harness's own steps are a quarter second).
+    let now = h.ctx.input(|i| i.time);
+    let input = h.input_mut();
+    input.time = Some(now + dt);
+    input.events.extend(events);
+    h.step();
+    h.input_mut().time = None;
+}
+
+/// A finger put down at `from`, moved to `to` in `steps` frames, and lifted.
+pub fn swipe(
+    h: &mut egui_kittest::Harness<'static, qp_app::PlaygroundApp>,
+    from: egui::Pos2,
+    to: egui::Pos2,
+    steps: usize,
+) {
+    finger(h, egui::TouchPhase::Start, from, 0.02);
+    for k in 1..=steps {
+        #[expect(clippy::cast_precision_loss, reason = "a few steps")]
+        let along = k as f32 / steps as f32;
+        finger(h, egui::TouchPhase::Move, from + (to - from) * along, 0.02);
+    }
+    finger(h, egui::TouchPhase::End, to, 0.02);
+    h.run_steps(2);
+}
+
+/// A finger's quick tap at `pos` (two in a row are a double tap).
+pub fn tap(h: &mut egui_kittest::Harness<'static, qp_app::PlaygroundApp>, pos: egui::Pos2) {
+    finger(h, egui::TouchPhase::Start, pos, 0.02);
+    finger(h, egui::TouchPhase::End, pos, 0.08);
+}

@@ -17,6 +17,7 @@ mod shortcuts;
 pub mod snippets;
 pub mod style;
 pub mod timeline;
+pub mod touch;
 pub mod viewport;
 
 pub use share::{Export, label_widget};
@@ -622,6 +623,7 @@ impl PlaygroundApp {
             };
         }
         viewport::set_locked(ui.ctx(), locked);
+        touch::begin_frame(ui.ctx());
         for (presses, command) in [
             (keys.reset, Command::Reset),
             (keys.toggle_play, Command::TogglePlay),

@@ -228,6 +228,17 @@ fn parse_in(text: &str, range: &std::ops::RangeInclusive<f64>) -> Option<f64> {
     value
 }
 
+/// A field's getter and setter: a finger's swipe that is not (yet) sideways is scrolling
+/// the page, so it sets nothing (see [`crate::touch`]).
+fn held_or_set<Num: egui::emath::Numeric>(value: &mut Num, new: Option<f64>) -> f64 {
+    if let Some(new) = new
+        && !crate::touch::holds_values()
+    {
+        *value = Num::from_f64(new);
+    }
+    value.to_f64()
+}
+
 /// A drag value over `range` that writes its number as egui does, in the language's notation
 /// and never as a negative zero (`-0.00`), and reads back either notation; add it with [`add`]
 /// so that a refused or clamped entry says so.
@@ -237,7 +248,13 @@ pub fn drag_value<'a, Num: egui::emath::Numeric>(
     range: std::ops::RangeInclusive<Num>,
 ) -> egui::DragValue<'a> {
     let bounds = range.start().to_f64()..=range.end().to_f64();
-    egui::DragValue::new(value)
+    let field = egui::DragValue::from_get_set(move |v| held_or_set(value, v));
+    let field = if Num::INTEGRAL {
+        field.max_decimals(0).speed(0.25)
+    } else {
+        field
+    };
+    field
         .range(range)
         .custom_formatter(move |v, decimals| widget_number(s, v, decimals))
         .custom_parser(move |text| parse_in(text, &bounds))
@@ -250,7 +267,13 @@ pub fn slider<'a, Num: egui::emath::Numeric>(
     range: std::ops::RangeInclusive<Num>,
 ) -> egui::Slider<'a> {
     let bounds = range.start().to_f64()..=range.end().to_f64();
-    egui::Slider::new(value, range)
+    let slider = egui::Slider::from_get_set(bounds.clone(), move |v| held_or_set(value, v));
+    let slider = if Num::INTEGRAL {
+        slider.integer()
+    } else {
+        slider
+    };
+    slider
         .custom_formatter(move |v, decimals| widget_number(s, v, decimals))
         .custom_parser(move |text| parse_in(text, &bounds))
 }
@@ -261,6 +284,7 @@ pub fn add(ui: &mut egui::Ui, s: &Strings, widget: impl egui::Widget) -> egui::R
     LAST_TYPED.with(|last| last.borrow_mut().take());
     let response = ui.add(widget);
     crate::keep_focused_in_view(ui, &response);
+    crate::touch::scroll_list_instead(ui, &response);
     let id = response.id.with("typed");
     match LAST_TYPED.with(|last| last.borrow_mut().take()) {
         Some(Typed::Taken) => ui.data_mut(|d| d.remove::<Typed>(id)),

@@ -181,13 +181,27 @@ pub fn show(
     let (rect, response) = ui.allocate_exact_size(size, sense);
     let label = s.viewport;
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, label));
+    // In a list, a finger scrolls the list until a tap on the picture hands it the finger.
+    let gated = crate::touch::pressed_by_finger(ui.ctx()) && crate::touch::in_a_list(ui);
+    let armed_id = response.id.with("armed");
+    let mut armed = ui.data(|d| d.get_temp::<bool>(armed_id)).unwrap_or(false);
+    if gated && response.clicked() {
+        armed = true;
+    } else if response.clicked_elsewhere() {
+        armed = false;
+    }
+    ui.data_mut(|d| d.insert_temp(armed_id, armed));
+    let gated = gated && !armed;
+    if gated && response.dragged() {
+        crate::touch::scroll_list(ui, &response);
+    }
     // Two fingers zoom: the first finger's drag is not also an orbit.
     let pinching = ui.input(|i| i.multi_touch().is_some());
-    if response.dragged() && !pinching {
+    if response.dragged() && !pinching && !gated {
         let delta = response.drag_delta();
         camera.orbit(-delta.x * 0.01, delta.y * 0.01);
     }
-    if response.hovered() && sense.senses_drag() {
+    if response.hovered() && sense.senses_drag() && !gated {
         let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
         let factor = (-scroll * 0.002).exp() / zoom;
         if (factor - 1.0).abs() > f32::EPSILON {
@@ -218,6 +232,16 @@ pub fn show(
         ));
     }
     paint_labels(ui, rect, camera, &labels);
+    let touch_screen = ui.input(egui::InputState::has_touch_screen);
+    if touch_screen && crate::touch::in_a_list(ui) && !armed && sense.senses_drag() {
+        ui.painter_at(rect).text(
+            rect.center_bottom() - egui::vec2(0.0, 6.0),
+            egui::Align2::CENTER_BOTTOM,
+            s.viewport_tap_to_turn,
+            crate::style::view_font(ui.ctx(), crate::style::BODY_SIZE),
+            ui.visuals().weak_text_color(),
+        );
+    }
     response.on_hover_text(s.viewport_hint)
 }
 

@@ -342,3 +342,176 @@ fn on_a_phone_each_lesson_s_controls_start_at_the_top_and_the_exercises_come_fir
     let desktop = harness("exercises", (1280.0, 800.0), false);
     assert!(desktop.query_by_label(kind).is_some());
 }
+
+/// The number fields' (and pictures') rectangles by accessibility id, in tree order.
+fn rects_of(h: &Harness<'static, PlaygroundApp>, role: egui::Role) -> Vec<(String, egui::Rect)> {
+    use egui_kittest::kittest::{NodeT as _, by};
+    h.query_all(by())
+        .filter(|n| n.accesskit_node().role() == role)
+        .filter_map(|n| {
+            let node = n.accesskit_node();
+            node.bounding_box().map(|b| {
+                #[expect(clippy::cast_possible_truncation, reason = "screen coordinates")]
+                let rect = egui::Rect::from_min_max(
+                    egui::pos2(b.x0 as f32, b.y0 as f32),
+                    egui::pos2(b.x1 as f32, b.y1 as f32),
+                );
+                (format!("{:?}", node.id()), rect)
+            })
+        })
+        .collect()
+}
+
+#[test]
+fn on_a_phone_a_swipe_that_starts_on_a_number_field_scrolls_the_sheet_and_changes_no_value() {
+    let mut h = harness("rotate", (390.0, 844.0), true);
+    // An axis inside its fields' range −1…1, so that a drag either way would change it.
+    assert!(
+        h.state_mut()
+            .apply_link("v=1&l=rotate&n=0.3,0.4,0.5")
+            .is_empty()
+    );
+    h.run_steps(3);
+    let before = h.state_mut().link();
+    let sheet = h.state().regions().0;
+    let (id, rect) = rects_of(&h, egui::Role::SpinButton)
+        .into_iter()
+        .find(|(_, r)| sheet.contains_rect(*r) && r.min.y < sheet.max.y - 150.0)
+        .expect("a number field in the sheet");
+    qp_tests::swipe(
+        &mut h,
+        rect.center(),
+        rect.center() - egui::vec2(4.0, 150.0),
+        8,
+    );
+    assert_eq!(
+        h.state_mut().link(),
+        before,
+        "a vertical swipe changed the state"
+    );
+    let now = rects_of(&h, egui::Role::SpinButton)
+        .into_iter()
+        .find(|(k, _)| *k == id)
+        .map(|(_, r)| r);
+    assert!(
+        now.is_none_or(|r| r.min.y < rect.min.y - 60.0),
+        "the sheet did not scroll with the finger: {rect:?} then {now:?}"
+    );
+    // Sideways, the same finger changes the value, as a mouse does (a field clear of the
+    // sheet's own button at its top).
+    let (_, rect) = rects_of(&h, egui::Role::SpinButton)
+        .into_iter()
+        .find(|(_, r)| sheet.contains_rect(*r) && r.min.y > sheet.min.y + 60.0)
+        .expect("a number field in the sheet");
+    qp_tests::swipe(
+        &mut h,
+        rect.center(),
+        rect.center() + egui::vec2(80.0, 3.0),
+        8,
+    );
+    assert_ne!(
+        h.state_mut().link(),
+        before,
+        "a sideways drag changed nothing"
+    );
+}
+
+#[test]
+fn on_a_phone_a_picture_in_the_exercise_list_scrolls_with_a_swipe_and_turns_after_a_tap() {
+    let mut h = harness("exercises", (390.0, 844.0), true);
+    let central = h.state().regions().1;
+    // The first exercise with a picture, brought up into the list's view.
+    let s = Lang::En.strings();
+    h.get_all_by_label(s.viewport)
+        .next()
+        .expect("an exercise with a picture")
+        .scroll_to_me();
+    h.run_steps(3);
+    let (id, start) = rects_of(&h, egui::Role::Canvas)
+        .into_iter()
+        .find(|(_, r)| central.contains_rect(*r))
+        .expect("a picture in the exercises");
+    let canvas = |h: &Harness<'static, PlaygroundApp>| {
+        rects_of(h, egui::Role::Canvas)
+            .into_iter()
+            .find_map(|(k, r)| (k == id).then_some(r))
+            .expect("the picture")
+    };
+    h.run_steps(2);
+    // A first tap beside the pictures tells the page it has a touch screen.
+    qp_tests::tap(&mut h, egui::pos2(central.center().x, central.min.y + 4.0));
+    let picture = |h: &mut Harness<'static, PlaygroundApp>, at: egui::Rect| {
+        let image = h.render().expect("render");
+        let ppp = h.ctx.pixels_per_point();
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_sign_loss,
+            reason = "pixels"
+        )]
+        image::imageops::crop_imm(
+            &image,
+            (at.min.x * ppp) as u32,
+            (at.min.y * ppp) as u32,
+            (at.width() * ppp) as u32,
+            (at.height() * ppp) as u32,
+        )
+        .to_image()
+    };
+    let first = picture(&mut h, start);
+    qp_tests::swipe(
+        &mut h,
+        start.center(),
+        start.center() - egui::vec2(3.0, 120.0),
+        8,
+    );
+    let up = canvas(&h);
+    assert!(
+        up.min.y < start.min.y - 60.0,
+        "the list did not scroll: {start:?} then {up:?}"
+    );
+    qp_tests::swipe(&mut h, up.center(), up.center() + egui::vec2(3.0, 120.0), 8);
+    let back = canvas(&h);
+    assert!(
+        (back.min.y - start.min.y).abs() < 2.0,
+        "{start:?} then {back:?}"
+    );
+    assert!(
+        first == picture(&mut h, back),
+        "a swipe to scroll turned the picture"
+    );
+    // A tap hands the picture the finger: now it turns.
+    qp_tests::tap(&mut h, back.center());
+    qp_tests::swipe(
+        &mut h,
+        back.center(),
+        back.center() + egui::vec2(100.0, 4.0),
+        8,
+    );
+    let after = canvas(&h);
+    assert!(
+        (after.min.y - back.min.y).abs() < 2.0,
+        "the list moved under the finger"
+    );
+    assert!(
+        first != picture(&mut h, after),
+        "after a tap, a drag did not turn the picture"
+    );
+}
+
+#[test]
+fn on_a_phone_one_finger_turns_the_main_picture_and_a_double_tap_resets_its_camera() {
+    let mut h = harness("rotate", (390.0, 844.0), true);
+    let before = h.state_mut().link();
+    let view = h.state().regions().1.center();
+    qp_tests::swipe(&mut h, view, view + egui::vec2(90.0, 20.0), 8);
+    let turned = h.state_mut().link();
+    assert_ne!(turned, before, "one finger did not turn the picture");
+    qp_tests::tap(&mut h, view);
+    qp_tests::tap(&mut h, view);
+    h.run_steps(2);
+    assert_eq!(
+        h.state_mut().link(),
+        before,
+        "a double tap did not reset the camera"
+    );
+}
