@@ -154,17 +154,6 @@ async function phoneTouch(page, check, width, height) {
     const changed = changedPixels(shot, decode(await page.screenshot())) / (shot.width * shot.height);
     assert(changed > 0.02, `${(changed * 100).toFixed(1)} % of the pixels changed`);
   });
-  await check("phone: a double tap on the picture resets the camera (real touch events)", async () => {
-    const [x, y, w, h] = (await widgets(page))["qp:picture"];
-    const at = [{ x: x + w / 2, y: y + h / 2 }];
-    assert(camera(await settledHash(page)) !== null, "the camera was not turned before");
-    for (let k = 0; k < 2; k++) {
-      await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: at });
-      await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
-    }
-    const after = await settledHash(page);
-    assert(camera(after) === null, `the camera stayed turned: ${after}`);
-  });
   await check("phone: a two-finger pinch zooms the view in, does not orbit, and does not zoom the page", async () => {
     const before = camera(await settledHash(page));
     const [x, y, w, h] = (await widgets(page))["qp:picture"];
@@ -178,6 +167,19 @@ async function phoneTouch(page, check, width, height) {
     const viewport = await page.evaluate(() => ({ scale: visualViewport.scale, x: scrollX, y: scrollY }));
     assert(viewport.scale === 1 && viewport.x === 0 && viewport.y === 0, `the page zoomed or scrolled: ${JSON.stringify(viewport)}`);
     assert(Math.abs(after[0] - before[0]) < 0.05 && Math.abs(after[1] - before[1]) < 0.05, `orbited: ${before} → ${after}`);
+  });
+  await check("phone: a double tap on the picture resets the camera (real touch events)", async () => {
+    const [x, y, w, h] = (await widgets(page))["qp:picture"];
+    const at = [{ x: x + w / 2, y: y + h / 2 }];
+    assert(camera(await settledHash(page)) !== null, "the camera was not turned before");
+    // At a finger's pace: awaited one by one, each event waits for a frame of the software
+    // GPU (about 250 ms here), and two taps 500 ms apart are two taps, not a double tap.
+    await Promise.all([0, 1].flatMap(() => [
+      cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: at }),
+      cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] }),
+    ]));
+    const after = await settledHash(page);
+    assert(camera(after) === null, `the camera stayed turned: ${after}`);
   });
   await check("phone: a tap closes and opens the controls sheet", async () => {
     const open = (await widgets(page))["qp:picture"];
@@ -220,7 +222,10 @@ async function phoneTouch(page, check, width, height) {
     }
   });
   await check("phone: a vertical swipe that starts on a number field scrolls the controls and changes no value", async () => {
+    // A fresh page, its controls scrolled to the top (the test before scrolled them).
     await page.evaluate(() => (location.hash = "#v=1&l=rotate&n=0.3,0.4,0.5"));
+    await page.reload();
+    await page.waitForFunction(() => Number(document.getElementById("qp-canvas").dataset.frames) > 2, null, { timeout: 60000 });
     const before = await settledHash(page);
     const [x, y, w, h] = await waitForWidget(page, "Axis N x");
     const from = [x + w / 2, y + h / 2];
