@@ -152,6 +152,8 @@ pub struct PlaygroundApp {
     opened: Option<(usize, String)>,
     /// Whether the embed shows its "open in the full playground" link (not in rendered files).
     open_full_link: bool,
+    /// The embed's corner links' width last frame (points), which the strip leaves them.
+    corner_width: f32,
     /// How an embed shows the lesson (from the link).
     embed_options: link::EmbedOptions,
     /// Whether the platform is full screen (`None`: it cannot be, e.g. a frame without
@@ -237,6 +239,7 @@ impl PlaygroundApp {
             recording_since: None,
             opened: None,
             open_full_link: true,
+            corner_width: 0.0,
             embed_options: link::EmbedOptions::default(),
             fullscreen: None,
             fullscreen_request: false,
@@ -960,10 +963,7 @@ impl PlaygroundApp {
                 .frame(frame)
                 .resizable(false)
                 .show(ui, |ui| {
-                    ui.horizontal_wrapped(|ui| {
-                        self.strip_ui(ui, s);
-                        self.corner_ui(ui, s);
-                    });
+                    ui.horizontal_wrapped(|ui| self.strip_ui(ui, s));
                 });
         }
         egui::CentralPanel::default()
@@ -1016,7 +1016,9 @@ impl PlaygroundApp {
                 .pivot(egui::Align2::RIGHT_BOTTOM)
                 .fixed_pos(picture.right_bottom() + egui::vec2(-8.0, -6.0))
                 .show(ui.ctx(), |ui| {
-                    ui.horizontal(|ui| self.corner_ui(ui, s));
+                    ui.horizontal(|ui| {
+                        self.corner_ui(ui, s);
+                    });
                 });
         }
         self.notes_ui(ui.ctx(), s);
@@ -1045,16 +1047,20 @@ impl PlaygroundApp {
         {
             self.command(Command::Step(1));
         }
+        // The slider with its value and name (about 130 points) and the corner's links (as
+        // wide as last frame) on the buttons' row; in a narrow frame, the links stay on the
+        // buttons' row and the slider takes a row of its own, so nothing wraps under it.
+        // (A wrapping row's available width is the whole row's: measure from the cursor.)
+        let left = |ui: &egui::Ui| ui.max_rect().right() - ui.cursor().min.x;
+        let one_row = left(ui) - self.corner_width >= 280.0;
+        if !one_row {
+            self.measured_corner_ui(ui, s);
+            ui.end_row();
+        }
         let label = self.lessons[self.current].timeline_label(s);
+        let corner = if one_row { self.corner_width } else { 0.0 };
         if let Some(timeline) = self.lessons[self.current].timeline_mut() {
-            // The slider with its value and name (about 130 points) on the buttons' row, or
-            // on a row of its own in a narrow frame.
-            // (A wrapping row's available width is the whole row's: measure from the cursor.)
-            let left = |ui: &egui::Ui| ui.max_rect().right() - ui.cursor().min.x;
-            if left(ui) < 280.0 {
-                ui.end_row();
-            }
-            ui.spacing_mut().slider_width = (left(ui) - 130.0).clamp(60.0, 480.0);
+            ui.spacing_mut().slider_width = (left(ui) - 130.0 - corner).clamp(60.0, 480.0);
             let end = timeline.end;
             crate::num::add(
                 ui,
@@ -1064,10 +1070,26 @@ impl PlaygroundApp {
                     .max_decimals(2),
             );
         }
+        if one_row {
+            self.measured_corner_ui(ui, s);
+        }
+    }
+
+    /// [`Self::corner_ui`], keeping its width for the next frame's strip.
+    fn measured_corner_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
+        let width = self
+            .corner_ui(ui, s)
+            .map_or(0.0, |r| r.width() + ui.spacing().item_spacing.x);
+        if (width - self.corner_width).abs() > 0.5 {
+            self.corner_width = width;
+            ui.ctx().request_repaint();
+        }
     }
 
     /// The full-screen button and the link to the full page, where the embed shows them.
-    fn corner_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
+    /// Returns the rectangle they take, if any.
+    fn corner_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) -> Option<egui::Rect> {
+        let mut taken: Option<egui::Rect> = None;
         if self.embed_options.fullscreen
             && let Some(on) = self.fullscreen
         {
@@ -1076,14 +1098,19 @@ impl PlaygroundApp {
             } else {
                 s.fullscreen_enter
             };
-            if self.button(ui, label).clicked() {
+            let button = self.button(ui, label);
+            if button.clicked() {
                 self.fullscreen_request = true;
             }
+            taken = Some(button.rect);
         }
         if self.open_full_link && self.embed_options.full_link {
             let full = self.share_url();
-            ui.add(egui::Hyperlink::from_label_and_url(s.open_full, full).open_in_new_tab(true));
+            let link = ui
+                .add(egui::Hyperlink::from_label_and_url(s.open_full, full).open_in_new_tab(true));
+            taken = Some(taken.map_or(link.rect, |r| r.union(link.rect)));
         }
+        taken
     }
 
     /// Reset (R: the opened link, else the defaults) and the lesson's defaults.

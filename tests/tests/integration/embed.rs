@@ -220,3 +220,52 @@ fn the_share_section_writes_the_embed_options_into_the_embed_code() {
     assert!(h.query_by_label(EN.open_full).is_none());
     assert_eq!(labels_starting(&h, "Q = ").len(), 1);
 }
+
+#[test]
+fn in_a_slide_s_frame_the_strip_keeps_the_full_page_link_on_its_row() {
+    let bottom = |h: &Harness<'static, PlaygroundApp>, label: &str| {
+        h.get_by_label(label)
+            .accesskit_node()
+            .bounding_box()
+            .map(|b| (b.y0, b.y1))
+            .expect(label)
+    };
+    let mut failures = Vec::new();
+    // The frames of the example decks and of a slide at half and full HD.
+    for size in [
+        (640.0, 360.0),
+        (960.0, 540.0),
+        (1280.0, 720.0),
+        (480.0, 270.0),
+    ] {
+        for lang in [Lang::En, Lang::Fr] {
+            let s = lang.strings();
+            let render_state = qp_tests::lavapipe_render_state();
+            let mut app = PlaygroundApp::new(lang, GpuInfo::install(&render_state));
+            app.set_embed(true);
+            app.set_fullscreen(Some(false));
+            let link = format!("v=1&l=rotate&lang={}&strip=1", lang.code());
+            assert!(app.apply_link(&link).is_empty());
+            let mut h = qp_tests::app_harness(app, size, render_state);
+            h.run_steps(3);
+            let play = bottom(&h, s.play);
+            let full = bottom(&h, s.open_full);
+            let screen = bottom(&h, s.fullscreen_enter);
+            if size == (640.0, 360.0)
+                && lang == Lang::Fr
+                && let Err(e) = h.try_snapshot_options(
+                    "embed_rotate_strip_fr_640",
+                    &qp_tests::snapshot_options(),
+                )
+            {
+                failures.push(e.to_string());
+            }
+            if full.0 > play.1 || screen.0 > play.1 || full.1 > f64::from(size.1) {
+                failures.push(format!(
+                    "{size:?} {lang:?}: Play {play:?}, Full screen {screen:?}, the full page {full:?}"
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
