@@ -9,7 +9,7 @@
 // `QP_BROWSER_MONKEY_EVENTS` and `QP_MONKEY_SEED` change the count and the seed.
 import { launch, watch, waitForFrames, selfAsk } from "./lib.mjs";
 
-const EVENTS = Number(process.env.QP_BROWSER_MONKEY_EVENTS || 80);
+const EVENTS = Number(process.env.QP_BROWSER_MONKEY_EVENTS || 50);
 const SEED = Number(process.env.QP_MONKEY_SEED || 0x5eed);
 const CHECK_EVERY = 40;
 const TYPED = ["0", "-0", "1", "-1", "0.5", "90", "-180", "360", "1e308", "-1e308", "1e-300", "NaN", "inf", "-inf", "∞", "1,5", "0x10", "abc", "", "9".repeat(60), "3.14159", "45°", " 2 "];

@@ -84,6 +84,22 @@ pub fn test_env(cmd: &mut Command) -> &mut Command {
         .env("WGPU_BACKEND", "vulkan")
 }
 
+/// Compiles the workspace's own crates with clippy's driver, which lints them (`-D warnings`)
+/// and builds them like rustc: one build gives the lints and the test binaries, where
+/// `cargo clippy` would first type-check every dependency a second time.
+fn linted(cmd: &mut Command) -> &mut Command {
+    let cargo = std::path::PathBuf::from(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    let driver = cargo
+        .parent()
+        .filter(|dir| !dir.as_os_str().is_empty())
+        .map_or_else(|| "clippy-driver".into(), |dir| dir.join("clippy-driver"));
+    // `CLIPPY_ARGS` is how `cargo clippy` hands its `-- …` arguments to the driver.
+    cmd.env("RUSTC_WORKSPACE_WRAPPER", driver).env(
+        "CLIPPY_ARGS",
+        "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__",
+    )
+}
+
 /// The whole test command.
 pub fn run() -> Result<(), String> {
     setup::ensure_test_tools()?;
@@ -91,16 +107,6 @@ pub fn run() -> Result<(), String> {
 
     let (ok, _) = run_capture(cargo().args(["fmt", "--all", "--check"]));
     tally.check("cargo fmt --check", ok);
-
-    let (ok, _) = run_capture(cargo().args([
-        "clippy",
-        "--workspace",
-        "--all-targets",
-        "--",
-        "-D",
-        "warnings",
-    ]));
-    tally.check("clippy (native)", ok);
 
     let (ok, _) = run_capture(cargo().args([
         "clippy",
@@ -127,11 +133,18 @@ pub fn run() -> Result<(), String> {
     );
     tally.check("cargo doc (no warnings)", ok);
 
-    // The native tests are built, then run while the page builds: the release build's
+    // The native tests are built with clippy's lints (every target, as `cargo clippy
+    // --all-targets` checks), then run while the page builds: the release build's
     // link-time optimisation and wasm-opt keep one core each, the longest tests one too.
-    let _ = run_capture(test_env(cargo().args(["test", "--workspace", "--no-run"])));
+    let (ok, _) = run_capture(linted(test_env(cargo().args([
+        "test",
+        "--workspace",
+        "--all-targets",
+        "--no-run",
+    ]))));
+    tally.check("clippy (native) and the tests' build", ok);
     let page = std::thread::spawn(web::build_dist);
-    let (ok, out) = run_capture(test_env(cargo().args(["test", "--workspace"])));
+    let (ok, out) = run_capture(linted(test_env(cargo().args(["test", "--workspace"]))));
     let (p, f) = libtest_counts(&out);
     tally.passed += p;
     tally.failed += f;
@@ -182,7 +195,7 @@ pub fn run() -> Result<(), String> {
             let (ok_match, out_match) = run_capture(
                 // `--workspace`, as above: `-p qp-tests` would unify features differently
                 // and rebuild half the graph (minutes on a clean run).
-                test_env(cargo().args([
+                linted(test_env(cargo().args([
                     "test",
                     "--workspace",
                     "--test",
@@ -190,7 +203,7 @@ pub fn run() -> Result<(), String> {
                     "--",
                     "--ignored",
                     "browser_match::",
-                ]))
+                ])))
                 .env("QP_BROWSER_SHOTS", &shots),
             );
             let (p, f) = libtest_counts(&out_match);
