@@ -282,7 +282,38 @@ pub fn slider<'a, Num: egui::emath::Numeric>(
 /// what was done below the field until the field's next change.
 pub fn add(ui: &mut egui::Ui, s: &Strings, widget: impl egui::Widget) -> egui::Response {
     LAST_TYPED.with(|last| last.borrow_mut().take());
+    // egui types into a field narrower than the button that showed its number (no unit, its
+    // text's width), which would move what follows on its row: while typing, the field keeps
+    // the width it was shown at. `key` is the same every frame for this call; the focused
+    // field is ours if it lay inside what this call drew the frame before.
+    let key = ui.next_auto_id();
+    let (rect_id, typing_id) = (key.with("drawn at"), key.with("typing width"));
+    let focused = ui.memory(egui::Memory::focused);
+    let drawn_at = ui.data(|d| d.get_temp::<egui::Rect>(rect_id));
+    let stored = ui.data(|d| d.get_temp::<(egui::Id, f32)>(typing_id));
+    let width = match (focused, stored) {
+        (Some(f), Some((id, w))) if f == id => Some(w),
+        (Some(f), _) => ui
+            .ctx()
+            .read_response(f)
+            .map(|shown| shown.rect)
+            .filter(|shown| drawn_at.is_some_and(|at| at.contains_rect(*shown)))
+            .map(|shown| {
+                ui.data_mut(|d| d.insert_temp(typing_id, (f, shown.width())));
+                shown.width()
+            }),
+        (None, _) => None,
+    };
+    if width.is_none() && stored.is_some() {
+        ui.data_mut(|d| d.remove::<(egui::Id, f32)>(typing_id));
+    }
+    let interact_size = ui.spacing().interact_size;
+    if let Some(width) = width {
+        ui.spacing_mut().interact_size.x = interact_size.x.max(width);
+    }
     let response = ui.add(widget);
+    ui.spacing_mut().interact_size = interact_size;
+    ui.data_mut(|d| d.insert_temp(rect_id, response.rect));
     crate::keep_focused_in_view(ui, &response);
     crate::touch::scroll_list_instead(ui, &response);
     let id = response.id.with("typed");

@@ -227,15 +227,7 @@ fn clicking_a_field_in_view_or_pressing_enter_in_it_moves_no_other_widget() {
                 for (when, after) in [("click", &clicked), ("Enter", &entered)] {
                     let shifted: Vec<String> = before
                         .iter()
-                        .filter(|(k, r)| {
-                            // A field being typed in is as wide as its text: its own row may
-                            // shift sideways by that; nothing moves up or down, no other row moves.
-                            let same_row = r.0[1] < rect.max.y as i32 && r.0[3] > rect.min.y as i32;
-                            let moved = |a: &[i32; 4]| {
-                                a[1] != r.0[1] || a[3] != r.0[3] || (!same_row && a != &r.0)
-                            };
-                            *k != field && after.get(*k).is_some_and(|a| moved(&a.0))
-                        })
+                        .filter(|(k, r)| *k != field && after.get(*k).is_some_and(|a| a.0 != r.0))
                         .map(|(k, r)| format!("{} {:?} -> {:?}", r.1, r.0, after[k].0))
                         .collect();
                     if !shifted.is_empty() {
@@ -253,4 +245,103 @@ fn clicking_a_field_in_view_or_pressing_enter_in_it_moves_no_other_widget() {
     }
     assert!(clicks >= 30, "only {clicks} fields in view were clicked");
     assert!(moved.is_empty(), "{}", moved.join("\n"));
+}
+
+/// Every text painted in the last frame: (its text, its rectangle, the rectangle it is clipped to).
+fn painted_texts(h: &Harness<'static, PlaygroundApp>) -> Vec<(String, egui::Rect, egui::Rect)> {
+    fn collect(
+        shape: &egui::Shape,
+        clip: egui::Rect,
+        out: &mut Vec<(String, egui::Rect, egui::Rect)>,
+    ) {
+        match shape {
+            egui::Shape::Text(text) => {
+                let rect = text.galley.rect.translate(text.pos.to_vec2());
+                out.push((text.galley.text().to_owned(), rect, clip));
+            }
+            egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| collect(s, clip, out)),
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    for clipped in &h.output().shapes {
+        collect(&clipped.shape, clipped.clip_rect, &mut out);
+    }
+    out
+}
+
+#[test]
+fn in_small_embeds_the_views_axis_letters_are_where_their_arrows_end_inside_the_view_and_clear_of_its_caption()
+ {
+    let mut found = Vec::new();
+    let mut letters_seen = 0;
+    // The page, a slide's frames, and the smallest embed that still shows the views side by side.
+    for (size, embed) in [
+        ((1280.0, 800.0), false),
+        ((1280.0, 720.0), true),
+        ((960.0, 540.0), true),
+        ((620.0, 400.0), true),
+        ((520.0, 380.0), true),
+    ] {
+        for lang in Lang::ALL {
+            let rs = qp_tests::lavapipe_render_state();
+            let mut app = PlaygroundApp::new(lang, GpuInfo::install(&rs));
+            app.set_embed(embed);
+            assert!(app.apply_link("v=1&l=interpolate&t=0.5").is_empty());
+            let mut h = qp_tests::app_harness(app, size, rs);
+            h.run_steps(3);
+            let s = lang.strings();
+            let names = [s.m_slerp, s.m_nlerp, s.m_lerp, s.m_euler, s.m_matrix];
+            let captions: Vec<egui::Rect> = h
+                .query_all(egui_kittest::kittest::by())
+                .filter(|n| {
+                    n.accesskit_node().role() == egui::Role::Label
+                        && n.accesskit_node()
+                            .value()
+                            .is_some_and(|v| names.contains(&v.as_str()))
+                })
+                .map(|n| n.rect())
+                .collect();
+            let at = format!(
+                "{} {}×{}{}",
+                lang.code(),
+                size.0,
+                size.1,
+                if embed { " embed" } else { "" }
+            );
+            if captions.len() != names.len() {
+                found.push(format!(
+                    "{at}: {} view captions, not {}",
+                    captions.len(),
+                    names.len()
+                ));
+                continue;
+            }
+            for (text, rect, clip) in painted_texts(&h) {
+                // The views' letters (not the side panel's small orientation pictures).
+                if !matches!(text.as_str(), "x" | "y" | "z") || clip.width() < 100.0 {
+                    continue;
+                }
+                letters_seen += 1;
+                // A letter held 10 points inside an edge stands in for an arrow that ends outside.
+                let held = rect.center().x - clip.min.x <= 10.5
+                    || clip.max.x - rect.center().x <= 10.5
+                    || rect.center().y - clip.min.y <= 10.5
+                    || clip.max.y - rect.center().y <= 10.5;
+                if !clip.contains_rect(rect) || held {
+                    found.push(format!("{at}: {text:?} at {rect:?} is held at or past the edge of its view {clip:?}"));
+                }
+                if let Some(caption) = captions.iter().find(|c| c.intersects(rect)) {
+                    found.push(format!(
+                        "{at}: {text:?} at {rect:?} is on a caption at {caption:?}"
+                    ));
+                }
+            }
+        }
+    }
+    assert!(
+        letters_seen >= 5 * 3 * 2 * 5,
+        "only {letters_seen} axis letters painted"
+    );
+    assert!(found.is_empty(), "{}", found.join("\n"));
 }

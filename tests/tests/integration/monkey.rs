@@ -4,7 +4,8 @@
 //! After every event: no panic, no `NaN` or `inf` in any text the AccessKit tree exposes or
 //! in the link, and the link written by the page reopens, without a note, as the same link.
 //! Every [`PICTURE_EVERY`] events the state reopened from its link must draw the same 3D view,
-//! pixel for pixel. A failure is shrunk to the shortest sequence of events that still fails.
+//! pixel for pixel, and show the same numbers in every field and slider. A failure is shrunk
+//! to the shortest sequence of events that still fails.
 //!
 //! `cargo xtask test` runs [`EVENTS_PER_LESSON`] events per lesson; `cargo xtask monkey
 //! --events N` runs N per lesson (`QP_MONKEY_EVENTS`) and `QP_MONKEY_SEED` changes the seed.
@@ -312,7 +313,8 @@ impl Monkey {
         Ok(())
     }
 
-    /// The 3D view of the state reopened from the link is the same as the monkey's, pixel for pixel.
+    /// The 3D view of the state reopened from the link is the same as the monkey's, pixel for
+    /// pixel, and its fields show the same numbers.
     fn check_picture(&mut self) -> Result<(), String> {
         let was_playing = self.h.state().is_playing();
         self.h.state_mut().set_playing(false);
@@ -348,6 +350,18 @@ impl Monkey {
         // The same scroll positions, open menus and focus: only the lesson's state is the link's.
         other.ctx.memory_mut(|m| *m = memory);
         other.run_steps(12);
+        // The fields show the state the picture is drawn from: a value refused or clamped in
+        // one of them must not stay there while the link (and the picture) holds another.
+        let (our_fields, their_fields) = (field_values(&self.h), field_values(&other));
+        for (id, (what, ours)) in &our_fields {
+            if let Some((_, theirs)) = their_fields.get(id)
+                && !theirs.same_as(ours)
+            {
+                return Err(format!(
+                    "{what} shows {ours}, and {theirs} once reopened from {link}"
+                ));
+            }
+        }
         let theirs = other.render().map_err(|e| format!("render: {e}"))?;
         let (_, their_central) = other.state().regions();
         self.h.state_mut().set_playing(was_playing);
@@ -390,6 +404,45 @@ impl Monkey {
         }
         Ok(())
     }
+}
+
+/// What a number field or slider shows: its text and its number.
+#[derive(Debug)]
+struct Shown(Option<String>, Option<f64>);
+
+impl Shown {
+    /// The same text and the same number (−0 is 0: both write "0").
+    fn same_as(&self, other: &Self) -> bool {
+        self.0 == other.0 && self.1 == other.1
+    }
+}
+
+impl std::fmt::Display for Shown {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{:?} ({:?})",
+            self.0.as_deref().unwrap_or_default(),
+            self.1
+        )
+    }
+}
+
+/// What each number field and slider shows, by AccessKit id, with its role and label.
+fn field_values(
+    h: &Harness<'static, PlaygroundApp>,
+) -> std::collections::BTreeMap<String, (String, Shown)> {
+    h.query_all(by())
+        .filter_map(|n| {
+            let node = n.accesskit_node();
+            let role = node.role();
+            (is_field(role) || role == egui::Role::Slider).then(|| {
+                let what = format!("{role:?} {:?}", node.label().unwrap_or_default());
+                let shown = Shown(node.value(), node.numeric_value());
+                (format!("{:?}", node.id()), (what, shown))
+            })
+        })
+        .collect()
 }
 
 /// Whether a text writes a float that is not a number or is infinite, as Rust prints them.
