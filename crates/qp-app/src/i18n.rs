@@ -304,6 +304,10 @@ pub struct Strings {
     pub quality_full: &'static str,
     pub quality_reduced: &'static str,
     pub quality_reduced_software: &'static str,
+    /// `{ms}`: the median time between animated frames that lowered the quality.
+    pub quality_reduced_slow: &'static str,
+    /// `{ms}`: the median time between animated frames that raised the quality again.
+    pub quality_full_fast: &'static str,
     pub quality_toggle: &'static str,
     pub ex_m_scalar_last: &'static str,
     pub ex_kind_ghost: &'static str,
@@ -844,6 +848,8 @@ pub const EN: Strings = Strings {
     quality_full: "full",
     quality_reduced: "reduced",
     quality_reduced_software: "reduced — software rendering",
+    quality_reduced_slow: "reduced — slow frames (median {ms} ms, under 25 per second)",
+    quality_full_fast: "full — fast frames (median {ms} ms)",
     quality_toggle: "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)",
     ex_m_scalar_last: "The scalar is written last, as (x, y, z, w): here the fields are 1, i, j, k, scalar first.",
     ex_kind_ghost: "reach the ghost",
@@ -1289,6 +1295,8 @@ pub const FR: Strings = Strings {
     quality_full: "complète",
     quality_reduced: "réduite",
     quality_reduced_software: "réduite — rendu logiciel",
+    quality_reduced_slow: "réduite — images lentes (médiane {ms}\u{a0}ms, moins de 25 par seconde)",
+    quality_full_fast: "complète — images rapides (médiane {ms}\u{a0}ms)",
     quality_toggle: "Qualité réduite\u{a0}: sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)",
     ex_m_scalar_last: "Le scalaire est écrit en dernier, comme (x, y, z, w)\u{a0}: ici les champs sont 1, i, j, k, scalaire d'abord.",
     ex_kind_ghost: "rejoindre le fantôme",

@@ -11,6 +11,7 @@ pub mod layout;
 pub mod lessons;
 pub mod link;
 pub mod num;
+pub mod pace;
 pub mod plot;
 mod share;
 mod shortcuts;
@@ -169,6 +170,8 @@ pub struct PlaygroundApp {
     /// The reader's (or the link's `fast`) choice of quality: `Some(true)` reduced,
     /// `Some(false)` full, `None` as the adapter suggests.
     quality_choice: Option<bool>,
+    /// The time between animated frames, which overrules the adapter's name (see [`pace`]).
+    pace: pace::Pace,
     /// The host (eframe) clears the window to [`PlaygroundApp::clear_color`] before each frame,
     /// so the window's background needs no fill of its own.
     host_clears: bool,
@@ -246,6 +249,7 @@ impl PlaygroundApp {
             large_text: false,
             adaptive_quality: false,
             quality_choice: None,
+            pace: pace::Pace::default(),
             host_clears: false,
             draw_scenes: true,
             text_style_applied: None,
@@ -402,7 +406,8 @@ impl PlaygroundApp {
             .then(|| visuals.panel_fill.to_normalized_gamma_f32())
     }
 
-    /// Lowers the 3D views' quality when the adapter draws in software (see [`GpuInfo`]).
+    /// Chooses the 3D views' quality by itself: reduced when the adapter draws in software
+    /// (see [`GpuInfo`]), then as the animated frames' pace says (see [`pace`]).
     pub fn set_adaptive_quality(&mut self, on: bool) {
         self.adaptive_quality = on;
     }
@@ -410,8 +415,13 @@ impl PlaygroundApp {
     /// Whether the 3D views are drawn with reduced quality (no MSAA, half resolution, coarse meshes).
     #[must_use]
     pub fn reduced_quality(&self) -> bool {
-        self.quality_choice
-            .unwrap_or(self.adaptive_quality && self.gpu.software)
+        self.quality_choice.unwrap_or_else(|| {
+            self.adaptive_quality
+                && self
+                    .pace
+                    .verdict()
+                    .map_or(self.gpu.software, pace::Verdict::reduced)
+        })
     }
 
     /// The share-link fragment of the current state (without `#`); see [`link`].
@@ -669,6 +679,17 @@ impl PlaygroundApp {
         };
         let moving = self.lessons[self.current].tick(&cx);
         self.moving = moving;
+        if self.adaptive_quality && self.quality_choice.is_none() {
+            let time = ui.input(|i| i.time);
+            let animating = moving && self.draw_scenes && cx.has_renderer;
+            if self
+                .pace
+                .frame(time, animating, self.gpu.software)
+                .is_some()
+            {
+                ui.ctx().request_repaint();
+            }
+        }
         let shot = self.screenshot.lock().ok().and_then(|mut s| s.take());
         if let Some(image) = shot {
             self.export = Some(Export::Png(crop(
@@ -855,10 +876,22 @@ impl PlaygroundApp {
                 let reduced = self.reduced_quality();
                 let msaa = if reduced { 1 } else { self.gpu.msaa };
                 ui.small(format!("{} {msaa}×", s.tag(s.msaa)));
-                let value = match (reduced, self.gpu.software) {
-                    (false, _) => s.quality_full,
-                    (true, true) => s.quality_reduced_software,
-                    (true, false) => s.quality_reduced,
+                let verdict = self
+                    .pace
+                    .verdict()
+                    .filter(|_| self.adaptive_quality && self.quality_choice.is_none());
+                let value = match (reduced, verdict) {
+                    (false, Some(v)) => s
+                        .quality_full_fast
+                        .replace("{ms}", &num::fixed(s, v.median_ms(), 0)),
+                    (true, Some(v)) => s
+                        .quality_reduced_slow
+                        .replace("{ms}", &num::fixed(s, v.median_ms(), 0)),
+                    (false, None) => s.quality_full.to_owned(),
+                    (true, None) if self.gpu.software && self.quality_choice.is_none() => {
+                        s.quality_reduced_software.to_owned()
+                    }
+                    (true, None) => s.quality_reduced.to_owned(),
                 };
                 ui.small(format!("{} {value}", s.tag(s.quality)));
                 let mut chosen = reduced;

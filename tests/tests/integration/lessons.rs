@@ -982,6 +982,89 @@ fn software_rendering_lowers_the_quality_which_the_reader_and_the_link_can_overr
     assert_eq!(samples(&render_state), Some(1));
 }
 
+/// The rotate lesson, playing, with automatic quality, in a harness whose frames are `dt` apart.
+fn paced(gpu_software: bool, dt: f32) -> (Harness<'static, PlaygroundApp>, egui_wgpu::RenderState) {
+    let render_state = qp_tests::lavapipe_render_state();
+    let mut gpu = GpuInfo::install(&render_state);
+    // As WebKit names every adapter "Apple GPU", a software one too.
+    gpu.software = gpu_software;
+    let mut app = PlaygroundApp::new(Lang::En, gpu);
+    assert!(app.select_lesson("rotate"));
+    app.set_lesson_list(false);
+    app.set_adaptive_quality(true);
+    app.set_playing(true);
+    let h = Harness::builder()
+        .with_size(egui::vec2(1000.0, 1100.0))
+        .with_step_dt(dt)
+        .with_context_setup(qp_app::setup_context)
+        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(
+            render_state.clone(),
+        ))
+        .build_ui_state(|ui, app: &mut PlaygroundApp| app.ui(ui), app);
+    (h, render_state)
+}
+
+#[test]
+fn slow_frames_lower_the_quality_of_an_adapter_named_as_hardware_and_the_panel_says_why() {
+    let s = &qp_app::i18n::EN;
+    let (mut h, render_state) = paced(false, 0.050);
+    h.run_steps(30);
+    assert!(
+        !h.state().reduced_quality(),
+        "1.5 s of play is not yet judged"
+    );
+    assert_eq!(
+        texts_with(&h, &format!("{} {}", s.tag(s.quality), s.quality_full)).len(),
+        1
+    );
+    h.run_steps(15);
+    assert!(h.state().reduced_quality(), "frames 50 ms apart for 2 s");
+    let said = s.quality_reduced_slow.replace("{ms}", "50");
+    assert_eq!(
+        texts_with(&h, &format!("{} {said}", s.tag(s.quality))).len(),
+        1
+    );
+    h.render().expect("a frame");
+    let samples = render_state
+        .renderer
+        .read()
+        .callback_resources
+        .get::<qp_render::ViewportRenderer>()
+        .map(qp_render::ViewportRenderer::sample_count);
+    assert_eq!(samples, Some(1), "no MSAA");
+    assert!(
+        !h.state_mut().link().contains("fast="),
+        "automatic: not in the link"
+    );
+    // The link's choice still decides.
+    assert!(
+        h.state_mut()
+            .apply_link("v=1&l=rotate&p=1&fast=0")
+            .is_empty()
+    );
+    h.run_steps(45);
+    assert!(!h.state().reduced_quality());
+    assert_eq!(
+        texts_with(&h, &format!("{} {}", s.tag(s.quality), s.quality_full)).len(),
+        1
+    );
+}
+
+#[test]
+fn fast_frames_raise_the_quality_a_software_adapter_s_name_lowered() {
+    let s = &qp_app::i18n::EN;
+    let (mut h, _render_state) = paced(true, 1.0 / 60.0);
+    h.run_steps(2);
+    assert!(h.state().reduced_quality());
+    h.run_steps(130);
+    assert!(!h.state().reduced_quality(), "frames 17 ms apart for 2 s");
+    let said = s.quality_full_fast.replace("{ms}", "17");
+    assert_eq!(
+        texts_with(&h, &format!("{} {said}", s.tag(s.quality))).len(),
+        1
+    );
+}
+
 /// The sizes (points, rounded to 0.01) of every text painted in the last frame, widgets' and
 /// the lessons' own (letters in the views, view titles), found in the shapes themselves.
 fn painted_text_sizes(h: &Harness<'static, PlaygroundApp>) -> std::collections::BTreeSet<u32> {
