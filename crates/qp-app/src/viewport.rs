@@ -175,8 +175,116 @@ pub fn show(
     id: u64,
     size: egui::Vec2,
     camera: &mut OrbitCamera,
-    mut scene: Scene,
+    scene: Scene,
 ) -> egui::Response {
+    View::new(s, id, size).show(ui, camera, scene)
+}
+
+/// A view about to be shown: [`show`], with options.
+pub struct View<'a> {
+    s: &'a Strings,
+    id: u64,
+    size: egui::Vec2,
+    caption: Option<(&'a str, egui::Color32, f32)>,
+}
+
+impl<'a> View<'a> {
+    /// A view filling `size`; `id` distinguishes views that are on screen together.
+    #[must_use]
+    pub fn new(s: &'a Strings, id: u64, size: egui::Vec2) -> Self {
+        Self {
+            s,
+            id,
+            size,
+            caption: None,
+        }
+    }
+
+    /// A caption in `colour`, in a band `band` points high above the picture (see
+    /// [`caption_band`]), for the small views of a grid: nothing is drawn under the caption,
+    /// and the picture is framed so that the scene's labels, and the arrows they name, stay
+    /// inside it from every direction at the camera's default distance.
+    #[must_use]
+    pub fn caption(mut self, text: &'a str, colour: egui::Color32, band: f32) -> Self {
+        self.caption = Some((text, colour, band));
+        self
+    }
+
+    /// Adds the view; its response.
+    pub fn show(self, ui: &mut egui::Ui, camera: &mut OrbitCamera, scene: Scene) -> egui::Response {
+        let Some((text, colour, band)) = self.caption else {
+            // A lesson may write a caption in the view's top-left corner: labels stay below it.
+            let label_top = 34.0 * crate::style::text_scale(ui.ctx());
+            return show_framed(ui, &self, camera, scene, 1.0, label_top);
+        };
+        let band = band.min(self.size.y * 0.5);
+        let (band_rect, _) =
+            ui.allocate_exact_size(egui::vec2(self.size.x, band), egui::Sense::hover());
+        let mut band_ui =
+            ui.new_child(egui::UiBuilder::new().max_rect(band_rect.shrink2(CAPTION_MARGIN)));
+        band_ui.add(
+            egui::Label::new(
+                egui::RichText::new(text)
+                    .font(caption_font(ui.ctx()))
+                    .color(colour),
+            )
+            .wrap(),
+        );
+        let picture = Self {
+            size: egui::vec2(self.size.x, (self.size.y - band).max(1.0)),
+            ..self
+        };
+        // The labels' own half-height, and a little air, kept clear of the picture's edges.
+        let label_half = 0.5 * label_font(ui.ctx()).size + 4.0;
+        let margin = (label_half / (0.5 * picture.size.min_elem().max(1.0))).min(0.4);
+        let radius = scene
+            .labels
+            .iter()
+            .map(|l| l.position.length())
+            .fold(0.0, f32::max);
+        let default = OrbitCamera::default();
+        let fit = default.fit_distance(radius, margin) / default.distance;
+        show_framed(ui, &picture, camera, scene, fit.max(1.0), CAPTION_MARGIN.y)
+    }
+}
+
+/// The height of the band [`View::caption`] needs for the longest of `captions` in views
+/// `width` points wide (wrapped, never cut).
+#[must_use]
+pub fn caption_band(ui: &egui::Ui, width: f32, captions: &[&str]) -> f32 {
+    let font = caption_font(ui.ctx());
+    let wrap = (width - 2.0 * CAPTION_MARGIN.x).max(1.0);
+    let tallest = captions
+        .iter()
+        .map(|text| {
+            ui.fonts_mut(|f| {
+                f.layout((*text).to_owned(), font.clone(), egui::Color32::WHITE, wrap)
+                    .size()
+                    .y
+            })
+        })
+        .fold(0.0, f32::max);
+    tallest + 2.0 * CAPTION_MARGIN.y
+}
+
+/// Room around a caption in its band, points.
+const CAPTION_MARGIN: egui::Vec2 = egui::vec2(10.0, 5.0);
+
+fn caption_font(ctx: &egui::Context) -> egui::FontId {
+    crate::style::view_font(ctx, 15.0)
+}
+
+/// The view, the picture seen from `zoom_out` times the camera's distance, labels kept
+/// `label_top` points below the picture's top edge.
+fn show_framed(
+    ui: &mut egui::Ui,
+    view: &View<'_>,
+    camera: &mut OrbitCamera,
+    mut scene: Scene,
+    zoom_out: f32,
+    label_top: f32,
+) -> egui::Response {
+    let View { s, id, size, .. } = *view;
     let sense = sense(ui);
     let (rect, response) = ui.allocate_exact_size(size, sense);
     let label = s.viewport;
@@ -211,7 +319,11 @@ pub fn show(
     if response.double_clicked() {
         *camera = OrbitCamera::default();
     }
-    scene.camera = *camera;
+    let seen_from = OrbitCamera {
+        distance: camera.distance * zoom_out,
+        ..*camera
+    };
+    scene.camera = seen_from;
     let labels = std::mem::take(&mut scene.labels);
     let reduced: bool = ui.data(|d| d.get_temp(reduced_id())).unwrap_or(false);
     let ppp = ui.ctx().pixels_per_point() * if reduced { REDUCED_SCALE } else { 1.0 };
@@ -231,7 +343,7 @@ pub fn show(
             },
         ));
     }
-    paint_labels(ui, rect, camera, &labels);
+    paint_labels(ui, rect, &seen_from, &labels, label_top);
     let touch_screen = ui.input(egui::InputState::has_touch_screen);
     if touch_screen && crate::touch::in_a_list(ui) && !armed && sense.senses_drag() {
         ui.painter_at(rect).text(
@@ -245,27 +357,32 @@ pub fn show(
     response.on_hover_text(s.viewport_hint)
 }
 
+fn label_font(ctx: &egui::Context) -> egui::FontId {
+    crate::style::view_font(ctx, crate::style::BODY_SIZE + 3.0)
+}
+
 /// The scene's labels over the picture, each at its point's projection (in front of the camera only).
 fn paint_labels(
     ui: &egui::Ui,
     rect: egui::Rect,
     camera: &OrbitCamera,
     labels: &[qp_render::Label],
+    top: f32,
 ) {
     // Room for a label inside the margins below; a frame hidden by its slide has none.
     if rect.width() < 40.0 || rect.height() < 60.0 {
         return;
     }
     let painter = ui.painter_at(rect);
-    let font = crate::style::view_font(ui.ctx(), crate::style::BODY_SIZE + 3.0);
+    let font = label_font(ui.ctx());
     for label in labels {
         let Some([x, y]) = camera.project(label.position, rect.aspect_ratio()) else {
             continue;
         };
         let at = rect.center() + egui::vec2(x * rect.width(), -y * rect.height()) * 0.5;
-        // Kept whole inside the view, below the row where lessons write a view's caption.
+        // Kept whole inside the view, below the row where a lesson may write a caption.
         let at = at.clamp(
-            rect.min + egui::vec2(10.0, 34.0 * crate::style::text_scale(ui.ctx())),
+            rect.min + egui::vec2(10.0, top.max(10.0)),
             rect.max - egui::vec2(10.0, 10.0),
         );
         let [r, g, b, _] = label.tint;

@@ -192,6 +192,17 @@ impl OrbitCamera {
         Mat4::perspective(fov, aspect, 0.05, far).mul(&view)
     }
 
+    /// The distance at which a ball of `radius` (world units) about the origin fits any view
+    /// seen from any direction, a `margin` (a fraction of the view's half-size, in [0, 0.9])
+    /// kept clear along its edges. Narrow views widen their vertical field (see
+    /// [`Self::clip_from_world`]), so the view's aspect does not matter.
+    #[must_use]
+    pub fn fit_distance(&self, radius: f32, margin: f32) -> f32 {
+        let half = (0.5 * self.fov_y).tan() * (1.0 - margin.clamp(0.0, 0.9));
+        // The ball's outline, seen from `d`, reaches tan(asin(r / d)) = r / √(d² − r²).
+        radius.max(0.0) * (1.0 + 1.0 / (half * half)).sqrt()
+    }
+
     /// Where a world point lands in a viewport of this aspect, in normalised device coordinates
     /// (x right and y up, both in [−1, 1] when visible); `None` behind the camera.
     #[must_use]
@@ -287,6 +298,43 @@ impl Scene {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_ball_at_its_fit_distance_stays_inside_the_margin_from_every_direction_and_aspect() {
+        let (radius, margin) = (1.9, 0.15);
+        for aspect in [0.4, 1.0, 1.6, 3.0] {
+            for k in 0..24 {
+                let camera = OrbitCamera {
+                    yaw: k as f32 * 0.27 - 3.1,
+                    pitch: (k as f32 * 0.13).sin() * OrbitCamera::PITCH_LIMIT,
+                    ..OrbitCamera::default()
+                };
+                let camera = OrbitCamera {
+                    distance: camera.fit_distance(radius, margin),
+                    ..camera
+                };
+                let mut widest: f32 = 0.0;
+                for i in 0..400 {
+                    // Points spread over the ball's surface (a Fibonacci sphere).
+                    let z = 1.0 - 2.0 * (i as f32 + 0.5) / 400.0;
+                    let a = i as f32 * 2.399_963;
+                    let r = (1.0 - z * z).sqrt();
+                    let p = Vec3::new(r * a.cos(), r * a.sin(), z) * radius;
+                    let [x, y] = camera.project(p, aspect).expect("in front");
+                    widest = widest.max(x.abs()).max(y.abs());
+                }
+                assert!(
+                    widest <= 1.0 - margin + 1e-4,
+                    "aspect {aspect}, k {k}: {widest}"
+                );
+                // And not much smaller than it may be: the fit is tight from some direction.
+                assert!(
+                    widest > 1.0 - margin - 0.08,
+                    "aspect {aspect}, k {k}: {widest}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn the_view_basis_is_orthonormal_right_handed_and_matches_the_view_matrix() {

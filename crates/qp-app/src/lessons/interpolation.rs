@@ -524,19 +524,17 @@ impl Lesson for InterpolationLesson {
         }
         let origin = ui.cursor().min;
         let mut camera = self.camera;
+        // One band height for all, so that the pictures of a row line up.
+        let names: Vec<&str> = methods.iter().map(|m| m.name(cx.s)).collect();
+        let band = viewport::caption_band(ui, cell.x, &names);
         for (k, &m) in methods.iter().enumerate() {
             let pos = origin + egui::vec2((k % cols) as f32 * cell.x, (k / cols) as f32 * cell.y);
             let rect = egui::Rect::from_min_size(pos, cell);
             let scene = self.method_scene(&[m], t);
             let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
-            let response = viewport::show(&mut child, cx.s, k as u64, cell, &mut camera, scene);
-            child.painter().text(
-                response.rect.left_top() + egui::vec2(10.0, 8.0),
-                egui::Align2::LEFT_TOP,
-                m.name(cx.s),
-                crate::style::view_font(child.ctx(), 15.0),
-                m.color(),
-            );
+            viewport::View::new(cx.s, k as u64, cell)
+                .caption(m.name(cx.s), m.color(), band)
+                .show(&mut child, &mut camera, scene);
         }
         self.camera = camera;
         ui.allocate_rect(
