@@ -138,13 +138,23 @@ impl Lesson for AlgebraLesson {
                     egui::Grid::new("unit_table")
                         .spacing([6.0, 6.0])
                         .show(ui, |ui| {
-                            ui.strong("·");
+                            // The headings as large as the cells: read from the back of a room.
+                            let heading = |ui: &mut egui::Ui, text: &str| {
+                                ui.vertical_centered(|ui| {
+                                    ui.label(egui::RichText::new(text).strong().size(18.0 * k));
+                                });
+                            };
+                            heading(ui, "·");
                             for u in Unit::ALL {
-                                ui.strong(u.symbol());
+                                heading(ui, u.symbol());
                             }
                             ui.end_row();
                             for (r, row) in UNIT_TABLE.iter().enumerate() {
-                                ui.strong(Unit::ALL[r].symbol());
+                                // Centred on its row, as the cells are.
+                                ui.horizontal_centered(|ui| {
+                                    let text = egui::RichText::new(Unit::ALL[r].symbol());
+                                    ui.label(text.strong().size(18.0 * k));
+                                });
                                 for (c, &(sign, u)) in row.iter().enumerate() {
                                     let text =
                                         egui::RichText::new(signed(sign, u)).monospace().size(18.0 * k);
