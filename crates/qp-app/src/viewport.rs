@@ -213,9 +213,8 @@ impl<'a> View<'a> {
     /// Adds the view; its response.
     pub fn show(self, ui: &mut egui::Ui, camera: &mut OrbitCamera, scene: Scene) -> egui::Response {
         let Some((text, colour, band)) = self.caption else {
-            // A lesson may write a caption in the view's top-left corner: labels stay below it.
-            let label_top = 34.0 * crate::style::text_scale(ui.ctx());
-            return show_framed(ui, &self, camera, scene, 1.0, label_top);
+            let fit = fit(ui.ctx(), self.size, &scene);
+            return show_framed(ui, &self, camera, scene, fit, 0.0);
         };
         let band = band.min(self.size.y * 0.5);
         let (band_rect, _) =
@@ -234,18 +233,24 @@ impl<'a> View<'a> {
             size: egui::vec2(self.size.x, (self.size.y - band).max(1.0)),
             ..self
         };
-        // The labels' own half-height, and a little air, kept clear of the picture's edges.
-        let label_half = 0.5 * label_font(ui.ctx()).size + 4.0;
-        let margin = (label_half / (0.5 * picture.size.min_elem().max(1.0))).min(0.4);
-        let radius = scene
-            .labels
-            .iter()
-            .map(|l| l.position.length())
-            .fold(0.0, f32::max);
-        let default = OrbitCamera::default();
-        let fit = default.fit_distance(radius, margin) / default.distance;
-        show_framed(ui, &picture, camera, scene, fit.max(1.0), CAPTION_MARGIN.y)
+        let fit = fit(ui.ctx(), picture.size, &scene);
+        show_framed(ui, &picture, camera, scene, fit, 0.0)
     }
+}
+
+/// How much farther than the camera's distance a view of `size` is seen from, so that the
+/// scene's labels (and the arrows they name) stay inside it from every direction at the
+/// default distance, with room for the letters themselves (at least 1).
+fn fit(ctx: &egui::Context, size: egui::Vec2, scene: &Scene) -> f32 {
+    let label_half = 0.5 * label_font(ctx).size + 4.0;
+    let margin = (label_half / (0.5 * size.min_elem().max(1.0))).min(0.4);
+    let radius = scene
+        .labels
+        .iter()
+        .map(|l| l.position.length())
+        .fold(0.0, f32::max);
+    let default = OrbitCamera::default();
+    (default.fit_distance(radius, margin) / default.distance).max(1.0)
 }
 
 /// The height of the band [`View::caption`] needs for the longest of `captions` in views
@@ -274,8 +279,8 @@ fn caption_font(ctx: &egui::Context) -> egui::FontId {
     crate::style::view_font(ctx, 15.0)
 }
 
-/// The view, the picture seen from `zoom_out` times the camera's distance, labels kept
-/// `label_top` points below the picture's top edge.
+/// The view, the picture seen from `zoom_out` times the camera's distance, labels kept at
+/// least `label_top` points below the picture's top edge.
 fn show_framed(
     ui: &mut egui::Ui,
     view: &View<'_>,
@@ -380,7 +385,7 @@ fn paint_labels(
             continue;
         };
         let at = rect.center() + egui::vec2(x * rect.width(), -y * rect.height()) * 0.5;
-        // Kept whole inside the view, below the row where a lesson may write a caption.
+        // Kept whole inside the view (captions are above it, see `View::caption`).
         let at = at.clamp(
             rect.min + egui::vec2(10.0, top.max(10.0)),
             rect.max - egui::vec2(10.0, 10.0),

@@ -317,19 +317,10 @@ fn in_small_embeds_the_views_axis_letters_are_where_their_arrows_end_inside_the_
                 ));
                 continue;
             }
-            for (text, rect, clip) in painted_texts(&h) {
-                // The views' letters (not the side panel's small orientation pictures).
-                if !matches!(text.as_str(), "x" | "y" | "z") || clip.width() < 100.0 {
-                    continue;
-                }
+            for (text, rect, clip) in view_letters(&h, size) {
                 letters_seen += 1;
-                // A letter held 10 points inside an edge stands in for an arrow that ends outside.
-                let held = rect.center().x - clip.min.x <= 10.5
-                    || clip.max.x - rect.center().x <= 10.5
-                    || rect.center().y - clip.min.y <= 10.5
-                    || clip.max.y - rect.center().y <= 10.5;
-                if !clip.contains_rect(rect) || held {
-                    found.push(format!("{at}: {text:?} at {rect:?} is held at or past the edge of its view {clip:?}"));
+                if let Some(problem) = held_letter(&text, rect, clip) {
+                    found.push(format!("{at}: {problem}"));
                 }
                 if let Some(caption) = captions.iter().find(|c| c.intersects(rect)) {
                     found.push(format!(
@@ -343,5 +334,58 @@ fn in_small_embeds_the_views_axis_letters_are_where_their_arrows_end_inside_the_
         letters_seen >= 5 * 3 * 2 * 5,
         "only {letters_seen} axis letters painted"
     );
+    assert!(found.is_empty(), "{}", found.join("\n"));
+}
+
+/// The axis letters of the views in sight (not the side panel's small orientation pictures,
+/// not a view scrolled out of the window): (letter, its rectangle, its view's).
+fn view_letters(
+    h: &Harness<'static, PlaygroundApp>,
+    window: (f32, f32),
+) -> Vec<(String, egui::Rect, egui::Rect)> {
+    let window = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(window.0, window.1));
+    painted_texts(h)
+        .into_iter()
+        .filter(|(text, _, clip)| {
+            matches!(text.as_str(), "x" | "y" | "z")
+                && clip.width() >= 100.0
+                && clip.height() >= 60.0
+                && window.contains_rect(*clip)
+        })
+        .collect()
+}
+
+/// A letter held 10 points inside an edge of its view stands for an arrow that ends outside.
+fn held_letter(text: &str, rect: egui::Rect, clip: egui::Rect) -> Option<String> {
+    let c = rect.center();
+    let held = c.x - clip.min.x <= 10.5
+        || clip.max.x - c.x <= 10.5
+        || c.y - clip.min.y <= 10.5
+        || clip.max.y - c.y <= 10.5;
+    (held || !clip.contains_rect(rect))
+        .then(|| format!("{text:?} at {rect:?} is held at or past the edge of its view {clip:?}"))
+}
+
+#[test]
+fn in_every_lesson_s_embed_down_to_320x200_the_axis_letters_are_where_their_arrows_end() {
+    let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
+    let (mut found, mut seen) = (Vec::new(), 0);
+    for size in [(620.0, 400.0), (480.0, 300.0), (320.0, 200.0)] {
+        for id in &ids {
+            let rs = qp_tests::lavapipe_render_state();
+            let mut app = PlaygroundApp::new(Lang::En, GpuInfo::install(&rs));
+            app.set_embed(true);
+            assert!(app.select_lesson(id));
+            let mut h = qp_tests::app_harness(app, size, rs);
+            h.run_steps(3);
+            for (text, rect, clip) in view_letters(&h, size) {
+                seen += 1;
+                if let Some(problem) = held_letter(&text, rect, clip) {
+                    found.push(format!("{id} {}×{}: {problem}", size.0, size.1));
+                }
+            }
+        }
+    }
+    assert!(seen >= 3 * 6 * 3, "only {seen} axis letters in sight");
     assert!(found.is_empty(), "{}", found.join("\n"));
 }

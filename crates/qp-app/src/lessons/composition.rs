@@ -394,6 +394,7 @@ impl Lesson for CompositionLesson {
         } else {
             egui::Layout::top_down(egui::Align::Min)
         };
+        let band = viewport::caption_band(ui, half.x, &[&caption_forward, &caption_backward]);
         ui.with_layout(layout, |ui| {
             ui.spacing_mut().item_spacing = egui::Vec2::ZERO;
             for (k, (order, caption)) in [(forward, caption_forward), (backward, caption_backward)]
@@ -403,15 +404,12 @@ impl Lesson for CompositionLesson {
             {
                 let scene = self.scene(&order, t);
                 let camera = if self.unlinked { k } else { 0 };
-                let response =
-                    viewport::show(ui, cx.s, k as u64, half, &mut self.cameras[camera], scene);
-                ui.painter().text(
-                    response.rect.left_top() + egui::vec2(10.0, 8.0),
-                    egui::Align2::LEFT_TOP,
-                    caption,
-                    crate::style::view_font(ui.ctx(), 15.0),
-                    egui::Color32::WHITE,
-                );
+                // Each view in a column of its own: the caption's band above the picture.
+                ui.allocate_ui_with_layout(half, egui::Layout::top_down(egui::Align::Min), |ui| {
+                    viewport::View::new(cx.s, k as u64, half)
+                        .caption(&caption, egui::Color32::WHITE, band)
+                        .show(ui, &mut self.cameras[camera], scene);
+                });
             }
         });
     }
