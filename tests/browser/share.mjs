@@ -182,8 +182,9 @@ export async function shareSuite(URL_BASE, check) {
         assert(size.cw === w && size.ch === h, `canvas ${size.cw}x${size.ch}`);
         const shot = await still(page);
         const bg = pixel(shot, 2, Math.floor(h / 2));
-        // The left quarter is 3D view (a side panel would be a flat panel colour there).
-        const left = coverage(shot, [0, 0, 0.25, 0.7], [27, 27, 27], 2);
+        // The left quarter, below the views' caption band, is 3D view (a side panel would be
+        // a flat panel colour there).
+        const left = coverage(shot, [0, 0.2, 0.25, 0.7], [27, 27, 27], 2);
         assert(left > 0.9, `left quarter looks like a panel (${left}, ${bg})`);
         assert(coverage(shot, [0.2, 0.1, 0.8, 0.9], bg) > 0.02, "nothing drawn in the middle");
         await page.close();

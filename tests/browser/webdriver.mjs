@@ -1,5 +1,5 @@
 // A W3C WebDriver client for WebKitGTK (Debian's WebKitWebDriver driving MiniBrowser), over
-// plain HTTP: no dependency. Used by webkit-loads.mjs and webkit-fps.mjs.
+// plain HTTP: no dependency. Used by loads.mjs and webkit-fps.mjs.
 // Env: QP_WEBKIT_DRIVER, QP_MINIBROWSER (the binaries), QP_DRIVER_LOG (the driver's output).
 import { spawn } from "node:child_process";
 import fs from "node:fs";

@@ -4,8 +4,8 @@
 
 /// A median frame above this lowers the quality, in seconds (under 25 frames per second).
 pub const SLOW_FRAME: f64 = 0.040;
-/// A median frame below this, at the reduced quality an adapter's name chose, raises it
-/// again, in seconds (50 frames per second or more: full quality has room).
+/// A median frame below this, at the reduced quality slow frames chose, raises it again
+/// once, in seconds (50 frames per second or more: full quality may have room).
 pub const FAST_FRAME: f64 = 0.020;
 /// How long the views animate before the frames are judged, in seconds.
 pub const WINDOW: f64 = 2.0;
@@ -15,12 +15,12 @@ const GAP: f64 = 0.5;
 /// What the frames said.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Verdict {
-    /// Slow at full quality: reduced from then on.
+    /// Slow at full quality: reduced.
     Slow {
         /// The median time between frames, in seconds.
         median: f64,
     },
-    /// Fast at the reduced quality the adapter's name chose: full again.
+    /// Fast at the reduced quality slow frames chose: full again.
     Fast {
         /// The median time between frames, in seconds.
         median: f64,
@@ -50,16 +50,22 @@ pub struct Pace {
     intervals: Vec<f64>,
     /// When the last animated frame began, in seconds.
     last: Option<f64>,
-    /// The latest verdict; `Slow` is final (raising again would only lower again).
+    /// The latest verdict.
     verdict: Option<Verdict>,
+    /// How many times slow frames lowered the quality: the second time is final (raising
+    /// again would only lower again).
+    lowered: u8,
 }
 
 impl Pace {
     /// Notes a frame that began at `time` (seconds), whether the views are animating in it,
-    /// and whether the quality is reduced by the adapter's name alone; returns a new verdict
-    /// when this frame ends a window that changes the quality.
-    pub fn frame(&mut self, time: f64, animating: bool, named_reduced: bool) -> Option<Verdict> {
-        if !animating || matches!(self.verdict, Some(Verdict::Slow { .. })) {
+    /// and whether the adapter's name says it draws in software; returns a new verdict when
+    /// this frame ends a window that changes the quality. A software adapter's name is
+    /// trusted (full quality there is slower by construction); a hardware name is not (`WebKit`
+    /// gives every adapter one).
+    pub fn frame(&mut self, time: f64, animating: bool, named_software: bool) -> Option<Verdict> {
+        let judged = !named_software && self.lowered < 2;
+        if !animating || !judged {
             // A pause ends the window: only frames of one animation are judged together.
             self.last = None;
             self.intervals.clear();
@@ -77,17 +83,15 @@ impl Pace {
         }
         let median = median(&mut self.intervals);
         self.intervals.clear();
-        let reduced = self.verdict.map_or(named_reduced, Verdict::reduced);
-        let verdict = if median > SLOW_FRAME {
-            Verdict::Slow { median }
-        } else if reduced && self.verdict.is_none() && median < FAST_FRAME {
-            Verdict::Fast { median }
-        } else {
-            return None;
+        let reduced = self.verdict.is_some_and(Verdict::reduced);
+        let verdict = match (reduced, median) {
+            (false, m) if m > SLOW_FRAME => {
+                self.lowered += 1;
+                Verdict::Slow { median }
+            }
+            (true, m) if m < FAST_FRAME => Verdict::Fast { median },
+            _ => return None,
         };
-        if reduced == verdict.reduced() {
-            return None;
-        }
         self.verdict = Some(verdict);
         Some(verdict)
     }
@@ -115,62 +119,67 @@ mod tests {
     use super::*;
 
     /// Frames `dt` apart for `seconds`, from `start`; the verdicts given on the way.
-    fn play(pace: &mut Pace, start: f64, dt: f64, seconds: f64, named: bool) -> Vec<Verdict> {
+    fn play(pace: &mut Pace, start: f64, dt: f64, seconds: f64, software: bool) -> Vec<Verdict> {
         let mut verdicts = Vec::new();
         let frames = (seconds / dt).round() as usize;
         for k in 0..=frames {
-            verdicts.extend(pace.frame(start + k as f64 * dt, true, named));
+            verdicts.extend(pace.frame(start + k as f64 * dt, true, software));
         }
         verdicts
     }
 
     #[test]
-    fn slow_frames_at_full_quality_lower_it_after_the_window_and_for_good() {
+    fn slow_frames_lower_the_quality_fast_ones_raise_it_once_and_the_second_lowering_is_final() {
         let mut pace = Pace::default();
         assert!(play(&mut pace, 0.0, 0.050, 1.9, false).is_empty());
         let verdicts = play(&mut pace, 1.95, 0.050, 0.3, false);
         assert_eq!(verdicts.len(), 1, "{verdicts:?}");
         assert!(verdicts[0].reduced());
         assert!((verdicts[0].median_ms() - 50.0).abs() < 1e-6);
-        // Reduced, then fast: it stays reduced.
-        assert!(play(&mut pace, 5.0, 0.010, 5.0, true).is_empty());
+        // Reduced, then fast: full again.
+        let verdicts = play(&mut pace, 5.0, 0.010, 2.5, false);
+        assert_eq!(verdicts.len(), 1, "{verdicts:?}");
+        assert!(!verdicts[0].reduced());
+        // Slow again: reduced, and fast frames no longer raise it.
+        assert!(play(&mut pace, 10.0, 0.1, 2.5, false)[0].reduced());
+        assert!(play(&mut pace, 20.0, 0.010, 5.0, false).is_empty());
         assert!(pace.verdict().is_some_and(Verdict::reduced));
     }
 
     #[test]
-    fn fast_frames_raise_a_quality_the_name_reduced_and_slow_ones_lower_it_again() {
+    fn a_software_adapter_s_name_is_trusted_whatever_the_frames() {
         let mut pace = Pace::default();
-        let verdicts = play(&mut pace, 0.0, 1.0 / 60.0, 2.5, true);
-        assert_eq!(verdicts.len(), 1, "{verdicts:?}");
-        assert!(!verdicts[0].reduced());
-        let verdicts = play(&mut pace, 10.0, 0.1, 2.5, true);
-        assert_eq!(verdicts.len(), 1, "{verdicts:?}");
-        assert!(verdicts[0].reduced());
+        assert!(play(&mut pace, 0.0, 1.0 / 60.0, 5.0, true).is_empty());
+        assert!(play(&mut pace, 10.0, 0.1, 5.0, true).is_empty());
+        assert_eq!(pace.verdict(), None);
     }
 
     #[test]
     fn frames_in_between_change_nothing() {
         let mut pace = Pace::default();
         assert!(play(&mut pace, 0.0, 0.030, 10.0, false).is_empty());
-        assert!(play(&mut pace, 20.0, 0.030, 10.0, true).is_empty());
-        assert!(play(&mut pace, 40.0, 1.0 / 60.0, 10.0, false).is_empty());
+        assert!(play(&mut pace, 20.0, 1.0 / 60.0, 10.0, false).is_empty());
         assert_eq!(pace.verdict(), None);
+        // Reduced by slow frames, frames of 30 ms do not raise it.
+        assert!(play(&mut pace, 40.0, 0.050, 2.5, false)[0].reduced());
+        assert!(play(&mut pace, 50.0, 0.030, 10.0, false).is_empty());
     }
 
     #[test]
     fn pauses_and_long_gaps_are_not_frames() {
         let mut pace = Pace::default();
-        // Frames of 30 ms with a 0.4 s pause in between, then a 3 s gap: no slow median.
-        for k in 0..40 {
-            assert_eq!(pace.frame(f64::from(k) * 0.030, true, false), None);
+        // Frames of 50 ms with a 0.2 s pause in between, then a 3 s gap: never two seconds
+        // of one animation.
+        for k in 0..30 {
+            assert_eq!(pace.frame(f64::from(k) * 0.050, true, false), None);
         }
-        assert_eq!(pace.frame(1.3, false, false), None);
-        for k in 0..40 {
-            assert_eq!(pace.frame(1.5 + f64::from(k) * 0.030, true, false), None);
+        assert_eq!(pace.frame(1.6, false, false), None);
+        for k in 0..30 {
+            assert_eq!(pace.frame(1.8 + f64::from(k) * 0.050, true, false), None);
         }
-        assert_eq!(pace.frame(5.0, true, false), None);
+        assert_eq!(pace.frame(6.0, true, false), None);
         assert_eq!(pace.verdict(), None);
         // A clock going back (a test harness, a tab restored) is no frame either.
-        assert_eq!(pace.frame(4.0, true, false), None);
+        assert_eq!(pace.frame(5.0, true, false), None);
     }
 }

@@ -1,6 +1,6 @@
 //! Build helper for Quaternion Playground (the cargo-xtask pattern).
 //!
-//! `cargo xtask serve | dist | test | bench-web | update-snapshots | render | fuzz-links | monkey | soak | webkit-loads`. Each command
+//! `cargo xtask serve | dist | test | bench-web | update-snapshots | render | fuzz-links | monkey | soak | webkit-loads | chromium-loads`. Each command
 //! installs what it lacks (rustup target, wasm-bindgen CLI at the locked version,
 //! Debian packages, npm packages from the lock file) and skips that quickly when present.
 
@@ -29,6 +29,7 @@ fn usage() -> &'static str {
      \x20                      --page: N more in the page in Chromium\n\
      \x20 webkit-loads [N]     N fresh loads of the lessons in WebKitGTK (default 200): no crash\n\
      \x20                      screen, the page's restarts at start counted\n\
+     \x20 chromium-loads [N]   the same in Chromium (WebGL2)\n\
      \x20 soak [--frames N] [--lesson ID] [--native | --page]\n\
      \x20                      N frames of play in every animated lesson or one (default 200 000),\n\
      \x20                      natively and in the page\n"
@@ -59,7 +60,10 @@ fn main() -> ExitCode {
         }),
         Some("monkey") => monkey(&args[1..]),
         Some("soak") => soak(&args[1..]),
-        Some("webkit-loads") => webkit_loads(args.get(1).map_or("200", String::as_str)),
+        Some("webkit-loads") => loads(Engine::WebKit, args.get(1).map_or("200", String::as_str)),
+        Some("chromium-loads") => {
+            loads(Engine::Chromium, args.get(1).map_or("200", String::as_str))
+        }
         Some("fuzz-links") => fuzz_links(args.get(1).map_or("1000000", String::as_str)),
         Some("-h" | "--help" | "help") => {
             print!("{}", usage());
@@ -183,26 +187,44 @@ fn soak(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
-/// Fresh loads of every lesson in `MiniBrowser`, Safari's engine (`tests/browser/webkit-loads.mjs`): none may end
-/// on the crash screen; starts the page had to make again are counted.
-fn webkit_loads(loads: &str) -> Result<(), String> {
-    if loads.parse::<u32>().map_or(true, |n| n == 0) {
-        return Err(format!(
-            "webkit-loads: expected a number of loads, got {loads:?}"
-        ));
-    }
-    setup::ensure_web_tools()?;
-    setup::ensure_webkit()?;
-    let dist = web::build_dist()?;
-    let server = serve::spawn(&dist, 0)?;
-    run(&mut webkit_loads_command(server.port, loads))
+/// The browsers `loads` runs in.
+#[derive(Clone, Copy)]
+enum Engine {
+    /// Safari's engine: `MiniBrowser` driven by `WebKitWebDriver`, under Xvfb.
+    WebKit,
+    /// Debian's Chromium, headless.
+    Chromium,
 }
 
-/// `xvfb-run node webkit-loads.mjs N` against the page served on `port`.
+/// Fresh loads of every lesson (`tests/browser/loads.mjs`): none may end on the crash
+/// screen; starts the page had to make again are counted.
+fn loads(engine: Engine, loads: &str) -> Result<(), String> {
+    if loads.parse::<u32>().map_or(true, |n| n == 0) {
+        return Err(format!("expected a number of loads, got {loads:?}"));
+    }
+    setup::ensure_web_tools()?;
+    match engine {
+        Engine::WebKit => setup::ensure_webkit()?,
+        Engine::Chromium => setup::ensure_test_tools()?,
+    }
+    let dist = web::build_dist()?;
+    let server = serve::spawn(&dist, 0)?;
+    match engine {
+        Engine::WebKit => run(&mut webkit_loads_command(server.port, loads)),
+        Engine::Chromium => run(Command::new("node")
+            .args(["loads.mjs", loads])
+            .env("QP_ENGINE", "chromium")
+            .envs(setup::chromium().map(|c| ("QP_CHROMIUM", c)))
+            .env("QP_URL", format!("http://127.0.0.1:{}/", server.port))
+            .current_dir(root().join("tests/browser"))),
+    }
+}
+
+/// `xvfb-run node loads.mjs N` in `WebKit`, against the page served on `port`.
 #[must_use]
 pub fn webkit_loads_command(port: u16, loads: &str) -> Command {
     let mut cmd = Command::new("xvfb-run");
-    cmd.args(["-a", "node", "webkit-loads.mjs", loads])
+    cmd.args(["-a", "node", "loads.mjs", loads])
         .env("QP_URL", format!("http://127.0.0.1:{port}/"))
         .current_dir(root().join("tests/browser"));
     cmd

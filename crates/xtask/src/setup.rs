@@ -30,7 +30,7 @@ pub fn ensure_test_tools() -> Result<(), String> {
     ensure_npm()
 }
 
-/// Safari's engine on Linux, `WebKitWebDriver` and `MiniBrowser`, and Xvfb for their window (`webkit-loads`).
+/// Safari's engine on Linux, `WebKitWebDriver` and `MiniBrowser`, and Xvfb for their window (`webkit-loads`, `loads.mjs`).
 pub fn ensure_webkit() -> Result<(), String> {
     ensure_debian(&["webkit2gtk-driver", "xvfb", "xauth"])
 }

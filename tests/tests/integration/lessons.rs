@@ -1051,18 +1051,28 @@ fn slow_frames_lower_the_quality_of_an_adapter_named_as_hardware_and_the_panel_s
 }
 
 #[test]
-fn fast_frames_raise_the_quality_a_software_adapter_s_name_lowered() {
+fn fast_frames_raise_a_quality_slow_frames_lowered_and_a_software_adapter_s_name_is_trusted() {
     let s = &qp_app::i18n::EN;
-    let (mut h, _render_state) = paced(true, 1.0 / 60.0);
-    h.run_steps(2);
-    assert!(h.state().reduced_quality());
-    h.run_steps(130);
-    assert!(!h.state().reduced_quality(), "frames 17 ms apart for 2 s");
-    let said = s.quality_full_fast.replace("{ms}", "17");
+    let (mut h, _render_state) = paced(false, 0.050);
+    h.run_steps(45);
+    assert!(h.state().reduced_quality(), "frames 50 ms apart for 2 s");
+    // Then frames 10 ms apart (the window made smaller, say): full again, and why.
+    for k in 0..260 {
+        h.input_mut().time = Some(3.0 + f64::from(k) * 0.010);
+        h.step();
+    }
+    assert!(!h.state().reduced_quality(), "frames 10 ms apart for 2 s");
+    let said = s.quality_full_fast.replace("{ms}", "10");
     assert_eq!(
         texts_with(&h, &format!("{} {said}", s.tag(s.quality))).len(),
         1
     );
+    // lavapipe says it draws in software: fast frames change nothing there.
+    let (mut h, _render_state) = paced(true, 1.0 / 60.0);
+    h.run_steps(150);
+    assert!(h.state().reduced_quality());
+    let said = format!("{} {}", s.tag(s.quality), s.quality_reduced_software);
+    assert_eq!(texts_with(&h, &said).len(), 1);
 }
 
 /// The sizes (points, rounded to 0.01) of every text painted in the last frame, widgets' and

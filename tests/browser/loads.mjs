@@ -1,19 +1,23 @@
-// Fresh page loads in WebKitGTK (Debian's MiniBrowser driven by WebKitWebDriver), counting
-// the loads that end on the page's crash screen, and the starts that stopped before their
-// first frame and were started again by the page (its one restart; docs/testing.md).
+// Fresh page loads, counting the loads that end on the page's crash screen, and the starts
+// that stopped before their first frame and were started again by the page (its one
+// restart; docs/testing.md). In WebKitGTK (Debian's MiniBrowser driven by WebKitWebDriver,
+// plain W3C WebDriver over HTTP) or, with QP_ENGINE=chromium, in Debian's Chromium
+// (Playwright, WebGL2 on SwiftShader).
 //
-//   QP_URL=http://127.0.0.1:8080/ xvfb-run -a node tests/browser/webkit-loads.mjs 200
+//   QP_URL=http://127.0.0.1:8080/ xvfb-run -a node tests/browser/loads.mjs 200
+//   QP_ENGINE=chromium QP_URL=http://127.0.0.1:8080/ node tests/browser/loads.mjs 200
 //
 // Each load is about:blank, then a lesson link (`#v=1&l=<lesson>`, the lessons in turn), then
 // waits for `data-frames` on the canvas (drawn) or `data-state="error"` on the body (the crash
-// screen). Plain W3C WebDriver over HTTP: no dependency. Exits 1 if any load ended on the
-// crash screen or drew nothing.
-// Env: QP_URL (the page), QP_WEBKIT_DRIVER and QP_MINIBROWSER (the binaries, webdriver.mjs),
-// QP_LESSONS (comma separated ids), QP_LOAD_TIMEOUT_MS (per load, default 60000), QP_FRAMES (frames to wait for,
+// screen). Exits 1 if any load ended on the crash screen or drew nothing.
+// Env: QP_URL (the page), QP_ENGINE (webkit, the default, or chromium), QP_WEBKIT_DRIVER and
+// QP_MINIBROWSER (WebKit's binaries, webdriver.mjs), QP_CHROMIUM (lib.mjs), QP_LESSONS (comma
+// separated ids), QP_LOAD_TIMEOUT_MS (per load, default 60000), QP_FRAMES (frames to wait for,
 // default 1), QP_NEW_SESSION_EVERY (a new browser every K loads, default 0: one for all; a new
-// browser per load hung at session creation in two of three runs, so the default keeps one).
-// Env knobs of JavaScriptCore (JSC_*) reach the web process through the driver's environment.
+// WebKit per load hung at session creation in two of three runs, so the default keeps one).
+// Env knobs of JavaScriptCore (JSC_*) reach WebKit's web process through the driver's environment.
 import { MINIBROWSER, requireWebKit, sleep, startDriver } from "./webdriver.mjs";
+import { CHROMIUM, launch } from "./lib.mjs";
 
 const BASE = process.env.QP_URL || "http://127.0.0.1:8080/";
 const N = Number(process.argv[2] || 30);
@@ -22,15 +26,52 @@ const LESSONS = (process.env.QP_LESSONS || "rotate,complex,algebra,polar,compose
 const LOAD_TIMEOUT_MS = Number(process.env.QP_LOAD_TIMEOUT_MS || 60000);
 const FRAMES = Number(process.env.QP_FRAMES || 1);
 const NEW_SESSION_EVERY = Number(process.env.QP_NEW_SESSION_EVERY || 0);
+const ENGINE = process.env.QP_ENGINE || "webkit";
 
 if (!Number.isInteger(N) || N < 1) {
-  console.error("usage: node webkit-loads.mjs N   (QP_URL=http://host:port/)");
+  console.error("usage: node loads.mjs N   (QP_URL=http://host:port/, QP_ENGINE=webkit|chromium)");
   process.exit(2);
 }
-requireWebKit();
+if (ENGINE !== "webkit" && ENGINE !== "chromium") {
+  console.error(`QP_ENGINE: webkit or chromium, not ${ENGINE}`);
+  process.exit(2);
+}
+if (ENGINE === "webkit") requireWebKit();
 
-const driver = await startDriver(LOAD_TIMEOUT_MS + 30000);
-const { call } = driver;
+// One browser, opened and closed per session, that goes to a URL and runs the probe.
+async function webkitBrowser() {
+  const driver = await startDriver(LOAD_TIMEOUT_MS + 30000);
+  return {
+    name: `WebKitWebDriver on ${driver.url}, ${MINIBROWSER}`,
+    async open() {
+      const session = await driver.newSession();
+      return {
+        go: (url) => driver.call("POST", `/session/${session}/url`, { url }),
+        probe: () => driver.run(session, PROBE),
+        close: () => driver.call("DELETE", `/session/${session}`).catch(() => {}),
+      };
+    },
+    stop: () => driver.stop(),
+  };
+}
+
+async function chromiumBrowser() {
+  return {
+    name: `${CHROMIUM} (WebGL2)`,
+    async open() {
+      const browser = await launch("webgl2");
+      const page = await browser.context.newPage();
+      return {
+        go: (url) => page.goto(url, { timeout: LOAD_TIMEOUT_MS }),
+        probe: () => page.evaluate(`(() => {${PROBE}})()`),
+        close: () => browser.close().catch(() => {}),
+      };
+    },
+    stop() {},
+  };
+}
+
+const engine = ENGINE === "webkit" ? await webkitBrowser() : await chromiumBrowser();
 
 const PROBE = `
   const c = document.getElementById("qp-canvas");
@@ -48,13 +89,13 @@ const PROBE = `
   };`;
 
 async function load(session, url) {
-  await call("POST", `/session/${session}/url`, { url: "about:blank" });
+  await session.go("about:blank");
   const start = Date.now();
-  await call("POST", `/session/${session}/url`, { url });
+  await session.go(url);
   for (let failures = 0; ; ) {
     let p;
     try {
-      p = await driver.run(session, PROBE);
+      p = await session.probe();
       failures = 0;
     } catch (e) {
       // A probe that lands mid-navigation can fail ("Could not parse script result"): again.
@@ -78,13 +119,13 @@ let restarted = 0;
 const started = Date.now();
 const backends = new Set();
 try {
-  console.log(`WebKitWebDriver on ${driver.url}, ${MINIBROWSER}, ${N} loads of ${BASE}`);
+  console.log(`${engine.name}, ${N} loads of ${BASE}`);
   const jsc = Object.entries(process.env).filter(([k]) => k.startsWith("JSC_"));
   if (jsc.length) console.log(`JSC knobs: ${jsc.map(([k, v]) => `${k}=${v}`).join(" ")}`);
   for (let i = 0; i < N; i++) {
     if (!session || (NEW_SESSION_EVERY && i % NEW_SESSION_EVERY === 0)) {
-      if (session) await call("DELETE", `/session/${session}`).catch(() => {});
-      session = await driver.newSession();
+      if (session) await session.close();
+      session = await engine.open();
     }
     const lesson = LESSONS[i % LESSONS.length];
     const url = `${BASE.replace(/#.*$/, "")}#v=1&l=${lesson}`;
@@ -94,7 +135,7 @@ try {
     } catch (e) {
       // The web process itself may have died: count it, and go on in a fresh browser.
       r = { ok: false, ms: 0, state: "driver-error", detail: String(e.message || e), frames: 0 };
-      await call("DELETE", `/session/${session}`).catch(() => {});
+      await session.close();
       session = null;
     }
     if (r.backend) backends.add(r.backend);
@@ -118,8 +159,8 @@ try {
     }
   }
 } finally {
-  if (session) await call("DELETE", `/session/${session}`).catch(() => {});
-  driver.stop();
+  if (session) await session.close();
+  engine.stop();
 }
 const seconds = ((Date.now() - started) / 1000).toFixed(0);
 console.log(
