@@ -51,8 +51,7 @@ function takeRestartMark() {
 const secondStart = takeRestartMark();
 
 function restartOnce() {
-  const frames = Number($("qp-canvas").dataset.frames || 0);
-  if (frames > 0 || secondStart) return false;
+  if ($("qp-canvas").dataset.started || secondStart) return false;
   try {
     sessionStorage.setItem(RESTART_KEY, location.href);
   } catch (_) {
@@ -63,18 +62,60 @@ function restartOnce() {
   return true;
 }
 
+// WebGPU that fails at start (no picture, a lost device, a stop, a black first picture)
+// gives way to WebGL2 for the rest of this page's life, in the same link; the side panel
+// says why. A stop leaves the module unusable, so that start is a reload, told by this key.
+const WEBGPU_FAILED_KEY = "qp-webgpu-failed";
+
+/** How WebGPU failed at this link's last start (and forgets it), or null. */
+function takeWebGpuFailure() {
+  try {
+    const mark = JSON.parse(sessionStorage.getItem(WEBGPU_FAILED_KEY) || "null");
+    sessionStorage.removeItem(WEBGPU_FAILED_KEY);
+    return mark && mark.href === location.href ? String(mark.why) : null;
+  } catch (_) {
+    return null;
+  }
+}
+let webgpuFailed = takeWebGpuFailure();
+
+/** Whether the app is on WebGPU and has not yet shown that its start went well. */
+function startingOnWebGpu() {
+  const canvas = $("qp-canvas");
+  return canvas.dataset.backend === "WebGPU" && !canvas.dataset.started;
+}
+
+function reloadOnWebGl2(why) {
+  try {
+    sessionStorage.setItem(WEBGPU_FAILED_KEY, JSON.stringify({ href: location.href, why }));
+  } catch (_) {
+    return false;
+  }
+  console.warn(`Quaternion Playground: WebGPU failed at start (${why}); starting again on WebGL2`);
+  location.reload();
+  return true;
+}
+
+/** The app's one-line account of a stop: its panic message, else the browser's. */
+function stopMessage(detail) {
+  try {
+    if (handle && handle.hasPanicked()) return handle.panicMessage() || String(detail);
+  } catch (_) {
+    // The module itself is broken: keep the browser's message.
+  }
+  return String(detail);
+}
+
 function crashed(detail) {
+  if (!failed && startingOnWebGpu() && reloadOnWebGl2(stopMessage(detail).slice(0, 200))) {
+    failed = true;
+    return;
+  }
   if (!failed && restartOnce()) {
     failed = true;
     return;
   }
-  let message = detail;
-  try {
-    if (handle && handle.hasPanicked()) message = handle.panicMessage() || detail;
-  } catch (_) {
-    // The module itself is broken: keep the browser's message.
-  }
-  showError(text.crashTitle, text.crashWhat, text.crashTry, String(message));
+  showError(text.crashTitle, text.crashWhat, text.crashTry, stopMessage(detail));
 }
 
 window.addEventListener("error", (e) => {
@@ -122,46 +163,6 @@ async function fetchWithProgress(url) {
   return bytes;
 }
 
-// egui-wgpu's fragment shader picks its texture filter by a uniform: hardware filtering, or
-// a four-tap filter in the shader kept for reproducible test snapshots. The page always has
-// the uniform at 0 (eframe's web painter never asks for the second). A software GPU such as
-// SwiftShader (Chromium without a usable GPU, and headless) runs both sides of a branch
-// under a lane mask, so every pixel of the interface paid for four texel fetches and integer
-// modulos it threw away. So the page hands the browser egui's shader with that uniform's
-// reads replaced by its value, 0: the browser's shader compiler then drops the unused side.
-// Only egui's field name is matched (naga keeps struct member names in its GLSL), and the
-// canvas records how many shaders changed, so a dependency update that renames the field
-// fails the tests instead of silently losing the speed. Why here: ARCHITECTURE.md.
-function filterEguiTexturesInHardware() {
-  // The canvas of the moment: after a lost GPU the page starts again on a fresh one.
-  const changed = () => {
-    const canvas = $("qp-canvas");
-    canvas.dataset.eguiShaderRewrites = Number(canvas.dataset.eguiShaderRewrites || 0) + 1;
-  };
-  // `<uniform block>.predictable_texture_filtering`, in egui's WGSL and in naga's GLSL of it.
-  const read = /\b[A-Za-z_]\w*\.predictable_texture_filtering\b/g;
-  const withValue = (text) => {
-    if (typeof text !== "string" || !text.match(read)) return text;
-    changed();
-    return text.replace(read, "0u");
-  };
-  if (window.GPUDevice) {
-    const create = GPUDevice.prototype.createShaderModule;
-    GPUDevice.prototype.createShaderModule = function (descriptor) {
-      if (descriptor && typeof descriptor.code === "string") {
-        descriptor = { ...descriptor, code: withValue(descriptor.code) };
-      }
-      return create.call(this, descriptor);
-    };
-  }
-  if (window.WebGL2RenderingContext) {
-    const source = WebGL2RenderingContext.prototype.shaderSource;
-    WebGL2RenderingContext.prototype.shaderSource = function (shader, text) {
-      return source.call(this, shader, withValue(text));
-    };
-  }
-}
-
 /** The bytes of an inline script of the offline page: base64 of gzip (see `cargo xtask dist`). */
 async function inflate(script) {
   const packed = Uint8Array.from(atob(script.textContent.trim()), (c) => c.charCodeAt(0));
@@ -176,8 +177,6 @@ async function main() {
     $("qp-gpu-notice").textContent = text.restartedAtStart;
     $("qp-gpu-notice").hidden = false;
   }
-  filterEguiTexturesInHardware();
-  watchWebGpuDevices();
   let bytes;
   try {
     performance.mark("qp-fetch-start");
@@ -198,7 +197,7 @@ async function main() {
   }
   handle = new WebHandle();
   try {
-    await handle.start($("qp-canvas"), navigator.language || "en");
+    await handle.start($("qp-canvas"), navigator.language || "en", webgpuFailed);
   } catch (e) {
     showError(text.noGpuTitle, text.noGpuWhat, text.noGpuTry, String(e && e.message ? e.message : e));
     return;
@@ -236,39 +235,40 @@ let restarting = false;
 let gateTouches = () => {};
 let touchesToPage = () => {};
 const losses = [];
-let lostDevice = null;
 
+// The app tells of a lost WebGPU device and of a failed WebGPU start by events on its canvas.
 function watchTheGpu(canvas) {
+  // A canvas the page let go of (restarted, or parked) has nothing more to say.
+  const current = () => !canvas.dataset.released;
   canvas.addEventListener(
     "webglcontextlost",
     (e) => {
       // Without this the browser refuses to restore the context.
       e.preventDefault();
-      // A canvas the page let go of (restarted, or parked) is not a loss.
-      if (canvas.dataset.released) return;
-      recover("WebGL context lost");
+      if (current()) recover("WebGL context lost");
     },
     { once: true },
   );
+  canvas.addEventListener("qp-gpu-lost", (e) => {
+    if (!current()) return;
+    if (startingOnWebGpu()) fallBackToWebGl2(`device lost: ${e.detail}`);
+    else recover(`WebGPU device lost (${e.detail})`);
+  });
+  canvas.addEventListener("qp-webgpu-failed", (e) => {
+    if (current()) fallBackToWebGl2(e.detail);
+  });
 }
 
-// WebGPU tells of a lost device through the device eframe asked for: every device the page
-// gets is watched (a device destroyed by the page's own restart is not a loss).
-function watchWebGpuDevices() {
-  if (!window.GPUAdapter) return;
-  const request = GPUAdapter.prototype.requestDevice;
-  GPUAdapter.prototype.requestDevice = async function (...args) {
-    const device = await request.apply(this, args);
-    lostDevice = device;
-    device.lost.then((info) => {
-      if (!restarting && device === lostDevice) recover(`WebGPU device lost (${info.reason}): ${info.message}`);
-    });
-    return device;
-  };
+/** Starts the app again on WebGL2, on a fresh canvas, in the state of its link. */
+async function fallBackToWebGl2(why) {
+  if (restarting || failed) return;
+  restarting = true;
+  webgpuFailed = why;
+  console.warn(`Quaternion Playground: WebGPU failed at start (${why}); starting again on WebGL2`);
+  const link = handle.link();
+  stopOnFreshCanvas();
+  await startOn($("qp-canvas"), link);
 }
-
-// For the tests: loses the current WebGPU device as a GPU reset would.
-window.qpTestLoseWebGpuDevice = () => lostDevice && lostDevice.destroy();
 
 async function recover(why) {
   if (restarting || failed) return;
@@ -307,7 +307,7 @@ function stopOnFreshCanvas() {
 async function startOn(canvas, link) {
   handle = new WebHandle();
   try {
-    await handle.start(canvas, navigator.language || "en");
+    await handle.start(canvas, navigator.language || "en", webgpuFailed);
   } catch (e) {
     restarting = false;
     showError(text.gpuLostTitle, text.gpuLostWhat, text.gpuLostTry, String(e && e.message ? e.message : e), true);
@@ -336,8 +336,6 @@ function park() {
   // Given back now, not when the old canvas is collected.
   const gl = old.getContext("webgl2");
   if (gl) gl.getExtension("WEBGL_lose_context")?.loseContext();
-  if (lostDevice) lostDevice.destroy();
-  lostDevice = null;
   restarting = false;
   document.body.dataset.state = "parked";
   document.body.dataset.parks = String(Number(document.body.dataset.parks || 0) + 1);

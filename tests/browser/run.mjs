@@ -61,13 +61,6 @@ async function suite(backend, expectedName) {
       const b = await page.getAttribute("#qp-canvas", "data-backend");
       assert(b === expectedName, `data-backend is ${b}`);
     });
-    // The loader's rewrite of egui's shader (web/loader.js): if an egui update changes the
-    // text it matches, this fails instead of the interface silently drawing at half speed
-    // under software GPUs. The picture it draws is checked by the snapshot comparisons.
-    await check(`${backend}: egui's shader filters its textures in hardware only`, async () => {
-      const n = Number(await page.getAttribute("#qp-canvas", "data-egui-shader-rewrites"));
-      assert(n === 1, `egui shaders rewritten: ${n} (expected its one fragment shader)`);
-    });
     await check(`${backend}: title, favicon, loading screen gone`, async () => {
       assert((await page.title()).includes("Quaternion Playground"), "title");
       assert(favicon.includes(200), `favicon responses ${favicon}`);
@@ -137,22 +130,105 @@ async function suite(backend, expectedName) {
       assert(problems.foreign.length === 0, `requests: ${problems.foreign.join(" ")}`);
     });
     await gpuLost(browser, backend);
+    if (backend === "webgpu") await backendChoice(browser);
   } finally {
     skipRest = false;
     await browser.close();
   }
 }
 
+// The test keeps every WebGPU device the page asks for, to lose the last one as a GPU reset would.
+function keepWebGpuDevices(page, destroyAtOnce = false) {
+  return page.addInitScript((destroyAtOnce) => {
+    if (!window.GPUAdapter) return;
+    const request = GPUAdapter.prototype.requestDevice;
+    GPUAdapter.prototype.requestDevice = async function (...args) {
+      const device = await request.apply(this, args);
+      window.__qpTestDevice = device;
+      if (destroyAtOnce && !window.__qpTestDestroyed) {
+        window.__qpTestDestroyed = true;
+        setTimeout(() => device.destroy(), 0);
+      }
+      return device;
+    };
+  }, destroyAtOnce);
+}
+
 // A lost GPU: the WebGL2 context lost (WEBGL_lose_context), the WebGPU device destroyed.
 async function loseGpu(page, backend) {
+  await page.waitForFunction(() => document.getElementById("qp-canvas").dataset.started === "1", null, { timeout: 30000 });
   await page.evaluate((backend) => {
-    if (backend === "webgpu") window.qpTestLoseWebGpuDevice();
+    if (backend === "webgpu") window.__qpTestDevice.destroy();
     else document.getElementById("qp-canvas").getContext("webgl2").getExtension("WEBGL_lose_context").loseContext();
   }, backend);
 }
 
+const SAFARI_UA = "Mozilla/5.0 (iPhone; CPU iPhone OS 26_4 like Mac OS X) AppleWebKit/605.1.15 (KHTML, like Gecko) Version/26.4 Mobile/15E148 Safari/604.1";
+
+// WebGPU where the browser has it, WebGL2 in Safari's engine or when the link asks, and
+// WebGL2 again when WebGPU fails at start; the side panel says why.
+async function backendChoice(browser) {
+  const open = async (link, { userAgent, destroyAtOnce } = {}) => {
+    const page = await browser.context.newPage();
+    const problems = watch(page, ORIGIN);
+    if (userAgent) {
+      const cdp = await browser.context.newCDPSession(page);
+      await cdp.send("Emulation.setUserAgentOverride", { userAgent });
+    }
+    if (destroyAtOnce) await keepWebGpuDevices(page, true);
+    await page.goto(URL_BASE + link);
+    await page.waitForFunction(() => document.getElementById("qp-canvas").dataset.started === "1", null, { timeout: 60000 });
+    await waitForFrames(page, 2);
+    const seen = await page.evaluate(() => {
+      const c = document.getElementById("qp-canvas");
+      return { backend: c.dataset.backend, why: c.dataset.backendWhy || "", hash: location.hash, state: document.body.dataset.state };
+    });
+    return { page, problems, seen };
+  };
+  const link = "#v=1&l=compose&r=1,0,0,90;0,0,1,90&t=1.5";
+  await check("webgpu: a link's gpu=webgl2 draws on WebGL2, says so, and keeps the key in the link", async () => {
+    const { page, seen } = await open(`${link}&gpu=webgl2`);
+    assert(seen.backend === "WebGL2" && /chosen by the link \(gpu=webgl2\)/.test(seen.why), JSON.stringify(seen));
+    assert(seen.hash.includes("gpu=webgl2"), `link: ${seen.hash}`);
+    await page.close();
+  });
+  await check("webgpu: Safari's engine gets WebGL2 by itself, and WebGPU when its link asks", async () => {
+    const safari = await open(link, { userAgent: SAFARI_UA });
+    assert(safari.seen.backend === "WebGL2" && /Safari/.test(safari.seen.why), JSON.stringify(safari.seen));
+    await safari.page.close();
+    const asked = await open(`${link}&gpu=webgpu`, { userAgent: SAFARI_UA });
+    assert(asked.seen.backend === "WebGPU" && /gpu=webgpu/.test(asked.seen.why), JSON.stringify(asked.seen));
+    await asked.page.close();
+  });
+  await check("webgpu: WebGPU lost at start gives way to WebGL2 in the same link, the side panel says why", async () => {
+    const plain = await open(link);
+    assert(plain.seen.backend === "WebGPU" && plain.seen.why === "", JSON.stringify(plain.seen));
+    await plain.page.mouse.move(5, 5);
+    const before = await stillShot(plain.page);
+    await plain.page.close();
+    const { page, problems, seen } = await open(link, { destroyAtOnce: true });
+    assert(seen.backend === "WebGL2" && /WebGPU failed at start \(device lost/.test(seen.why), JSON.stringify(seen));
+    assert(seen.hash === plain.seen.hash && seen.state === "running", `${seen.hash} against ${plain.seen.hash}`);
+    await page.mouse.move(5, 5);
+    const after = await stillShot(page);
+    // The picture only: the side panel now says why.
+    const [x, y, w, h] = JSON.parse(await page.getAttribute("#qp-canvas", "data-widgets"))["qp:picture"].map(Math.round);
+    let changed = 0;
+    for (let j = y; j < y + h; j++) {
+      for (let i = x; i < x + w; i++) {
+        const k = 4 * (j * before.width + i);
+        if ([0, 1, 2].some((c) => Math.abs(before.data[k + c] - after.data[k + c]) > 12)) changed++;
+      }
+    }
+    assert(changed / (w * h) < 0.01, `${((100 * changed) / (w * h)).toFixed(2)} % of the picture differs from WebGPU's`);
+    assert(problems.pageErrors.length === 0, `page: ${problems.pageErrors.join(" | ")}`);
+    await page.close();
+  });
+}
+
 async function gpuLost(browser, backend) {
   const page = await browser.context.newPage();
+  await keepWebGpuDevices(page);
   const problems = watch(page, ORIGIN);
   const link = "#v=1&l=compose&r=1,0,0,90;0,0,1,90&t=1.5&c=0.9,0.3,6";
   await check(`${backend}: a lost GPU shows a notice and comes back by itself to the same picture and link`, async () => {

@@ -309,6 +309,12 @@ pub struct Strings {
     /// `{ms}`: the median time between animated frames that raised the quality again.
     pub quality_full_fast: &'static str,
     pub quality_toggle: &'static str,
+    /// Under the backend: the link's `gpu={api}` chose it.
+    pub backend_chosen: &'static str,
+    /// Under the backend: WebGL2 chosen by itself in Safari's engine.
+    pub backend_webkit: &'static str,
+    /// Under the backend: `{why}`, how WebGPU failed at start before the page went on WebGL2.
+    pub backend_fell_back: &'static str,
     pub ex_m_scalar_last: &'static str,
     pub ex_kind_ghost: &'static str,
     pub ex_kind_pick_compose: &'static str,
@@ -851,6 +857,9 @@ pub const EN: Strings = Strings {
     quality_reduced_slow: "reduced — slow frames (median {ms} ms, under 25 per second)",
     quality_full_fast: "full — fast frames (median {ms} ms)",
     quality_toggle: "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)",
+    backend_chosen: "chosen by the link (gpu={api})",
+    backend_webkit: "chosen for Safari's engine: some Safari versions draw the 3D views black with WebGPU (the link's gpu=webgpu asks for it)",
+    backend_fell_back: "WebGPU failed at start ({why}): the page started again with WebGL2",
     ex_m_scalar_last: "The scalar is written last, as (x, y, z, w): here the fields are 1, i, j, k, scalar first.",
     ex_kind_ghost: "reach the ghost",
     ex_kind_pick_compose: "which picture is R1 then R2",
@@ -1298,6 +1307,9 @@ pub const FR: Strings = Strings {
     quality_reduced_slow: "réduite — images lentes (médiane {ms}\u{a0}ms, moins de 25 par seconde)",
     quality_full_fast: "complète — images rapides (médiane {ms}\u{a0}ms)",
     quality_toggle: "Qualité réduite\u{a0}: sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)",
+    backend_chosen: "choisi par le lien (gpu={api})",
+    backend_webkit: "choisi pour le moteur de Safari\u{a0}: certaines versions de Safari dessinent les vues 3D en noir avec WebGPU (le lien gpu=webgpu le demande)",
+    backend_fell_back: "WebGPU a échoué au démarrage ({why})\u{a0}: la page a redémarré avec WebGL2",
     ex_m_scalar_last: "Le scalaire est écrit en dernier, comme (x, y, z, w)\u{a0}: ici les champs sont 1, i, j, k, scalaire d'abord.",
     ex_kind_ghost: "rejoindre le fantôme",
     ex_kind_pick_compose: "quelle image est R1 puis R2",

@@ -45,6 +45,20 @@ pub struct GpuInfo {
     /// The window's target stores gamma-encoded colours (not an sRGB format), so a clear
     /// colour in egui's colour space is drawn as is.
     pub gamma_target: bool,
+    /// Why the page draws with this backend, when it did not simply take the browser's
+    /// first (the side panel says it under the backend).
+    pub why: Option<BackendWhy>,
+}
+
+/// Why the page draws with the backend it has.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum BackendWhy {
+    /// The link's `gpu` asked for it.
+    Chosen(link::GpuApi),
+    /// WebGL2, chosen by the page in Safari's engine.
+    WebKit,
+    /// WebGL2, after WebGPU failed at start in the way the text says.
+    FellBack(String),
 }
 
 /// Whether an adapter draws in software, from what it says of itself.
@@ -87,6 +101,7 @@ impl GpuInfo {
             adapter: info.name,
             msaa,
             gamma_target: !render_state.target_format.is_srgb(),
+            why: None,
         }
     }
 }
@@ -170,6 +185,8 @@ pub struct PlaygroundApp {
     /// The reader's (or the link's `fast`) choice of quality: `Some(true)` reduced,
     /// `Some(false)` full, `None` as the adapter suggests.
     quality_choice: Option<bool>,
+    /// The link's choice of graphics interface (`gpu`), kept in the links the page writes.
+    gpu_choice: Option<link::GpuApi>,
     /// The time between animated frames, which overrules the adapter's name (see [`pace`]).
     pace: pace::Pace,
     /// The host (eframe) clears the window to [`PlaygroundApp::clear_color`] before each frame,
@@ -249,6 +266,7 @@ impl PlaygroundApp {
             large_text: false,
             adaptive_quality: false,
             quality_choice: None,
+            gpu_choice: None,
             pace: pace::Pace::default(),
             host_clears: false,
             draw_scenes: true,
@@ -436,6 +454,7 @@ impl PlaygroundApp {
             large_text: self.large_text,
             embed: self.embed_options,
             reduced_quality: self.quality_choice,
+            gpu: self.gpu_choice,
         };
         link::write(&envelope, &self.defaults[self.current], &state)
     }
@@ -453,6 +472,9 @@ impl PlaygroundApp {
             }
             if let Some(choice) = envelope.reduced_quality {
                 self.quality_choice = choice;
+            }
+            if let Some(choice) = envelope.gpu {
+                self.gpu_choice = choice;
             }
             if let Some(lang) = envelope.lang {
                 self.lang = lang;
@@ -542,6 +564,22 @@ impl PlaygroundApp {
     #[must_use]
     pub fn gpu_info(&self) -> &GpuInfo {
         &self.gpu
+    }
+
+    /// Says why the page draws with its backend (the side panel shows it under the backend).
+    pub fn set_backend_why(&mut self, why: Option<BackendWhy>) {
+        self.gpu.why = why;
+    }
+
+    /// The text the side panel shows under the backend, if any.
+    #[must_use]
+    pub fn backend_why_text(&self) -> Option<String> {
+        let s = self.lang.strings();
+        Some(match self.gpu.why.as_ref()? {
+            BackendWhy::Chosen(api) => s.backend_chosen.replace("{api}", api.code()),
+            BackendWhy::WebKit => s.backend_webkit.to_owned(),
+            BackendWhy::FellBack(why) => s.backend_fell_back.replace("{why}", why),
+        })
     }
 
     /// The ids of every registered lesson, in panel order.
@@ -869,6 +907,9 @@ impl PlaygroundApp {
         match &self.gpu.backend {
             Some(backend) => {
                 ui.label(format!("{} {backend}", s.tag(s.backend)));
+                if let Some(why) = self.backend_why_text() {
+                    ui.small(why);
+                }
                 // WebGPU does not name its adapter to pages.
                 if !self.gpu.adapter.is_empty() {
                     ui.small(&self.gpu.adapter);

@@ -8,8 +8,10 @@
 //!
 //! - `v` — the format version ([`VERSION`]); `l` — the lesson id; `lang` — `en` or `fr`;
 //!   `big=1` — large text; and how an embed shows the lesson ([`EmbedOptions`]: `full=0`,
-//!   `fs=0`, `lock=1`, `strip=1`, `vals=1`). These are the [`Envelope`], the same for every
-//!   lesson; an absent one means its default, so a link says the whole presentation.
+//!   `fs=0`, `lock=1`, `strip=1`, `vals=1`); `fast=0|1` — the 3D views' quality; and
+//!   `gpu=webgl2|webgpu` — the browser's graphics interface ([`GpuApi`]). These are the
+//!   [`Envelope`], the same for every lesson; an absent one means its default, so a link
+//!   says the whole presentation.
 //! - Every other key belongs to the lesson named by `l`; lessons declare their keys by
 //!   visiting their state with a [`Visitor`] (see `Lesson::visit_link`), so one method per
 //!   lesson serves writing, reading and the property tests alike.
@@ -334,6 +336,43 @@ impl EmbedOptions {
     }
 }
 
+/// The browser graphics interface a link asks for (`gpu`); without one the page chooses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GpuApi {
+    /// WebGL2 only (`gpu=webgl2`).
+    WebGl2,
+    /// WebGPU where the browser starts it, WebGL2 otherwise, Safari included (`gpu=webgpu`).
+    WebGpu,
+}
+
+impl GpuApi {
+    /// The link's value for this interface.
+    #[must_use]
+    pub fn code(self) -> &'static str {
+        match self {
+            Self::WebGl2 => "webgl2",
+            Self::WebGpu => "webgpu",
+        }
+    }
+
+    /// The interface a link's value names, if any.
+    #[must_use]
+    pub fn from_code(code: &str) -> Option<Self> {
+        [Self::WebGl2, Self::WebGpu]
+            .into_iter()
+            .find(|api| api.code() == code)
+    }
+
+    /// The interface `fragment` asks for; `None` when it names none it knows (the app's
+    /// own reading of the link notes a wrong value). The page reads it before the app starts.
+    #[must_use]
+    pub fn asked_by(fragment: &str) -> Option<Self> {
+        Reader::parse(fragment)
+            .take("gpu")
+            .and_then(|code| Self::from_code(&code))
+    }
+}
+
 /// The app-wide part of a link: which lesson, in which language, at which text size.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Envelope<'a> {
@@ -348,6 +387,8 @@ pub struct Envelope<'a> {
     /// The 3D views' quality when chosen (`fast=1` reduced, `fast=0` full; absent: as the
     /// adapter suggests).
     pub reduced_quality: Option<bool>,
+    /// The graphics interface when chosen (`gpu`; absent: the page's choice).
+    pub gpu: Option<GpuApi>,
 }
 
 /// What a link says about the lesson it is for.
@@ -373,6 +414,8 @@ pub struct EnvelopeRead {
     /// The quality: `Some(None)` when `fast` is absent (as the adapter suggests), `None`
     /// when it is unreadable.
     pub reduced_quality: Option<Option<bool>>,
+    /// The graphics interface: `Some(None)` when `gpu` is absent, `None` when unreadable.
+    pub gpu: Option<Option<GpuApi>>,
 }
 
 /// The whole fragment (without `#`): the envelope, then the lesson's fields that differ
@@ -380,7 +423,7 @@ pub struct EnvelopeRead {
 #[must_use]
 pub fn write(envelope: &Envelope<'_>, default: &Collector, state: &Collector) -> String {
     format!(
-        "v={VERSION}&l={}&lang={}{}{}{}{}",
+        "v={VERSION}&l={}&lang={}{}{}{}{}{}",
         envelope.lesson,
         envelope.lang.code(),
         if envelope.large_text { "&big=1" } else { "" },
@@ -389,6 +432,9 @@ pub fn write(envelope: &Envelope<'_>, default: &Collector, state: &Collector) ->
             Some(false) => "&fast=0",
             None => "",
         },
+        envelope
+            .gpu
+            .map_or_else(String::new, |api| format!("&gpu={}", api.code())),
         envelope.embed.encode(),
         encode_changes(default, state)
     )
@@ -472,6 +518,16 @@ impl Reader {
                 None
             }
         };
+        let gpu = match self.take("gpu") {
+            None => Some(None),
+            Some(code) => {
+                let api = GpuApi::from_code(&code);
+                if api.is_none() {
+                    self.notes.push(Note::Unreadable("gpu".to_owned()));
+                }
+                api.map(Some)
+            }
+        };
         let lang = self.take("lang").and_then(|code| {
             let lang = Lang::from_code(&code);
             if lang.is_none() {
@@ -492,6 +548,7 @@ impl Reader {
             lang,
             large_text,
             reduced_quality,
+            gpu,
         }
     }
 
@@ -929,10 +986,10 @@ mod tests {
 
     #[test]
     fn the_envelope_reads_back_what_it_wrote_and_notes_what_is_wrong() {
-        for (lang, large_text, reduced_quality) in [
-            (Lang::En, false, None),
-            (Lang::Fr, true, Some(true)),
-            (Lang::En, true, Some(false)),
+        for (lang, large_text, reduced_quality, gpu) in [
+            (Lang::En, false, None, None),
+            (Lang::Fr, true, Some(true), Some(GpuApi::WebGl2)),
+            (Lang::En, true, Some(false), Some(GpuApi::WebGpu)),
         ] {
             let envelope = Envelope {
                 lesson: "rotate",
@@ -940,6 +997,7 @@ mod tests {
                 large_text,
                 embed: EmbedOptions::default(),
                 reduced_quality,
+                gpu,
             };
             let fragment = write(&envelope, &Collector::default(), &Collector::default());
             let mut reader = Reader::parse(&fragment);
@@ -947,9 +1005,11 @@ mod tests {
             assert_eq!(read.lesson, LinkLesson::Named("rotate".to_owned()));
             assert_eq!((read.lang, read.large_text), (Some(lang), Some(large_text)));
             assert_eq!(read.reduced_quality, Some(reduced_quality));
+            assert_eq!(read.gpu, Some(gpu));
+            assert_eq!(GpuApi::asked_by(&fragment), gpu);
             assert!(reader.notes.is_empty(), "{fragment}: {:?}", reader.notes);
         }
-        let mut reader = Reader::parse("v=9&l=nope&lang=xx&big=2&fast=yes");
+        let mut reader = Reader::parse("v=9&l=nope&lang=xx&big=2&fast=yes&gpu=vulkan");
         let read = reader.take_envelope(|id| id == "rotate");
         assert_eq!(
             read,
@@ -958,14 +1018,17 @@ mod tests {
                 lang: None,
                 large_text: None,
                 reduced_quality: None,
+                gpu: None,
             }
         );
+        assert_eq!(GpuApi::asked_by("l=rotate&gpu=vulkan"), None);
         assert_eq!(
             reader.notes,
             [
                 Note::FutureVersion("9".to_owned()),
                 Note::Unreadable("big".to_owned()),
                 Note::Unreadable("fast".to_owned()),
+                Note::Unreadable("gpu".to_owned()),
                 Note::Unreadable("lang".to_owned()),
                 Note::UnknownLesson("nope".to_owned()),
             ]

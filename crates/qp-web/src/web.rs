@@ -246,6 +246,11 @@ struct WebApp {
     widgets_shown: String,
     /// A framed playground's still picture for printing (none on a page of its own).
     still: Option<Still>,
+    /// Whether the start went well (see [`StartCheck`]).
+    start_check: StartCheck,
+    /// The WebGPU device, destroyed when the app stops: the browser would otherwise keep it
+    /// until its garbage collector runs, and a page of many embeds would run out of them.
+    webgpu_device: Option<eframe::wgpu::Device>,
 }
 
 /// Whether touches are the host page's: an embed in a longer page on a touch screen lets a
@@ -364,6 +369,15 @@ impl eframe::App for WebApp {
         let _ = self
             .canvas
             .set_attribute("data-frames", &self.frames.to_string());
+        let view = {
+            let label = self.inner.lang().strings().viewport;
+            self.inner
+                .labelled_rects()
+                .into_iter()
+                .find_map(|(l, r)| (l == label).then_some(r))
+        };
+        self.start_check
+            .after_frame(ui.ctx(), &self.canvas, self.frames, view);
         let lesson = self.inner.current_lesson();
         if lesson != self.lesson_shown {
             let _ = self.canvas.set_attribute("data-lesson", lesson);
@@ -599,21 +613,32 @@ impl WebHandle {
 
     /// Starts the app on `canvas`, in the language of the BCP 47 tag `lang` (e.g. `navigator.language`).
     ///
+    /// `webgpu_failed` says how WebGPU failed at this page's start, when it did: the app
+    /// then starts on WebGL2 and its side panel says why.
+    ///
     /// # Errors
     /// Rejects with a readable message when no graphics backend can be created.
     pub async fn start(
         &self,
         canvas: web_sys::HtmlCanvasElement,
         lang: String,
+        webgpu_failed: Option<String>,
     ) -> Result<(), JsValue> {
         let lang = Lang::from_tag(&lang);
         let canvas_for_app = canvas.clone();
+        let (backends, why) = choose_backends(webgpu_failed);
+        let mut setup = eframe::egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+        setup.instance_descriptor.backends = backends;
         self.runner
             .start(
                 canvas,
                 eframe::WebOptions {
                     // Gated, the browser keeps a finger's scroll for the page.
                     should_prevent_default: Box::new(|e| !(touch_gated() && is_pointer_event(e))),
+                    wgpu_options: eframe::egui_wgpu::WgpuConfiguration {
+                        wgpu_setup: setup.into(),
+                        ..Default::default()
+                    },
                     ..eframe::WebOptions::default()
                 },
                 Box::new(move |cc| {
@@ -628,8 +653,22 @@ impl WebHandle {
                         }) as Box<dyn eframe::App>);
                     }
                     let mut app = qp_app::create(cc, lang);
+                    let on_webgpu = app.gpu_info().backend.as_deref() == Some("WebGPU");
+                    // Chosen for Safari or by the link only matters where WebGPU was there to refuse.
+                    if why.is_some() && !(on_webgpu || has_webgpu()) {
+                        app.set_backend_why(None);
+                    } else {
+                        app.set_backend_why(why);
+                    }
                     if let Some(backend) = qp_app_backend(&app) {
                         let _ = canvas_for_app.set_attribute("data-backend", &backend);
+                    }
+                    if let Some(why) = app.backend_why_text() {
+                        let _ = canvas_for_app.set_attribute("data-backend-why", &why);
+                    }
+                    let device = cc.wgpu_render_state.as_ref().map(|r| r.device.clone());
+                    if let Some(device) = &device {
+                        report_device_loss(device, &canvas_for_app);
                     }
                     // The registry, for tests that visit every lesson by link.
                     let _ =
@@ -675,6 +714,8 @@ impl WebHandle {
                         canvas_cap: String::new(),
                         widgets_shown: String::new(),
                         still: (query_flag("embed") || in_a_frame()).then(Still::default),
+                        start_check: StartCheck::new(on_webgpu),
+                        webgpu_device: device.filter(|_| on_webgpu),
                     };
                     // Before the first frame, so that the browser sizes the canvas within it.
                     if let Some(render_state) = cc.wgpu_render_state.as_ref() {
@@ -797,9 +838,191 @@ impl WebHandle {
         Some(result)
     }
 
-    /// Stops the app and releases the canvas.
+    /// Stops the app and releases the canvas and the GPU device.
     pub fn destroy(&self) {
+        let device = self
+            .runner
+            .app_mut::<WebApp>()
+            .and_then(|mut app| app.webgpu_device.take());
+        if let Some(device) = device {
+            device.destroy();
+        }
         self.runner.destroy();
+    }
+}
+
+/// The backends to start with, and why when the page, the link or a failure chose.
+fn choose_backends(
+    webgpu_failed: Option<String>,
+) -> (eframe::wgpu::Backends, Option<qp_app::BackendWhy>) {
+    use eframe::wgpu::Backends;
+    use qp_app::{BackendWhy, link::GpuApi};
+    let webgpu_or_webgl2 = Backends::BROWSER_WEBGPU | Backends::GL;
+    if let Some(failure) = webgpu_failed {
+        return (Backends::GL, Some(BackendWhy::FellBack(failure)));
+    }
+    match GpuApi::asked_by(&current_fragment()) {
+        Some(GpuApi::WebGl2) => (Backends::GL, Some(BackendWhy::Chosen(GpuApi::WebGl2))),
+        Some(GpuApi::WebGpu) => (webgpu_or_webgl2, Some(BackendWhy::Chosen(GpuApi::WebGpu))),
+        None if is_webkit() => (Backends::GL, Some(BackendWhy::WebKit)),
+        None => (webgpu_or_webgl2, None),
+    }
+}
+
+/// Whether the browser is Safari's engine: every browser on an iPhone or an iPad, Safari on
+/// a Mac, `WebKitGTK`. Its user agent says `AppleWebKit/`; Chromium's says it too, with
+/// `Chrome/` (Chrome on iOS, `CriOS/`, is Safari's engine).
+fn is_webkit() -> bool {
+    let agent = web_sys::window()
+        .and_then(|w| w.navigator().user_agent().ok())
+        .unwrap_or_default();
+    agent.contains("AppleWebKit/") && !agent.contains("Chrome/") && !agent.contains("Chromium/")
+}
+
+/// Whether the browser offers WebGPU to the page (`navigator.gpu`).
+fn has_webgpu() -> bool {
+    web_sys::window().is_some_and(|w| {
+        js_sys::Reflect::get(&w.navigator(), &JsValue::from_str("gpu"))
+            .is_ok_and(|gpu| !gpu.is_undefined() && !gpu.is_null())
+    })
+}
+
+/// Sends `name` to the page's loader as an event on `canvas`, with `detail` as its text.
+fn tell_the_page(canvas: &web_sys::HtmlCanvasElement, name: &str, detail: &str) {
+    let init = web_sys::CustomEventInit::new();
+    init.set_detail(&JsValue::from_str(detail));
+    match web_sys::CustomEvent::new_with_event_init_dict(name, &init) {
+        Ok(event) => {
+            let _ = canvas.dispatch_event(&event);
+        }
+        Err(e) => log::warn!("cannot tell the page {name}: {e:?}"),
+    }
+}
+
+/// A lost device (a GPU reset, a driver update) is told to the page, which starts the app
+/// again on a fresh canvas (`web/loader.js`).
+fn report_device_loss(device: &eframe::wgpu::Device, canvas: &web_sys::HtmlCanvasElement) {
+    let canvas = canvas.clone();
+    device.set_device_lost_callback(move |reason, message| {
+        tell_the_page(&canvas, "qp-gpu-lost", &format!("{reason:?}: {message}"));
+    });
+}
+
+/// How dark a pixel may be and still count as black, on a 0–255 scale (the views'
+/// background, `qp_render::BACKGROUND`, is far lighter).
+const BLACK_AT_MOST: u8 = 8;
+
+/// Watches the start on WebGPU: some Safari versions draw the 3D views black with no error
+/// (rerun-io/rerun#12788). The first picture of the central view is read back; a view that
+/// is nearly all black is told to the page (`qp-webgpu-failed`), which starts again on
+/// WebGL2. `data-started` on the canvas says the start went well (on WebGL2, from the first
+/// frame): a stop after that is no longer a failed start.
+struct StartCheck {
+    state: CheckState,
+    image: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum CheckState {
+    /// WebGPU: waiting for a frame that draws the central view.
+    Waiting,
+    /// Its picture is being read back from the GPU.
+    Reading(egui::Rect),
+    /// On WebGL2: waiting for the first frame.
+    FirstFrame,
+    Done,
+}
+
+/// A frame that draws the view, after the first few (the first frames show the loader's
+/// colours while the pipelines compile).
+const CHECK_FROM_FRAME: u64 = 3;
+
+impl StartCheck {
+    fn new(on_webgpu: bool) -> Self {
+        Self {
+            state: if on_webgpu {
+                CheckState::Waiting
+            } else {
+                CheckState::FirstFrame
+            },
+            image: std::sync::Arc::default(),
+        }
+    }
+
+    fn after_frame(
+        &mut self,
+        ctx: &egui::Context,
+        canvas: &web_sys::HtmlCanvasElement,
+        frames: u64,
+        view: Option<egui::Rect>,
+    ) {
+        match self.state {
+            CheckState::Done => {}
+            // The first frame's pass ran (eframe paints it next).
+            CheckState::FirstFrame => self.started(canvas),
+            CheckState::Waiting => match view {
+                Some(rect) if frames >= CHECK_FROM_FRAME => {
+                    self.state = CheckState::Reading(rect);
+                    let slot = self.image.clone();
+                    let repaint = ctx.clone();
+                    ctx.request_screenshot(move |image| {
+                        if let Ok(mut s) = slot.lock() {
+                            *s = Some(image);
+                        }
+                        repaint.request_repaint();
+                    });
+                }
+                // A lesson without a 3D view here (`?no3d` shows none): nothing to check.
+                None if frames >= CHECK_FROM_FRAME => self.started(canvas),
+                _ => ctx.request_repaint(),
+            },
+            CheckState::Reading(rect) => {
+                let image = self.image.lock().ok().and_then(|mut i| i.take());
+                let Some(image) = image else {
+                    ctx.request_repaint_after(std::time::Duration::from_millis(50));
+                    return;
+                };
+                let black = black_share(&image, rect, ctx.pixels_per_point());
+                if black > 0.9 {
+                    self.state = CheckState::Done;
+                    tell_the_page(
+                        canvas,
+                        "qp-webgpu-failed",
+                        &format!("{:.0} % of the first 3D picture black", black * 100.0),
+                    );
+                } else {
+                    self.started(canvas);
+                }
+            }
+        }
+    }
+
+    fn started(&mut self, canvas: &web_sys::HtmlCanvasElement) {
+        self.state = CheckState::Done;
+        let _ = canvas.set_attribute("data-started", "1");
+    }
+}
+
+/// The share of the pixels of `rect` (points; `ppp` pixels per point) in `image` that are black.
+fn black_share(image: &egui::ColorImage, rect: egui::Rect, ppp: f32) -> f32 {
+    let [w, h] = image.size;
+    let px = |v: f32, max: usize| ((v * ppp).round().max(0.0) as usize).min(max);
+    let (x0, x1) = (px(rect.min.x, w), px(rect.max.x, w));
+    let (y0, y1) = (px(rect.min.y, h), px(rect.max.y, h));
+    let mut black = 0_usize;
+    let mut all = 0_usize;
+    for y in y0..y1 {
+        for c in &image.pixels[y * w + x0..y * w + x1] {
+            all += 1;
+            if c.r().max(c.g()).max(c.b()) <= BLACK_AT_MOST {
+                black += 1;
+            }
+        }
+    }
+    if all == 0 {
+        0.0
+    } else {
+        black as f32 / all as f32
     }
 }
 

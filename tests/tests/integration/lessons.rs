@@ -1191,3 +1191,38 @@ fn a_typed_entry_that_is_refused_or_clamped_says_so_and_changes_nothing_else() {
         );
     }
 }
+
+#[test]
+fn the_side_panel_says_why_the_page_draws_with_its_backend_and_links_keep_the_link_s_choice() {
+    let s = &qp_app::i18n::EN;
+    let (mut h, _render_state) = paced(false, 0.050);
+    h.run_steps(2);
+    assert!(
+        texts_with(&h, "WebGPU failed at start").is_empty(),
+        "nothing to say"
+    );
+    h.state_mut()
+        .set_backend_why(Some(qp_app::BackendWhy::FellBack("device lost".to_owned())));
+    h.run_steps(2);
+    let said = s.backend_fell_back.replace("{why}", "device lost");
+    assert_eq!(texts_with(&h, &said).len(), 1, "{said}");
+    h.state_mut()
+        .set_backend_why(Some(qp_app::BackendWhy::Chosen(
+            qp_app::link::GpuApi::WebGl2,
+        )));
+    h.run_steps(2);
+    assert_eq!(texts_with(&h, "chosen by the link (gpu=webgl2)").len(), 1);
+    assert!(!h.state_mut().link().contains("gpu="), "absent: automatic");
+    assert!(
+        h.state_mut()
+            .apply_link("v=1&l=rotate&gpu=webgl2")
+            .is_empty()
+    );
+    assert!(h.state_mut().link().contains("&gpu=webgl2"));
+    let notes = h.state_mut().apply_link("v=1&l=rotate&gpu=metal").to_vec();
+    assert_eq!(notes, [qp_app::link::Note::Unreadable("gpu".to_owned())]);
+    assert!(
+        h.state_mut().link().contains("&gpu=webgl2"),
+        "a refused value changes nothing"
+    );
+}
