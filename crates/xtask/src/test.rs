@@ -108,24 +108,6 @@ pub fn run() -> Result<(), String> {
     let (ok, _) = run_capture(cargo().args(["fmt", "--all", "--check"]));
     tally.check("cargo fmt --check", ok);
 
-    let (ok, _) = run_capture(cargo().args([
-        "clippy",
-        "--target",
-        "wasm32-unknown-unknown",
-        "-p",
-        "qp-core",
-        "-p",
-        "qp-render",
-        "-p",
-        "qp-app",
-        "-p",
-        "qp-web",
-        "--",
-        "-D",
-        "warnings",
-    ]));
-    tally.check("clippy (wasm32)", ok);
-
     let (ok, _) = run_capture(
         cargo()
             .args(["doc", "-p", "qp-core", "-p", "qp-render", "--no-deps"])
@@ -134,8 +116,9 @@ pub fn run() -> Result<(), String> {
     tally.check("cargo doc (no warnings)", ok);
 
     // The native tests are built with clippy's lints (every target, as `cargo clippy
-    // --all-targets` checks), then run while the page builds: the release build's
-    // link-time optimisation and wasm-opt keep one core each, the longest tests one too.
+    // --all-targets` checks), then run while the page builds, linted the same way for
+    // wasm32: the release build's link-time optimisation and wasm-opt keep one core each,
+    // the longest tests one too.
     let (ok, _) = run_capture(linted(test_env(cargo().args([
         "test",
         "--workspace",
@@ -143,7 +126,7 @@ pub fn run() -> Result<(), String> {
         "--no-run",
     ]))));
     tally.check("clippy (native) and the tests' build", ok);
-    let page = std::thread::spawn(web::build_dist);
+    let page = std::thread::spawn(|| web::build_dist_with(linted));
     let (ok, out) = run_capture(linted(test_env(cargo().args(["test", "--workspace"]))));
     let (p, f) = libtest_counts(&out);
     tally.passed += p;
@@ -158,6 +141,7 @@ pub fn run() -> Result<(), String> {
         .unwrap_or_else(|_| Err("the page's build panicked".to_owned()))
     {
         Ok(dist) => {
+            tally.check("clippy (wasm32) and the page's release build", true);
             match web::sizes(&dist) {
                 Ok((bundle, offline)) => {
                     println!(
@@ -225,7 +209,7 @@ pub fn run() -> Result<(), String> {
         }
         Err(e) => {
             eprintln!("{e}");
-            tally.check("build dist/", false);
+            tally.check("clippy (wasm32) and the page's release build", false);
         }
     }
 

@@ -10,15 +10,22 @@ use crate::{cargo, root, run};
 pub const OFFLINE_FILE: &str = "quaternion-playground-offline.html";
 
 pub fn build_dist() -> Result<PathBuf, String> {
+    build_dist_with(|cmd| cmd)
+}
+
+/// [`build_dist`], with `prepare` applied to the release build's cargo command first.
+pub fn build_dist_with(
+    prepare: impl FnOnce(&mut Command) -> &mut Command,
+) -> Result<PathBuf, String> {
     let root = root();
-    run(cargo().args([
+    run(prepare(cargo().args([
         "build",
         "--release",
         "--package",
         "qp-web",
         "--target",
         "wasm32-unknown-unknown",
-    ]))?;
+    ])))?;
     let target_dir =
         std::env::var("CARGO_TARGET_DIR").map_or_else(|_| root.join("target"), PathBuf::from);
     let wasm = target_dir.join("wasm32-unknown-unknown/release/qp_web.wasm");
