@@ -5,11 +5,8 @@
 import http from "node:http";
 import fs from "node:fs";
 import path from "node:path";
-import { launch, watch } from "./lib.mjs";
+import { launch, watch, assert } from "./lib.mjs";
 
-function assert(cond, message) {
-  if (!cond) throw new Error(message);
-}
 
 const LINKS = [
   "v=1&l=rotate&p=1",

@@ -2,11 +2,8 @@
 // oversized, deeply nested, wrong-typed and rapid messages, while a second frame, sandboxed
 // (`allow-scripts` alone: an opaque origin), must still start, draw and answer.
 import http from "node:http";
-import { launch, watch } from "./lib.mjs";
+import { launch, watch, assert } from "./lib.mjs";
 
-function assert(cond, message) {
-  if (!cond) throw new Error(message);
-}
 
 const MAIN = "v=1&l=rotate&p=1";
 const SANDBOXED = "v=1&l=compose&t=1";

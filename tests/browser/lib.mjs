@@ -57,6 +57,37 @@ export async function launch(backend, viewport = { width: 1280, height: 800 }, d
   };
 }
 
+/** Throws `message` unless `cond`. */
+export function assert(cond, message) {
+  if (!cond) throw new Error(message);
+}
+
+/**
+ * A runner of named checks that prints `ok - name (t s)` or `not ok - name: why (t s)`;
+ * `skip()` true fails a check without running it. `summary()` is the suite's last line.
+ */
+export function checks(skip = () => false) {
+  const counts = { passed: 0, failed: 0 };
+  async function check(name, fn) {
+    if (skip()) {
+      counts.failed++;
+      console.log(`not ok - ${name}: skipped, the page did not start`);
+      return;
+    }
+    const start = Date.now();
+    const took = () => `(${((Date.now() - start) / 1000).toFixed(1)} s)`;
+    try {
+      await fn();
+      counts.passed++;
+      console.log(`ok - ${name} ${took()}`);
+    } catch (e) {
+      counts.failed++;
+      console.log(`not ok - ${name}: ${e && e.message ? e.message : e} ${took()}`);
+    }
+  }
+  return { check, counts, summary: () => `${counts.passed} passed, ${counts.failed} failed` };
+}
+
 /** Watches a page for console errors, page errors and requests to other origins. */
 export function watch(page, origin) {
   const problems = { consoleErrors: [], pageErrors: [], foreign: [] };

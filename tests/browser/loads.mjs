@@ -1,16 +1,18 @@
 // Fresh page loads, counting the loads that end on the page's crash screen, and the starts
 // that stopped before their first frame and were started again by the page (its one
 // restart; docs/testing.md). In WebKitGTK (Debian's MiniBrowser driven by WebKitWebDriver,
-// plain W3C WebDriver over HTTP) or, with QP_ENGINE=chromium, in Debian's Chromium
-// (Playwright, WebGL2 on SwiftShader).
+// plain W3C WebDriver over HTTP), with QP_ENGINE=firefox in Debian's Firefox ESR
+// (puppeteer-core over WebDriver BiDi, engines.mjs), or with QP_ENGINE=chromium in Debian's
+// Chromium (Playwright, WebGL2 on SwiftShader).
 //
 //   QP_URL=http://127.0.0.1:8080/ xvfb-run -a node tests/browser/loads.mjs 200
+//   QP_ENGINE=firefox QP_URL=http://127.0.0.1:8080/ xvfb-run -a node tests/browser/loads.mjs 200
 //   QP_ENGINE=chromium QP_URL=http://127.0.0.1:8080/ node tests/browser/loads.mjs 200
 //
 // Each load is about:blank, then a lesson link (`#v=1&l=<lesson>`, the lessons in turn), then
 // waits for `data-frames` on the canvas (drawn) or `data-state="error"` on the body (the crash
 // screen). Exits 1 if any load ended on the crash screen or drew nothing.
-// Env: QP_URL (the page), QP_ENGINE (webkit, the default, or chromium), QP_WEBKIT_DRIVER and
+// Env: QP_URL (the page), QP_ENGINE (webkit, the default, firefox or chromium), QP_WEBKIT_DRIVER and
 // QP_MINIBROWSER (WebKit's binaries, webdriver.mjs), QP_CHROMIUM (lib.mjs), QP_LESSONS (comma
 // separated ids), QP_LOAD_TIMEOUT_MS (per load, default 60000), QP_FRAMES (frames to wait for,
 // default 1), QP_NEW_SESSION_EVERY (a new browser every K loads, default 0: one for all; a new
@@ -18,6 +20,7 @@
 // Env knobs of JavaScriptCore (JSC_*) reach WebKit's web process through the driver's environment.
 import { MINIBROWSER, requireWebKit, sleep, startDriver } from "./webdriver.mjs";
 import { CHROMIUM, launch } from "./lib.mjs";
+import { openEngine } from "./engines.mjs";
 
 const BASE = process.env.QP_URL || "http://127.0.0.1:8080/";
 const N = Number(process.argv[2] || 30);
@@ -29,11 +32,11 @@ const NEW_SESSION_EVERY = Number(process.env.QP_NEW_SESSION_EVERY || 0);
 const ENGINE = process.env.QP_ENGINE || "webkit";
 
 if (!Number.isInteger(N) || N < 1) {
-  console.error("usage: node loads.mjs N   (QP_URL=http://host:port/, QP_ENGINE=webkit|chromium)");
+  console.error("usage: node loads.mjs N   (QP_URL=http://host:port/, QP_ENGINE=webkit|firefox|chromium)");
   process.exit(2);
 }
-if (ENGINE !== "webkit" && ENGINE !== "chromium") {
-  console.error(`QP_ENGINE: webkit or chromium, not ${ENGINE}`);
+if (!["webkit", "firefox", "chromium"].includes(ENGINE)) {
+  console.error(`QP_ENGINE: webkit, firefox or chromium, not ${ENGINE}`);
   process.exit(2);
 }
 if (ENGINE === "webkit") requireWebKit();
@@ -71,7 +74,24 @@ async function chromiumBrowser() {
   };
 }
 
-const engine = ENGINE === "webkit" ? await webkitBrowser() : await chromiumBrowser();
+async function firefoxBrowser() {
+  let browser = null;
+  return {
+    name: "Firefox ESR (puppeteer-core over WebDriver BiDi)",
+    async open() {
+      browser = await openEngine("firefox", { timeoutMs: LOAD_TIMEOUT_MS + 30000 });
+      const tab = await browser.tab();
+      return {
+        go: (url) => tab.go(url),
+        probe: () => tab.run(PROBE),
+        close: () => browser.stop(),
+      };
+    },
+    stop() {},
+  };
+}
+
+const engine = await { webkit: webkitBrowser, firefox: firefoxBrowser, chromium: chromiumBrowser }[ENGINE]();
 
 const PROBE = `
   const c = document.getElementById("qp-canvas");

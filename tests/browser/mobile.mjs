@@ -2,7 +2,7 @@
 // (orbit, pinch, tap), typing through the on-screen keyboard's input, reduced motion, a change
 // of device pixel ratio and of orientation, and the link preview's tags.
 import fs from "node:fs";
-import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, quiet } from "./lib.mjs";
+import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, quiet, assert } from "./lib.mjs";
 
 // Name, CSS width and height, device pixel ratio, the layout the page must choose.
 const SCREENS = [
@@ -11,9 +11,6 @@ const SCREENS = [
   ["tablet", 768, 1024, 2, "compact"],
 ];
 
-function assert(cond, message) {
-  if (!cond) throw new Error(message);
-}
 
 async function widgets(page) {
   return JSON.parse((await page.getAttribute("#qp-canvas", "data-widgets")) || "{}");

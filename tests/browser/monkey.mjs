@@ -7,7 +7,7 @@
 // The native monkey (tests/tests/integration/monkey.rs) runs far more events and also compares
 // pictures; this one checks the web glue (address, history, messages, resizes of the canvas).
 // `QP_BROWSER_MONKEY_EVENTS` and `QP_MONKEY_SEED` change the count and the seed.
-import { launch, watch, waitForFrames, selfAsk } from "./lib.mjs";
+import { launch, watch, waitForFrames, selfAsk, assert } from "./lib.mjs";
 
 const EVENTS = Number(process.env.QP_BROWSER_MONKEY_EVENTS || 50);
 const SEED = Number(process.env.QP_MONKEY_SEED || 0x5eed);
@@ -17,9 +17,6 @@ const KEYS = ["Space", "ArrowLeft", "ArrowRight", "ArrowUp", "ArrowDown", "r", "
 const SIZES = [[1024, 640], [800, 600], [640, 400], [390, 844], [844, 390], [360, 640], [320, 480]];
 const NOT_FINITE = /\bNaN\b|\binf(inity)?\b|∞/i;
 
-function assert(cond, message) {
-  if (!cond) throw new Error(message);
-}
 
 /** mulberry32: a small seeded generator, the same sequence on every machine. */
 function generator(seed) {

@@ -5,11 +5,8 @@ import { execFileSync } from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
-import { decode, launch, watch } from "./lib.mjs";
+import { decode, launch, watch, assert } from "./lib.mjs";
 
-function assert(cond, message) {
-  if (!cond) throw new Error(message);
-}
 
 // A page of the PDF in CSS pixels (pdftoppm at 96 dpi gives one pixel each).
 const PAGE = { width: 1280, height: 720 };

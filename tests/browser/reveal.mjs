@@ -5,15 +5,12 @@ import http from "node:http";
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { launch, settles, watch } from "./lib.mjs";
+import { launch, settles, watch, assert } from "./lib.mjs";
 import { checkPrinted } from "./print.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const REVEAL = path.join(here, "node_modules/reveal.js/dist");
 
-function assert(cond, message) {
-  if (!cond) throw new Error(message);
-}
 
 function deck(play) {
   const frame = (attr, link) =>

@@ -1,6 +1,6 @@
 // Browser end-to-end suite: the built page (dist/) in Debian's headless Chromium, both backends.
 // Prints one line per check and ends with `N passed, M failed`.
-import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, frameCount, quiet, stillShot, playFor } from "./lib.mjs";
+import { checks, launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, frameCount, quiet, stillShot, playFor, assert } from "./lib.mjs";
 import { shareSuite } from "./share.mjs";
 import { mobileSuite } from "./mobile.mjs";
 import { revealSuite } from "./reveal.mjs";
@@ -12,32 +12,8 @@ import { monkeySuite } from "./monkey.mjs";
 
 const URL_BASE = process.env.QP_URL || "http://127.0.0.1:8080/";
 const ORIGIN = new URL(URL_BASE).origin;
-let passed = 0;
-let failed = 0;
-
 let skipRest = false;
-
-async function check(name, fn) {
-  if (skipRest) {
-    failed++;
-    console.log(`not ok - ${name}: skipped, the page did not start`);
-    return;
-  }
-  const start = Date.now();
-  const took = () => `(${((Date.now() - start) / 1000).toFixed(1)} s)`;
-  try {
-    await fn();
-    passed++;
-    console.log(`ok - ${name} ${took()}`);
-  } catch (e) {
-    failed++;
-    console.log(`not ok - ${name}: ${e && e.message ? e.message : e} ${took()}`);
-  }
-}
-
-function assert(cond, message) {
-  if (!cond) throw new Error(message);
-}
+const { check, counts, summary } = checks(() => skipRest);
 
 async function suite(backend, expectedName) {
   const browser = await launch(backend);
@@ -366,5 +342,5 @@ if (!process.env.QP_ONLY || process.env.QP_ONLY === "host") await hostSuite(URL_
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "embeds") await embedsSuite(URL_BASE, check);
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "soak") await soakSuite(URL_BASE, check);
 if (!process.env.QP_ONLY || process.env.QP_ONLY === "monkey") await monkeySuite(URL_BASE, check);
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed === 0 ? 0 : 1);
+console.log(summary());
+process.exit(counts.failed === 0 ? 0 : 1);

@@ -2,15 +2,12 @@
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, stillShot, quiet, press, settles, selfAsk } from "./lib.mjs";
+import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, stillShot, quiet, press, settles, selfAsk, assert } from "./lib.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const DIST = process.env.QP_DIST || path.resolve(here, "../../dist");
 const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
 
-function assert(cond, message) {
-  if (!cond) throw new Error(message);
-}
 
 // Records CSP violations from the first script on, in every frame.
 async function recordViolations(context) {

@@ -4,7 +4,7 @@
 // rate cap, so "at once" is as fast as this machine draws.
 // `cargo xtask test` plays SUITE_FRAMES of SUITE_LESSON (the native soak plays every lesson);
 // `cargo xtask soak` plays QP_SOAK_FRAMES of every animated lesson, or of QP_SOAK_LESSON alone.
-import { launch, watch } from "./lib.mjs";
+import { launch, watch, assert } from "./lib.mjs";
 
 const SUITE_FRAMES = 600;
 const SUITE_LESSON = "rotate";
@@ -13,9 +13,6 @@ const GROWTH_MAX = 16 << 20;
 /** Uncapped frames, and `gc()` for the page to collect before it reads the JS heap. */
 const FLAGS = ["--disable-frame-rate-limit", "--disable-gpu-vsync", "--js-flags=--expose-gc", "--enable-precise-memory-info"];
 
-function assert(cond, message) {
-  if (!cond) throw new Error(message);
-}
 
 const mib = (b) => (b / (1 << 20)).toFixed(1);
 

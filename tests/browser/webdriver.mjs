@@ -1,5 +1,5 @@
 // A W3C WebDriver client for WebKitGTK (Debian's WebKitWebDriver driving MiniBrowser), over
-// plain HTTP: no dependency. Used by loads.mjs and webkit-fps.mjs.
+// plain HTTP: no dependency. Used by engines.mjs, loads.mjs and webkit-fps.mjs.
 // Env: QP_WEBKIT_DRIVER, QP_MINIBROWSER (the binaries), QP_DRIVER_LOG (the driver's output).
 import { spawn } from "node:child_process";
 import fs from "node:fs";
@@ -38,11 +38,11 @@ function freePort() {
 }
 
 /// Starts WebKitWebDriver; `timeoutMs` bounds every command (a browser that never answers
-/// fails the command instead of hanging the caller).
-export async function startDriver(timeoutMs) {
+/// fails the command instead of hanging the caller); `env` adds to the browser's environment.
+export async function startDriver(timeoutMs, env = {}) {
   const port = await freePort();
   const log = fs.createWriteStream(process.env.QP_DRIVER_LOG || "/dev/null");
-  const driver = spawn(DRIVER, [`--port=${port}`, "--host=127.0.0.1"], { stdio: ["ignore", "pipe", "pipe"] });
+  const driver = spawn(DRIVER, [`--port=${port}`, "--host=127.0.0.1"], { stdio: ["ignore", "pipe", "pipe"], env: { ...process.env, ...env } });
   driver.stdout.pipe(log);
   driver.stderr.pipe(log);
   const url = `http://127.0.0.1:${port}`;

@@ -1,6 +1,6 @@
 //! Build helper for Quaternion Playground (the cargo-xtask pattern).
 //!
-//! `cargo xtask serve | dist | test | bench-web | update-snapshots | render | fuzz-links | monkey | soak | webkit-loads | chromium-loads`. Each command
+//! `cargo xtask serve | dist | test | bench-web | update-snapshots | render | fuzz-links | monkey | soak | webkit-loads | firefox-loads | chromium-loads`. Each command
 //! installs what it lacks (rustup target, wasm-bindgen CLI at the locked version,
 //! Debian packages, npm packages from the lock file) and skips that quickly when present.
 
@@ -61,6 +61,7 @@ fn main() -> ExitCode {
         Some("monkey") => monkey(&args[1..]),
         Some("soak") => soak(&args[1..]),
         Some("webkit-loads") => loads(Engine::WebKit, args.get(1).map_or("200", String::as_str)),
+        Some("firefox-loads") => loads(Engine::Firefox, args.get(1).map_or("200", String::as_str)),
         Some("chromium-loads") => {
             loads(Engine::Chromium, args.get(1).map_or("200", String::as_str))
         }
@@ -192,6 +193,8 @@ fn soak(args: &[String]) -> Result<(), String> {
 enum Engine {
     /// Safari's engine: `MiniBrowser` driven by `WebKitWebDriver`, under Xvfb.
     WebKit,
+    /// Firefox ESR driven over `WebDriver BiDi`, under Xvfb.
+    Firefox,
     /// Debian's Chromium, headless.
     Chromium,
 }
@@ -204,13 +207,16 @@ fn loads(engine: Engine, loads: &str) -> Result<(), String> {
     }
     setup::ensure_web_tools()?;
     match engine {
-        Engine::WebKit => setup::ensure_webkit()?,
+        Engine::WebKit | Engine::Firefox => setup::ensure_other_engines()?,
         Engine::Chromium => setup::ensure_test_tools()?,
     }
     let dist = web::build_dist()?;
     let server = serve::spawn(&dist, 0)?;
     match engine {
         Engine::WebKit => run(&mut webkit_loads_command(server.port, loads)),
+        Engine::Firefox => {
+            run(webkit_loads_command(server.port, loads).env("QP_ENGINE", "firefox"))
+        }
         Engine::Chromium => run(Command::new("node")
             .args(["loads.mjs", loads])
             .env("QP_ENGINE", "chromium")
@@ -220,7 +226,8 @@ fn loads(engine: Engine, loads: &str) -> Result<(), String> {
     }
 }
 
-/// `xvfb-run node loads.mjs N` in `WebKit`, against the page served on `port`.
+/// `xvfb-run node loads.mjs N` in `WebKit` (`QP_ENGINE` changes it), against the page
+/// served on `port`.
 #[must_use]
 pub fn webkit_loads_command(port: u16, loads: &str) -> Command {
     let mut cmd = Command::new("xvfb-run");

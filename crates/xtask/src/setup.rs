@@ -26,13 +26,15 @@ pub fn ensure_test_tools() -> Result<(), String> {
     ])?;
     ensure_wasm_bindgen()?;
     ensure_rust_components()?;
-    ensure_webkit()?;
+    ensure_other_engines()?;
     ensure_npm()
 }
 
-/// Safari's engine on Linux, `WebKitWebDriver` and `MiniBrowser`, and Xvfb for their window (`webkit-loads`, `loads.mjs`).
-pub fn ensure_webkit() -> Result<(), String> {
-    ensure_debian(&["webkit2gtk-driver", "xvfb", "xauth"])
+/// Safari's engine on Linux (`WebKitWebDriver` and `MiniBrowser`), Firefox ESR, Xvfb for
+/// their windows, and the npm packages that drive Firefox (`loads.mjs`, `other-engines.mjs`).
+pub fn ensure_other_engines() -> Result<(), String> {
+    ensure_debian(&["webkit2gtk-driver", "firefox-esr", "xvfb", "xauth"])?;
+    ensure_npm()
 }
 
 /// What `render` needs: Mesa's lavapipe.
@@ -125,9 +127,10 @@ fn dpkg_installed(package: &str) -> bool {
 }
 
 /// Debian packages whose tool may already be on PATH, from any source: then nothing is installed.
-const TOOL_OF_PACKAGE: [(&str, &str); 5] = [
+const TOOL_OF_PACKAGE: [(&str, &str); 6] = [
     ("binaryen", "wasm-opt"),
     ("chromium", "chromium"),
+    ("firefox-esr", "firefox-esr"),
     ("poppler-utils", "pdftoppm"),
     ("webkit2gtk-driver", "WebKitWebDriver"),
     ("xvfb", "xvfb-run"),

@@ -166,6 +166,25 @@ pub fn run() -> Result<(), String> {
             // WebKit (every iPhone's engine): fresh loads of the lessons, none on the crash screen.
             let (ok_webkit, _) = run_capture(&mut crate::webkit_loads_command(server.port, "30"));
             tally.check("WebKitGTK: 30 fresh loads, no crash screen", ok_webkit);
+            // Firefox and WebKit: every lesson draws, Space, typing, sharpness, the offline file.
+            let (ok_engines, out_engines) = run_capture(
+                Command::new("xvfb-run")
+                    .args(["-a", "node", "other-engines.mjs"])
+                    .env("QP_URL", format!("http://127.0.0.1:{}/", server.port))
+                    .env("QP_DIST", &dist)
+                    .env("QP_SHOTS", &shots)
+                    .current_dir(root().join("tests/browser")),
+            );
+            match summary_counts(&out_engines) {
+                Some((p, f)) => {
+                    tally.passed += p;
+                    tally.failed += f;
+                    if !ok_engines && f == 0 {
+                        tally.check("Firefox and WebKit (exit status)", false);
+                    }
+                }
+                None => tally.check("Firefox and WebKit (did not report)", false),
+            }
             let (ok, out) = run_capture(
                 Command::new("node")
                     .arg("run.mjs")

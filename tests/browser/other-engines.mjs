@@ -1,0 +1,167 @@
+// The page in Firefox and in WebKitGTK (Safari's engine), on WebGL2: every lesson's link
+// draws, Space plays, a typed number reaches the link, the canvas is as sharp as the screen
+// at devicePixelRatio 1 and 2, and the offline file opens from file://.
+//
+//   QP_URL=http://127.0.0.1:8080/ QP_DIST=dist xvfb-run -a node tests/browser/other-engines.mjs [firefox,webkit]
+//
+// Prints one line per check and ends with `N passed, M failed`. QP_SHOTS: where the rotation
+// and interpolation lessons' screenshots go (<engine>-<lesson>.png).
+import fs from "node:fs";
+import path from "node:path";
+import { openEngine } from "./engines.mjs";
+import { checks, decode, coverage, pixel, changedPixels, assert } from "./lib.mjs";
+import { sleep } from "./webdriver.mjs";
+
+const BASE = (process.env.QP_URL || "http://127.0.0.1:8080/").replace(/#.*$/, "");
+const DIST = process.env.QP_DIST;
+const SHOTS = process.env.QP_SHOTS;
+const ENGINES = (process.argv[2] || "firefox,webkit").split(",");
+const { check, counts, summary } = checks();
+
+const STATE = `
+  const c = document.getElementById("qp-canvas");
+  return {
+    state: document.body ? document.body.dataset.state || "" : "",
+    frames: Number((c && c.dataset.frames) || 0),
+    started: Boolean(c && c.dataset.started),
+    backend: (c && c.dataset.backend) || "",
+    lesson: (c && c.dataset.lesson) || "",
+    lessons: (c && c.dataset.lessons) || "",
+    widgets: JSON.parse((c && c.dataset.widgets) || "{}"),
+    hash: location.hash,
+    detail: (document.getElementById("qp-error-detail") || {}).textContent || "",
+    canvas: c ? { width: c.width, height: c.height, css: [c.clientWidth, c.clientHeight] } : null,
+    dpr: devicePixelRatio,
+  };`;
+
+/** Goes to `url` from about:blank and waits until the app started and drew `frames` frames. */
+async function open(tab, url, frames = 2, timeoutMs = 60000) {
+  await tab.go("about:blank");
+  await tab.go(url);
+  const end = Date.now() + timeoutMs;
+  for (;;) {
+    let s = null;
+    try {
+      s = await tab.run(STATE);
+    } catch (_) {
+      // Mid-navigation: ask again.
+    }
+    if (s && s.state === "error") throw new Error(`crash screen: ${s.detail}`);
+    if (s && s.started && s.frames >= frames) return s;
+    if (Date.now() > end) throw new Error(`no frame after ${timeoutMs} ms: ${JSON.stringify(s)}`);
+    await sleep(100);
+  }
+}
+
+/** The share of the picture's pixels that differ from the picture's background. */
+function drawnShare(img, widgets) {
+  const [x, y, w, h] = widgets["qp:picture"];
+  const box = [x / img.width, y / img.height, (x + w) / img.width, (y + h) / img.height];
+  const bg = pixel(img, Math.round(x + w - 4), Math.round(y + h - 4));
+  return coverage(img, box, bg);
+}
+
+/** Waits until the app has drawn more than `frames` frames and stays idle for a moment. */
+async function settle(tab) {
+  let last = -1;
+  for (let i = 0; i < 40; i++) {
+    const { frames } = await tab.run(STATE);
+    if (frames === last) return;
+    last = frames;
+    await sleep(250);
+  }
+}
+
+async function suite(engineName) {
+  let engine;
+  await check(`${engineName}: the browser starts`, async () => {
+    engine = await openEngine(engineName);
+    console.log(`# ${engineName}: ${engine.name}`);
+  });
+  if (!engine) return;
+  const tab = await engine.tab();
+  try {
+    let lessons = [];
+    await check(`${engineName}: the page draws on WebGL2 at devicePixelRatio 1, its canvas as sharp as the screen`, async () => {
+      const s = await open(tab, `${BASE}#v=1&l=rotate`);
+      lessons = s.lessons.split(",");
+      assert(s.backend === "WebGL2", `backend ${s.backend}`);
+      const { width, height, css } = s.canvas;
+      assert(s.dpr === 1 && width === Math.round(css[0] * s.dpr) && height === Math.round(css[1] * s.dpr), JSON.stringify(s.canvas) + ` at ${s.dpr}`);
+    });
+    await check(`${engineName}: every lesson's link draws`, async () => {
+      const blank = [];
+      for (const id of lessons) {
+        const s = await open(tab, `${BASE}#v=1&l=${id}`);
+        assert(s.lesson === id, `${id}: shows ${s.lesson}`);
+        await settle(tab);
+        const png = await tab.screenshot();
+        const share = drawnShare(decode(png), s.widgets);
+        if (share < 0.03) blank.push(`${id} (${(share * 100).toFixed(1)} % drawn)`);
+        if (SHOTS && ["rotate", "interpolate"].includes(id)) {
+          fs.mkdirSync(SHOTS, { recursive: true });
+          fs.writeFileSync(path.join(SHOTS, `${engineName}-${id}.png`), png);
+        }
+      }
+      assert(blank.length === 0, `blank pictures: ${blank.join(", ")}`);
+    });
+    await check(`${engineName}: Space plays the rotation, and the link follows`, async () => {
+      const s = await open(tab, `${BASE}#v=1&l=rotate`);
+      await settle(tab);
+      const before = decode(await tab.screenshot());
+      await tab.run(`document.getElementById("qp-canvas").focus();`);
+      await tab.press("Space");
+      await sleep(1000);
+      await tab.press("Space");
+      await settle(tab);
+      const after = decode(await tab.screenshot());
+      const { hash } = await tab.run(STATE);
+      const n = changedPixels(before, after);
+      assert(n > 500, `only ${n} pixels changed`);
+      assert(hash !== s.hash, `the link stayed ${hash}`);
+    });
+    await check(`${engineName}: a number typed into a field reaches the link`, async () => {
+      const s = await open(tab, `${BASE}#v=1&l=rotate`);
+      const field = s.widgets["Axis N x"];
+      assert(field, `no "Axis N x" among ${Object.keys(s.widgets).join(", ")}`);
+      const [x, y, w, h] = field;
+      await tab.click(x + w / 2, y + h / 2);
+      await sleep(300);
+      await tab.press("Control+A");
+      await tab.type("0.25");
+      await tab.press("Enter");
+      await settle(tab);
+      const { hash } = await tab.run(STATE);
+      assert(hash !== s.hash && /0\.25/.test(hash), `link ${hash}`);
+    });
+    await check(`${engineName}: the offline file draws from file://`, async () => {
+      assert(DIST, "QP_DIST is not set");
+      const file = `file://${path.resolve(DIST, "quaternion-playground-offline.html")}#v=1&l=compose`;
+      const s = await open(tab, file);
+      assert(s.lesson === "compose" && s.backend === "WebGL2", JSON.stringify({ lesson: s.lesson, backend: s.backend }));
+      await settle(tab);
+      const share = drawnShare(decode(await tab.screenshot()), s.widgets);
+      assert(share > 0.03, `only ${(share * 100).toFixed(1)} % of the picture drawn`);
+    });
+  } finally {
+    await tab.close();
+    await engine.stop();
+  }
+  await check(`${engineName}: at devicePixelRatio 2 the canvas has twice the CSS size in pixels`, async () => {
+    const sharp = await openEngine(engineName, { scale: 2 });
+    try {
+      const t = await sharp.tab();
+      const s = await open(t, `${BASE}#v=1&l=rotate`);
+      const { width, height, css } = s.canvas;
+      assert(s.dpr === 2, `devicePixelRatio ${s.dpr}`);
+      assert(width === Math.round(css[0] * 2) && height === Math.round(css[1] * 2), JSON.stringify(s.canvas));
+      await t.close();
+    } finally {
+      await sharp.stop();
+    }
+  });
+}
+
+for (const engine of ENGINES) await suite(engine);
+console.log(summary());
+process.exit(counts.failed === 0 ? 0 : 1);
