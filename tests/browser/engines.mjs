@@ -14,7 +14,7 @@ const W3C_KEYS = { Space: " ", Enter: "\uE007", Escape: "\uE00C", PageDown: "\uE
 /**
  * Opens an engine: `"firefox"` or `"webkit"`, at `devicePixelRatio` `scale`, with a window
  * of `width` × `height` CSS pixels. Returns `{ name, tab(), stop() }`; `tab()` gives a
- * fresh tab `{ go(url), run(body, ...args), click(x, y), press(key), type(text),
+ * fresh tab `{ go(url), run(body, ...args), click(x, y), move(x, y), press(key), type(text),
  * screenshot(), close() }` (`run` takes a function body, its arguments as `arguments`).
  */
 export async function openEngine(engine, { scale = 1, width = 1280, height = 800, timeoutMs = 60000 } = {}) {
@@ -42,6 +42,7 @@ async function openFirefox(scale, width, height, timeoutMs) {
         go: (url) => page.goto(url, { timeout: timeoutMs, waitUntil: "domcontentloaded" }),
         run: (body, ...args) => page.evaluate(`(function () {${body}}).apply(null, ${JSON.stringify(args)})`),
         click: (x, y) => page.mouse.click(x, y),
+        move: (x, y) => page.mouse.move(x, y),
         async press(key) {
           const parts = key.split("+").map((k) => (k === "Space" ? " " : k.length === 1 ? k.toLowerCase() : k));
           const last = parts.pop();
@@ -81,6 +82,11 @@ async function openWebKit(scale, width, height, timeoutMs) {
             { type: "pointerDown", button: 0 },
             { type: "pointerUp", button: 0 },
           ];
+          await driver.call("POST", at("/actions"), { actions: [pointer] });
+        },
+        async move(x, y) {
+          const pointer = { type: "pointer", id: "mouse", parameters: { pointerType: "mouse" } };
+          pointer.actions = [{ type: "pointerMove", x: Math.round(x), y: Math.round(y), origin: "viewport" }];
           await driver.call("POST", at("/actions"), { actions: [pointer] });
         },
         async press(key) {

@@ -1,11 +1,13 @@
 // The page in Firefox and in WebKitGTK (Safari's engine), on WebGL2: every lesson's link
-// draws, Space plays, a typed number reaches the link, the canvas is as sharp as the screen
-// at devicePixelRatio 1 and 2, and the offline file opens from file://.
+// draws, Space plays, a typed number reaches the link, a real wheel notch (xdotool) zooms as
+// far as Chromium's, the canvas is as sharp as the screen at devicePixelRatio 1 and 2, and
+// the offline file opens from file://.
 //
 //   QP_URL=http://127.0.0.1:8080/ QP_DIST=dist xvfb-run -a node tests/browser/other-engines.mjs [firefox,webkit]
 //
 // Prints one line per check and ends with `N passed, M failed`. QP_SHOTS: where the rotation
 // and interpolation lessons' screenshots go (<engine>-<lesson>.png).
+import { execFileSync } from "node:child_process";
 import fs from "node:fs";
 import path from "node:path";
 import { openEngine } from "./engines.mjs";
@@ -133,6 +135,46 @@ async function suite(engineName) {
       await settle(tab);
       const { hash } = await tab.run(STATE);
       assert(hash !== s.hash && /0\.25/.test(hash), `link ${hash}`);
+    });
+    await check(`${engineName}: a real wheel notch zooms the view as far as Chromium's (within 10 %)`, async () => {
+      // The camera's distance, from the link's c (yaw, pitch, distance): 4 at the start,
+      // not the lesson's default, so that the link writes it before and after.
+      const distance = (hash) => Number(/[#&]c=[^,&]*,[^,&]*,([^&]*)/.exec(hash)?.[1]);
+      // How far one wheel event, then the view settled, moved the camera.
+      const factor = async (wheel) => {
+        const s = await open(tab, `${BASE}#v=1&l=rotate&c=0.6,0.45,4`);
+        const [x, y, w, h] = s.widgets["qp:picture"];
+        const at = [x + w / 2, y + h / 2];
+        await tab.move(...at);
+        await settle(tab);
+        await wheel(at);
+        await sleep(500);
+        await settle(tab);
+        return distance((await tab.run(STATE)).hash) / distance(s.hash);
+      };
+      // Chromium's notch under Xvfb is 120 pixels (docs/testing.md): as a pixel event here.
+      const chromium = await factor(async (at) => {
+        await tab.run(
+          `const [x, y] = arguments;
+           document.getElementById("qp-canvas").dispatchEvent(new WheelEvent("wheel", { deltaY: 120, deltaMode: 0, clientX: x, clientY: y, bubbles: true, cancelable: true }));`,
+          ...at,
+        );
+      });
+      // This engine's own notch: X's wheel button in its window, where the view is.
+      const own = await factor(async (at) => {
+        const [sx, sy] = await tab.run(
+          `const [x, y] = arguments;
+           return [Math.round(screenX + (outerWidth - innerWidth) / 2 + x), Math.round(screenY + (outerHeight - innerHeight) + y)];`,
+          ...at,
+        );
+        execFileSync("xdotool", ["mousemove", String(sx), String(sy)]);
+        await sleep(200);
+        execFileSync("xdotool", ["click", "5"]);
+      });
+      console.log(`# ${engineName}: a notch zooms by ${own.toFixed(3)}, Chromium's by ${chromium.toFixed(3)}`);
+      // The view zooms by e^(0.002 × points): e^0.24 for 120 pixels.
+      assert(Math.abs(chromium - Math.exp(0.24)) < 0.02, `the 120-pixel wheel zoomed by ${chromium}`);
+      assert(Math.abs(own / chromium - 1) < 0.1, `a notch zooms by ${own.toFixed(3)}, Chromium's by ${chromium.toFixed(3)}`);
     });
     await check(`${engineName}: the offline file draws from file://`, async () => {
       assert(DIST, "QP_DIST is not set");

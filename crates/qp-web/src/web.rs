@@ -583,6 +583,12 @@ fn panic_test_frame() -> Option<u64> {
     }
 }
 
+/// How far a wheel scrolls per line, in points: Firefox tells a notch in lines (to a page
+/// that asks, as eframe does) and counts 19 pixels a line when it tells pixels. Measured
+/// under Xvfb with a real notch: Firefox 6 lines (114 px), Chromium 120 px, `WebKitGTK`
+/// 83 px; egui's 8 points a line made Firefox's notch zoom less than half as far.
+const POINTS_PER_WHEEL_LINE: f32 = 19.0;
+
 /// Whether the page's query holds the flag `name` (e.g. `?embed`, `?bench`).
 fn query_flag(name: &str) -> bool {
     query_value(name).is_some()
@@ -644,8 +650,10 @@ impl WebHandle {
                 Box::new(move |cc| {
                     // The first frame in one layout pass: it is the one the visitor waits
                     // for, and any size egui learns in it is used by the next frame at once.
-                    cc.egui_ctx
-                        .options_mut(|o| o.max_passes = std::num::NonZeroUsize::MIN);
+                    cc.egui_ctx.options_mut(|o| {
+                        o.max_passes = std::num::NonZeroUsize::MIN;
+                        o.input_options.line_scroll_speed = POINTS_PER_WHEEL_LINE;
+                    });
                     if query_flag("bare") {
                         return Ok(Box::new(BareApp {
                             frames: 0,

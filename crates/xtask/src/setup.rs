@@ -33,7 +33,14 @@ pub fn ensure_test_tools() -> Result<(), String> {
 /// Safari's engine on Linux (`WebKitWebDriver` and `MiniBrowser`), Firefox ESR, Xvfb for
 /// their windows, and the npm packages that drive Firefox (`loads.mjs`, `other-engines.mjs`).
 pub fn ensure_other_engines() -> Result<(), String> {
-    ensure_debian(&["webkit2gtk-driver", "firefox-esr", "xvfb", "xauth"])?;
+    // xdotool turns a real mouse wheel in their windows (the wheel test).
+    ensure_debian(&[
+        "webkit2gtk-driver",
+        "firefox-esr",
+        "xvfb",
+        "xauth",
+        "xdotool",
+    ])?;
     ensure_npm()
 }
 
@@ -127,13 +134,14 @@ fn dpkg_installed(package: &str) -> bool {
 }
 
 /// Debian packages whose tool may already be on PATH, from any source: then nothing is installed.
-const TOOL_OF_PACKAGE: [(&str, &str); 6] = [
+const TOOL_OF_PACKAGE: [(&str, &str); 7] = [
     ("binaryen", "wasm-opt"),
     ("chromium", "chromium"),
     ("firefox-esr", "firefox-esr"),
     ("poppler-utils", "pdftoppm"),
     ("webkit2gtk-driver", "WebKitWebDriver"),
     ("xvfb", "xvfb-run"),
+    ("xdotool", "xdotool"),
 ];
 
 /// Whether `command` is an executable file in a directory of PATH.
