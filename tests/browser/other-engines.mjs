@@ -1,7 +1,8 @@
 // The page in Firefox and in WebKitGTK (Safari's engine), on WebGL2: every lesson's link
 // draws, Space plays, a typed number reaches the link, a real wheel notch (xdotool) zooms as
-// far as Chromium's, the canvas is as sharp as the screen at devicePixelRatio 1 and 2, and
-// the offline file opens from file://.
+// far as Chromium's, Escape and Page Down in an embed reach a reveal.js deck on another
+// origin, the canvas is as sharp as the screen at devicePixelRatio 1 and 2, and the offline
+// file opens from file://.
 //
 //   QP_URL=http://127.0.0.1:8080/ QP_DIST=dist xvfb-run -a node tests/browser/other-engines.mjs [firefox,webkit]
 //
@@ -11,6 +12,7 @@ import { execFileSync } from "node:child_process";
 import fs from "node:fs";
 import path from "node:path";
 import { openEngine } from "./engines.mjs";
+import { serveDeck } from "./reveal.mjs";
 import { checks, decode, coverage, pixel, changedPixels, assert } from "./lib.mjs";
 import { sleep } from "./webdriver.mjs";
 
@@ -37,7 +39,7 @@ const STATE = `
   };`;
 
 /** Goes to `url` from about:blank and waits until the app started and drew `frames` frames. */
-async function open(tab, url, frames = 2, timeoutMs = 60000) {
+async function openOnce(tab, url, frames, timeoutMs) {
   await tab.go("about:blank");
   await tab.go(url);
   const end = Date.now() + timeoutMs;
@@ -48,11 +50,40 @@ async function open(tab, url, frames = 2, timeoutMs = 60000) {
     } catch (_) {
       // Mid-navigation: ask again.
     }
-    if (s && s.state === "error") throw new Error(`crash screen: ${s.detail}`);
+    if (s && s.state === "error") throw Object.assign(new Error(`crash screen: ${s.detail}`), { crashScreen: true });
     if (s && s.started && s.frames >= frames) return s;
     if (Date.now() > end) throw new Error(`no frame after ${timeoutMs} ms: ${JSON.stringify(s)}`);
     await sleep(100);
   }
+}
+
+/**
+ * [`openOnce`], and once more in a fresh tab when the browser's page stopped answering (its
+ * web process died: WebKitGTK's, now and then, docs/testing.md). The crash screen is the
+ * page's own failure: never tried again.
+ */
+async function open(tab, url, frames = 2, timeoutMs = 60000) {
+  try {
+    return await openOnce(tab, url, frames, timeoutMs);
+  } catch (e) {
+    if (e.crashScreen || !tab.renew) throw e;
+    await tab.renew(String(e.message || e).slice(0, 160));
+    return openOnce(tab, url, frames, timeoutMs);
+  }
+}
+
+/** A tab that `renew` replaces by a fresh one; the renewals are counted and printed. */
+async function renewableTab(engine, engineName) {
+  let inner = await engine.tab();
+  const tab = { renewals: 0 };
+  for (const m of ["go", "run", "click", "move", "press", "type", "screenshot", "close"]) tab[m] = (...args) => inner[m](...args);
+  tab.renew = async (why) => {
+    tab.renewals++;
+    console.log(`# ${engineName}: the browser's page stopped answering (${why}); a fresh tab takes over`);
+    await inner.close().catch(() => {});
+    inner = await engine.tab();
+  };
+  return tab;
 }
 
 /** The share of the picture's pixels that differ from the picture's background. */
@@ -81,7 +112,7 @@ async function suite(engineName) {
     console.log(`# ${engineName}: ${engine.name}`);
   });
   if (!engine) return;
-  const tab = await engine.tab();
+  const tab = await renewableTab(engine, engineName);
   try {
     let lessons = [];
     await check(`${engineName}: the page draws on WebGL2 at devicePixelRatio 1, its canvas as sharp as the screen`, async () => {
@@ -176,6 +207,33 @@ async function suite(engineName) {
       assert(Math.abs(chromium - Math.exp(0.24)) < 0.02, `the 120-pixel wheel zoomed by ${chromium}`);
       assert(Math.abs(own / chromium - 1) < 0.1, `a notch zooms by ${own.toFixed(3)}, Chromium's by ${chromium.toFixed(3)}`);
     });
+    await check(`${engineName}: in a reveal.js deck on another origin, Escape and Page Down in the embed reach the deck`, async () => {
+      const [server, origin] = await serveDeck(BASE);
+      try {
+        await tab.go("about:blank").catch((e) => tab.renew(String(e.message || e).slice(0, 160)));
+        await tab.go(`${origin}/deck.html`);
+        const until = async (what, script) => {
+          for (let i = 0; i < 600; i++) {
+            if (await tab.run(script).catch(() => false)) return;
+            await sleep(100);
+          }
+          throw new Error(`${what}; the deck heard ${JSON.stringify(await tab.run("return window.qpSeen || [];"))}`);
+        };
+        await until("the embed never said it was ready", `return document.body.dataset.ready === "1" && (window.qpSeen || []).includes("qp:ready");`);
+        const [x, y, w, h] = await tab.run(`const r = document.querySelector("iframe").getBoundingClientRect(); return [r.x, r.y, r.width, r.height];`);
+        await sleep(500);
+        await tab.click(x + w / 2, y + h / 2);
+        await sleep(300);
+        await tab.press("Escape");
+        await until("Escape did not reach the deck", `return (window.qpSeen || []).includes("qp:key Escape");`);
+        await tab.click(x + w / 2, y + h / 2);
+        await sleep(300);
+        await tab.press("PageDown");
+        await until("Page Down did not turn the slide", `return window.Reveal.getIndices().h === 1;`);
+      } finally {
+        server.close();
+      }
+    });
     await check(`${engineName}: the offline file draws from file://`, async () => {
       assert(DIST, "QP_DIST is not set");
       const file = `file://${path.resolve(DIST, "quaternion-playground-offline.html")}#v=1&l=compose`;
@@ -186,6 +244,7 @@ async function suite(engineName) {
       assert(share > 0.03, `only ${(share * 100).toFixed(1)} % of the picture drawn`);
     });
   } finally {
+    if (tab.renewals) console.log(`# ${engineName}: ${tab.renewals} fresh tab(s) after the page stopped answering`);
     await tab.close();
     await engine.stop();
   }

@@ -23,6 +23,13 @@ function deck(play) {
 <section><h3>Composition</h3>${frame("data-src", "v=1&l=compose&r=1,0,0,90;0,0,1,90&t=1")}</section>
 <section><h3>Interpolation</h3>${frame("data-src", "v=1&l=interpolate&t=0.5")}</section>
 </div></div>
+<script>
+// What the embeds tell the deck, for the tests: message types, and qp:key's keys.
+addEventListener("message", (e) => {
+  const d = e.data;
+  (window.qpSeen ||= []).push(typeof d === "string" ? d : d && d.type === "qp:key" ? "qp:key " + d.key : d && d.type);
+});
+</script>
 <script type="module">
 import Reveal from "/reveal/reveal.mjs";
 window.Reveal = Reveal;

@@ -140,7 +140,12 @@ pub fn setup_context(ctx: &egui::Context) {
     set_text_style(ctx, false, false);
     // Unhinted glyphs: running the fonts' hinting programs took about half of the first
     // frame's text layout in the page (wasm), for text that looks nearly the same.
-    ctx.all_styles_mut(|style| style.visuals.text_options.font_hinting = false);
+    ctx.all_styles_mut(|style| {
+        style.visuals.text_options.font_hinting = false;
+        // A steady caret: a blinking one repaints the page twice a second for as long as a
+        // field has the focus (a phone's battery; a software GPU's whole time).
+        style.visuals.text_cursor.blink = false;
+    });
 }
 
 /// Text sizes and colours: every style at least the body size (egui's small text is 9 points,
