@@ -100,7 +100,7 @@ export async function a11ySuite(URL_BASE, check) {
       const view = page.getByRole("img", { name: "Vue 3D" });
       // French spacing: a no-break space before each semicolon, read here as a space.
       const told = (await view.getAttribute("aria-description")).replace(/\u00a0/g, " ");
-      assert(told === "L'avion a tourné de 90,0° autour de N = (+0,000 ; +0,000 ; +1,000) ; U = (+0,00 ; +1,30 ; +0,50) devient U′ = (−1,300 ; +0,000 ; +0,500).", `the view says ${told}`);
+      assert(told === "L'avion a tourné de 90,0° autour de N = (+0,000 ; +0,000 ; +1,000) ; U = (+0,00 ; +1,30 ; +0,50) devient U′ = (−1,300 ; +0,000 ; +0,500). Quand la vue a le focus, les flèches la tournent, + et − zooment, 0 la remet de face.", `the view says ${told}`);
       assert(/[#&]n=0,0,1(&|$)/.test(await page.evaluate(() => location.hash)), "the link did not follow the typed axis");
       const said = page.getByRole("status");
       await page.getByRole("button", { name: "Lecture" }).press("Enter");
@@ -136,6 +136,20 @@ export async function a11ySuite(URL_BASE, check) {
       await page.waitForFunction(() => /[#&]sp=46(&|$)/.test(location.hash), null, { timeout: 10000 }).catch(async () => {
         throw new Error(`ArrowRight on the speed slider: link ${await page.evaluate(() => location.hash)}`);
       });
+      // The 3D view takes the focus, and its keys turn and zoom it (not the animation).
+      const param = (hash, key) => (new RegExp(`[#&]${key}=([^&]*)`).exec(hash) || [, ""])[1];
+      const before = await page.evaluate(() => location.hash);
+      const view = page.getByRole("img", { name: "3D viewport" });
+      await view.focus();
+      await view.press("ArrowRight");
+      await view.press("+");
+      await page.waitForFunction((b) => location.hash !== b, before, { timeout: 10000 }).catch(() => {
+        throw new Error(`ArrowRight and + on the focused view left the link as it was: ${before}`);
+      });
+      const turned = await page.evaluate(() => location.hash);
+      assert(param(turned, "c") !== param(before, "c"), `the camera did not move: ${turned}`);
+      assert(param(turned, "a") === param(before, "a"), `the arrow moved the animation: ${before} → ${turned}`);
+      assert(await page.evaluate(() => document.activeElement?.getAttribute("role") === "img"), "the view lost the focus to its keys");
       // egui's focus is where the DOM's is: Enter on the focused lesson button opens it.
       await page.getByRole("button", { name: "Composition Q2·Q1" }).focus();
       await page.keyboard.press("Enter");

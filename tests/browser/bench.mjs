@@ -150,7 +150,7 @@ for (const [backend, floor] of process.env.QP_BENCH_MODE === "1" ? [["webgl2", f
     report = text ? JSON.parse(text) : { done: false, lessons: [] };
     for (const r of report.lessons.slice(printed)) {
       console.log(
-        `frame wall time in wasm (${backend}, 640x400, ${which}, ${r.lesson}): whole frame median ${r.median_ms.toFixed(2)} ms, p99 ${r.p99_ms.toFixed(2)} ms, max ${r.max_ms.toFixed(2)} ms over ${r.frames} frames; the app's pass median ${r.app_median_ms.toFixed(2)} ms, p99 ${r.app_p99_ms.toFixed(2)} ms; repaints in 3 s paused: ${r.paused_repaints} (rest began ${r.settle_ms} ms after the pause, after 1 s without a frame)`,
+        `frame wall time in wasm (${backend}, 640x400, ${which}, ${r.lesson}): whole frame median ${r.median_ms.toFixed(2)} ms, p99 ${r.p99_ms.toFixed(2)} ms, max ${r.max_ms.toFixed(2)} ms over ${r.frames} frames; the app's pass median ${r.app_median_ms.toFixed(2)} ms, p99 ${r.app_p99_ms.toFixed(2)} ms; repaints in 3 s paused: ${r.paused_repaints} (rest began ${r.settle_ms} ms after the pause, after 1 s without a frame)${r.trees === undefined ? "" : `; accessibility mirror over the measured frames: ${r.trees} trees applied, ${r.changed_nodes} nodes changed, ${r.mirror_ms.toFixed(1)} ms`}`,
       );
     }
     printed = report.lessons.length;

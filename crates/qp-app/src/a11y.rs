@@ -4,6 +4,8 @@
 
 use egui::accesskit::{Action, Role};
 
+use crate::i18n::Strings;
+
 /// Makes the label just drawn (`response`) a heading of `level`: 1 the page, 2 the lesson
 /// list and the lesson, 3 a section of the lesson's panel.
 pub fn heading(ui: &egui::Ui, response: &egui::Response, level: usize) {
@@ -29,11 +31,23 @@ pub fn unseen_heading(ui: &egui::Ui, text: &str, level: usize) {
     });
 }
 
-/// Says in words what a picture (`response`, a view or a plot) shows now.
-pub fn describe(ui: &egui::Ui, response: &egui::Response, text: &str) {
+/// Says in words what a picture (`response`, a plot or the plane) shows now. `told` runs
+/// only on the frames that build the tree.
+pub fn describe(ui: &egui::Ui, response: &egui::Response, told: impl FnOnce() -> String) {
+    // The node builder holds the context's lock: `told` must not use the context.
     ui.ctx().accesskit_node_builder(response.id, |node| {
-        node.set_description(text);
+        node.set_description(told());
     });
+}
+
+/// The same for a 3D view, followed by how the keyboard turns it.
+pub fn describe_view(
+    ui: &egui::Ui,
+    s: &Strings,
+    response: &egui::Response,
+    told: impl FnOnce() -> String,
+) {
+    describe(ui, response, || format!("{} {}", told(), s.view_keys));
 }
 
 /// Rings the focused widget while the keyboard (Tab, or a screen reader's focus) put the

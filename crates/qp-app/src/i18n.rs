@@ -88,6 +88,18 @@ pub struct Strings {
     pub viewport_hint: &'static str,
     /// Over a picture in a scrolling list on a touch screen, until a tap hands it the finger.
     pub viewport_tap_to_turn: &'static str,
+    /// A rotation in words ({angle}, {axis}).
+    pub told_turn: &'static str,
+    /// Where the aeroplane points ({nose}, {fin}: unit vectors).
+    pub told_pose: &'static str,
+    /// Said after every 3D view's description: how the keyboard turns it.
+    pub view_keys: &'static str,
+    /// A plot in words, first sentence ({x}: the x axis, {from}, {to}).
+    pub plot_told: &'static str,
+    /// One curve of a plot ({name}, {first}, {last}, {max}).
+    pub plot_told_series: &'static str,
+    /// Where a plot's cursor stands ({x}).
+    pub plot_told_cursor: &'static str,
     pub help: &'static str,
     pub help_title: &'static str,
     pub help_space: &'static str,
@@ -217,6 +229,10 @@ pub struct Strings {
     pub complex_to_3d: &'static str,
     pub complex_canvas: &'static str,
     pub complex_canvas_hint: &'static str,
+    /// The complex plane in words ({z1}, {a1}, {z2}, {a2}, {product}, {p}, {ap}).
+    pub complex_told: &'static str,
+    /// The same while playing ({product}).
+    pub complex_told_playing: &'static str,
 
     // Lesson algebra (lessons/algebra.rs): quaternion algebra.
     pub algebra_title: &'static str,
@@ -273,6 +289,12 @@ pub struct Strings {
     pub ex_check: &'static str,
     /// An exercise's name in the accessibility tree ({n}: its number).
     pub ex_number: &'static str,
+    /// An exercise's picture with a ghost ({target}, {now}: poses).
+    pub ex_view_target: &'static str,
+    /// One of three pictures of an end orientation ({letter}, {pose}).
+    pub ex_view_pick: &'static str,
+    /// One of three paths ({letter}, {from}, {to}, {steps}: the turn between successive dots).
+    pub ex_view_path: &'static str,
     pub ex_see: &'static str,
     pub polar_half_turn: &'static str,
     pub ex_show: &'static str,
@@ -374,6 +396,12 @@ pub struct Strings {
     pub polar_with_inverse: &'static str,
     pub polar_drawn_smaller: &'static str,
     pub polar_legend: &'static str,
+    /// The view in words ({angle}, {n}, {scale}, {u}, {image}).
+    pub polar_told: &'static str,
+    /// The same with Q⁻¹ ({angle}, {n}, {u}, {image}).
+    pub polar_told_inverse: &'static str,
+    /// The same for a real Q ({scale}, {u}, {image}).
+    pub polar_told_real: &'static str,
     pub show_minus_q: &'static str,
     /// The quaternion's heading while −Q is shown.
     pub quaternion_negated: &'static str,
@@ -407,6 +435,14 @@ pub struct Strings {
     pub compose_legend_axis: &'static str,
     pub compose_legend_ghost: &'static str,
     pub compose_legend_path: &'static str,
+    /// A composition's step in words ({k} of {n}, rotation R{r}, {turn}).
+    pub compose_step: &'static str,
+    /// The last phase in words ({names}, {turn}).
+    pub compose_single_told: &'static str,
+    /// The same while predicting ({names}).
+    pub compose_single_hidden: &'static str,
+    /// The views while playing.
+    pub compose_told_playing: &'static str,
     pub from_matrices: &'static str,
     pub single_rotation: &'static str,
     pub about: &'static str,
@@ -429,6 +465,16 @@ pub struct Strings {
     pub m_lerp: &'static str,
     pub m_euler: &'static str,
     pub m_matrix: &'static str,
+    /// One method's picture in words ({method}, {t}, {angle}, {total}).
+    pub interp_told: &'static str,
+    /// Added when the method changes the aeroplane's size ({size}).
+    pub interp_told_size: &'static str,
+    /// The views while predicting.
+    pub interp_told_hidden: &'static str,
+    /// The views while playing ({methods}).
+    pub interp_told_playing: &'static str,
+    /// The keyframe view in words ({k}, {t}, {from}, {to}, {pose}).
+    pub interp_told_keys: &'static str,
     pub preset_quarter_turns: &'static str,
     pub preset_big_turn: &'static str,
     pub preset_antipodal: &'static str,
@@ -474,6 +520,8 @@ pub struct Strings {
     pub gimbal_moving_third: &'static str,
     /// Before the angles and quaternion drawn during the gimbal-lock demonstration.
     pub gimbal_drawn: &'static str,
+    /// The view in words ({seq}, {angles}, {pose}).
+    pub represent_told: &'static str,
     pub copy_as_code: &'static str,
     pub library: &'static str,
     pub copy_code: &'static str,
@@ -494,6 +542,10 @@ pub struct Strings {
     pub sphere3_legend_family: &'static str,
     pub sphere3_legend_minus: &'static str,
     pub sphere3_legend_sphere: &'static str,
+    /// The view in words ({pole}, {q}, {t}, {q0}, {q1}).
+    pub sphere3_told: &'static str,
+    /// The same while playing ({pole}).
+    pub sphere3_told_playing: &'static str,
 
     // Lesson cost (lessons/cost.rs): memory and operations.
     pub cost_title: &'static str,
@@ -664,6 +716,12 @@ pub const EN: Strings = Strings {
     viewport: "3D viewport",
     viewport_hint: "Drag to orbit, scroll to zoom, double-click to reset the camera.",
     viewport_tap_to_turn: "Tap the picture to turn it",
+    told_turn: "{angle} about {axis}",
+    told_pose: "nose towards {nose}, fin towards {fin}",
+    view_keys: "With the focus on the view, the arrow keys turn it, + and − zoom, 0 resets it.",
+    plot_told: "{x}: from {from} to {to}.",
+    plot_told_series: "{name}: {first} at the start, {last} at the end, {max} at most.",
+    plot_told_cursor: "The cursor is at {x}.",
     help: "Help",
     help_title: "Keyboard and mouse",
     help_space: "Space: play / pause",
@@ -779,6 +837,8 @@ pub const EN: Strings = Strings {
     complex_to_3d: "In 3D a triplet of numbers does not suffice: it takes a quadruplet, a scalar and a pure imaginary vector — the quaternion — and then the order matters.",
     complex_canvas: "The complex plane with z1, z2 and their product",
     complex_canvas_hint: "Drag z1 or z2 along the circle. Grey F: unturned; blue: turned by z1; magenta: by the product.",
+    complex_told: "On the unit circle: z1 = {z1} at {a1}, z2 = {z2} at {a2}, and {product} = {p} at {ap}: the angles add.",
+    complex_told_playing: "Playing: z1 goes round the circle, and {product} goes round with it.",
 
     // Lesson algebra (lessons/algebra.rs): quaternion algebra.
     algebra_title: "Quaternion algebra",
@@ -832,6 +892,9 @@ pub const EN: Strings = Strings {
     ex_prompt_compose: "R1 turns by {d1}° about {n1}, then R2 by {d2}° about {n2}: type the quaternion of R1 then R2.",
     ex_check: "Check",
     ex_number: "Exercise {n}",
+    ex_view_target: "The faint aeroplane, the target: {target}. Your aeroplane: {now}.",
+    ex_view_pick: "Picture {letter}: from the faint aeroplane, the aeroplane ends with {pose}.",
+    ex_view_path: "Picture {letter}: the nose goes from {from} to {to}; between its nine dots it turns by {steps}.",
     ex_see: "→ See it in the lesson {lesson}",
     polar_half_turn: "a = 0: Φ = 90°, so Q(0+U)Q* turns by a half turn, 2Φ = 180°, about N.",
     ex_show: "Show me",
@@ -928,6 +991,9 @@ pub const EN: Strings = Strings {
     polar_with_inverse: "U′ = Q(0+U)Q⁻¹: the rotation by 2Φ about N alone",
     polar_drawn_smaller: "The aeroplane is drawn {max} times its size; Q(0+U)Q* scales by q² = {scale}.",
     polar_legend: "White: U; cyan: U′ and the arc U turns along; magenta: the scaling by q²; faint aeroplane: the rotation alone.",
+    polar_told: "The aeroplane has turned by 2Φ = {angle} about N = {n} and is scaled by q² = {scale}; U = {u} becomes U′ = {image}.",
+    polar_told_inverse: "The aeroplane has turned by 2Φ = {angle} about N = {n}, at its own size; U = {u} becomes U′ = {image}.",
+    polar_told_real: "Q is real: the aeroplane is not turned, its lengths are multiplied by {scale}; U = {u} becomes U′ = {image}.",
     show_minus_q: "Show −Q (the same rotation)",
     quaternion_negated: "Quaternion −Q = −cos Φ − sin Φ N = cos(Φ + π) + sin(Φ + π) N",
     home_at_360: "2Φ = 360°: the aeroplane is home, but Q = −1.",
@@ -955,6 +1021,10 @@ pub const EN: Strings = Strings {
     compose_legend_axis: "Yellow arrow: the axis of the rotation being applied; magenta: the axis of the single rotation",
     compose_legend_ghost: "Faint aeroplane: the final orientation of that view's order",
     compose_legend_path: "Yellow curve: the path of the nose so far",
+    compose_step: "Step {k} of {n}: R{r}, {turn}.",
+    compose_single_told: "The single rotation {names}: {turn}, the same end as the steps one after the other.",
+    compose_single_hidden: "The single rotation {names}, hidden until you predict it.",
+    compose_told_playing: "Playing: the rotations one after the other, then the single rotation.",
     from_matrices: "From the matrix product",
     single_rotation: "Single rotation",
     about: "about",
@@ -977,6 +1047,11 @@ pub const EN: Strings = Strings {
     m_lerp: "lerp (not normalised)",
     m_euler: "Euler-angle lerp (ZYX)",
     m_matrix: "matrix lerp",
+    interp_told: "{method}, t = {t}: the aeroplane has turned by {angle} from the start, of {total} to the end (the faint aeroplanes).",
+    interp_told_size: " It is drawn at {size} times its size.",
+    interp_told_hidden: "The start and end aeroplanes; the ones in between are hidden until you predict.",
+    interp_told_playing: "Playing: {methods}, from the start to the end.",
+    interp_told_keys: "SQUAD through {k} keyframes (the faint aeroplanes), t = {t}, between keyframes {from} and {to}: the aeroplane has its {pose}.",
     preset_quarter_turns: "90° about x to 90° about y",
     preset_big_turn: "identity to 170° about (1, 1, 0)",
     preset_antipodal: "10° to 350° about z (q1 ≈ −q0)",
@@ -1019,6 +1094,7 @@ pub const EN: Strings = Strings {
     gimbal_moving_first: "Moving the 1st angle…",
     gimbal_moving_third: "…and now the 3rd: the same motion about the same axis.",
     gimbal_drawn: "Drawn now (the fields above keep the starting rotation)",
+    represent_told: "The aeroplane at the {seq} angles {angles}: {pose}. Three gimbal rings: the first carries the second, which carries the third.",
     copy_as_code: "Copy as code",
     library: "Library",
     copy_code: "Copy code",
@@ -1039,6 +1115,8 @@ pub const EN: Strings = Strings {
     sphere3_legend_family: "Yellow: the rotations about q0's axis, cos(θ/2) + sin(θ/2) N, a circle through 1 and −1: a full turn (θ = 360°) reaches −1, two turns come back to 1.",
     sphere3_legend_minus: "A point too close to the pole goes off to infinity and is not drawn.",
     sphere3_legend_sphere: "Grey sphere: from −k, the quaternions with no k part; from −1, the half-turns (w = 0).",
+    sphere3_told: "Projected from {pole}: q(t) = {q} at t = {t}, on the slerp arc from q0 = {q0} to q1 = {q1}; −q(t), the same rotation, is the other point.",
+    sphere3_told_playing: "Projected from {pole}. Playing: q(t) runs along the slerp arc from q0 to q1, and −q(t) with it.",
 
     // Lesson cost (lessons/cost.rs): memory and operations.
     cost_title: "Cost: memory and operations",
@@ -1120,6 +1198,12 @@ pub const FR: Strings = Strings {
     viewport: "Vue 3D",
     viewport_hint: "Glisser pour tourner autour, molette pour zoomer, double-clic pour recentrer.",
     viewport_tap_to_turn: "Touchez l'image pour la faire tourner",
+    told_turn: "{angle} autour de {axis}",
+    told_pose: "nez vers {nose}, dérive vers {fin}",
+    view_keys: "Quand la vue a le focus, les flèches la tournent, + et − zooment, 0 la remet de face.",
+    plot_told: "{x}\u{a0}: de {from} à {to}.",
+    plot_told_series: "{name}\u{a0}: {first} au début, {last} à la fin, {max} au plus.",
+    plot_told_cursor: "Le curseur est à {x}.",
     help: "Aide",
     help_title: "Clavier et souris",
     help_space: "Espace\u{a0}: lecture / pause",
@@ -1235,6 +1319,8 @@ pub const FR: Strings = Strings {
     complex_to_3d: "En 3D un triplet de nombres ne suffit pas\u{a0}: il faut un quadruplet, un scalaire et un vecteur imaginaire pur — le quaternion — et l'ordre compte alors.",
     complex_canvas: "Le plan complexe avec z1, z2 et leur produit",
     complex_canvas_hint: "Faites glisser z1 ou z2 sur le cercle. F gris\u{a0}: non tourné\u{a0}; bleu\u{a0}: tourné par z1\u{a0}; magenta\u{a0}: par le produit.",
+    complex_told: "Sur le cercle unité\u{a0}: z1 = {z1} à {a1}, z2 = {z2} à {a2}, et {product} = {p} à {ap}\u{a0}: les angles s'ajoutent.",
+    complex_told_playing: "En lecture\u{a0}: z1 fait le tour du cercle, et {product} tourne avec lui.",
 
     // Lesson algebra (lessons/algebra.rs): quaternion algebra.
     algebra_title: "Algèbre des quaternions",
@@ -1288,6 +1374,9 @@ pub const FR: Strings = Strings {
     ex_prompt_compose: "R1 tourne de {d1}° autour de {n1}, puis R2 de {d2}° autour de {n2}\u{a0}: tapez le quaternion de R1 puis R2.",
     ex_check: "Vérifier",
     ex_number: "Exercice {n}",
+    ex_view_target: "L'avion pâle, la cible\u{a0}: {target}. Votre avion\u{a0}: {now}.",
+    ex_view_pick: "Image {letter}\u{a0}: depuis l'avion pâle, l'avion arrive avec {pose}.",
+    ex_view_path: "Image {letter}\u{a0}: le nez va de {from} à {to}\u{a0}; entre ses neuf points il tourne de {steps}.",
     ex_see: "→ Le voir dans la leçon {lesson}",
     polar_half_turn: "a = 0\u{a0}: Φ = 90°, donc Q(0+U)Q* fait un demi-tour, 2Φ = 180°, autour de N.",
     ex_show: "Montrez-moi",
@@ -1384,6 +1473,9 @@ pub const FR: Strings = Strings {
     polar_with_inverse: "U′ = Q(0+U)Q⁻¹\u{a0}: la rotation de 2Φ autour de N seule",
     polar_drawn_smaller: "L'avion est dessiné {max} fois plus grand\u{a0}; Q(0+U)Q* multiplie par q² = {scale}.",
     polar_legend: "Blanc\u{a0}: U\u{a0}; cyan\u{a0}: U′ et l'arc que parcourt U\u{a0}; magenta\u{a0}: la mise à l'échelle par q²\u{a0}; avion pâle\u{a0}: la rotation seule.",
+    polar_told: "L'avion a tourné de 2Φ = {angle} autour de N = {n} et ses longueurs sont multipliées par q² = {scale}\u{a0}; U = {u} devient U′ = {image}.",
+    polar_told_inverse: "L'avion a tourné de 2Φ = {angle} autour de N = {n}, à sa taille\u{a0}; U = {u} devient U′ = {image}.",
+    polar_told_real: "Q est réel\u{a0}: l'avion ne tourne pas, ses longueurs sont multipliées par {scale}\u{a0}; U = {u} devient U′ = {image}.",
     show_minus_q: "Afficher −Q (la même rotation)",
     quaternion_negated: "Quaternion −Q = −cos Φ − sin Φ N = cos(Φ + π) + sin(Φ + π) N",
     home_at_360: "2Φ = 360°\u{a0}: l'avion est revenu, mais Q = −1.",
@@ -1411,6 +1503,10 @@ pub const FR: Strings = Strings {
     compose_legend_axis: "Flèche jaune\u{a0}: l'axe de la rotation en cours\u{a0}; magenta\u{a0}: l'axe de la rotation unique",
     compose_legend_ghost: "Avion pâle\u{a0}: l'orientation finale dans l'ordre de cette vue",
     compose_legend_path: "Courbe jaune\u{a0}: le trajet du nez jusqu'ici",
+    compose_step: "Étape {k} sur {n}\u{a0}: R{r}, {turn}.",
+    compose_single_told: "La rotation unique {names}\u{a0}: {turn}, la même arrivée que les étapes l'une après l'autre.",
+    compose_single_hidden: "La rotation unique {names}, cachée jusqu'à votre prédiction.",
+    compose_told_playing: "En lecture\u{a0}: les rotations l'une après l'autre, puis la rotation unique.",
     from_matrices: "Du produit des matrices",
     single_rotation: "Rotation unique",
     about: "autour de",
@@ -1433,6 +1529,11 @@ pub const FR: Strings = Strings {
     m_lerp: "lerp (non normalisé)",
     m_euler: "lerp des angles d'Euler (ZYX)",
     m_matrix: "lerp des matrices",
+    interp_told: "{method}, t = {t}\u{a0}: l'avion a tourné de {angle} depuis le départ, sur {total} jusqu'à l'arrivée (les avions pâles).",
+    interp_told_size: " Il est dessiné à {size} fois sa taille.",
+    interp_told_hidden: "Les avions de départ et d'arrivée\u{a0}; ceux d'entre les deux sont cachés jusqu'à votre prédiction.",
+    interp_told_playing: "En lecture\u{a0}: {methods}, du départ à l'arrivée.",
+    interp_told_keys: "SQUAD par {k} images clés (les avions pâles), t = {t}, entre les images clés {from} et {to}\u{a0}: l'avion a son {pose}.",
     preset_quarter_turns: "90° autour de x vers 90° autour de y",
     preset_big_turn: "identité vers 170° autour de (1, 1, 0)",
     preset_antipodal: "10° vers 350° autour de z (q1 ≈ −q0)",
@@ -1475,6 +1576,7 @@ pub const FR: Strings = Strings {
     gimbal_moving_first: "Le 1er angle bouge…",
     gimbal_moving_third: "…puis le 3e\u{a0}: le même mouvement autour du même axe.",
     gimbal_drawn: "Dessiné maintenant (les champs ci-dessus gardent la rotation de départ)",
+    represent_told: "L'avion aux angles {seq} {angles}\u{a0}: {pose}. Trois anneaux de cardan\u{a0}: le premier porte le deuxième, qui porte le troisième.",
     copy_as_code: "Copier en code",
     library: "Bibliothèque",
     copy_code: "Copier le code",
@@ -1495,6 +1597,8 @@ pub const FR: Strings = Strings {
     sphere3_legend_family: "Jaune\u{a0}: les rotations autour de l'axe de q0, cos(θ/2) + sin(θ/2) N, un cercle par 1 et −1\u{a0}: un tour (θ = 360°) atteint −1, deux tours reviennent à 1.",
     sphere3_legend_minus: "Un point trop proche du pôle part à l'infini et n'est pas dessiné.",
     sphere3_legend_sphere: "Sphère grise\u{a0}: depuis −k, les quaternions sans partie k\u{a0}; depuis −1, les demi-tours (w = 0).",
+    sphere3_told: "Projeté depuis {pole}\u{a0}: q(t) = {q} à t = {t}, sur l'arc du slerp de q0 = {q0} à q1 = {q1}\u{a0}; −q(t), la même rotation, est l'autre point.",
+    sphere3_told_playing: "Projeté depuis {pole}. En lecture\u{a0}: q(t) parcourt l'arc du slerp de q0 à q1, et −q(t) avec lui.",
 
     // Lesson cost (lessons/cost.rs): memory and operations.
     cost_title: "Coût\u{a0}: mémoire et opérations",

@@ -198,7 +198,7 @@ pub struct PlaygroundApp {
     /// The 3D pictures are drawn (left out for the benchmarks' floor, the page's `?no3d`).
     draw_scenes: bool,
     /// The text size and touch sizes last given to egui's style (`None`: not yet).
-    text_style_applied: Option<(bool, bool)>,
+    text_style_applied: Option<(bool, bool, bool)>,
     /// Whether the side panel lists the lessons (a lesson's own snapshot leaves the list out).
     lesson_list: bool,
     /// How the window was divided last frame.
@@ -213,6 +213,8 @@ pub struct PlaygroundApp {
     touch: bool,
     /// Whether the reader's system asks for reduced motion (`prefers-reduced-motion`).
     reduced_motion: bool,
+    /// `prefers-contrast: more` (see [`Self::set_more_contrast`]).
+    more_contrast: bool,
     /// Whether a playing link was held paused for reduced motion, until the reader plays it.
     motion_held: bool,
     /// The window and the focused widget last frame: when either changes (an on-screen
@@ -282,6 +284,7 @@ impl PlaygroundApp {
             panel_folded: false,
             touch: false,
             reduced_motion: false,
+            more_contrast: false,
             motion_held: false,
             last_screen: egui::Rect::NOTHING,
             last_focus: None,
@@ -337,6 +340,12 @@ impl PlaygroundApp {
     /// with a note, until the reader presses Play.
     pub fn set_reduced_motion(&mut self, reduced: bool) {
         self.reduced_motion = reduced;
+    }
+
+    /// The reader asks for more contrast (the browser's `prefers-contrast: more`): white
+    /// text and outlined controls.
+    pub fn set_more_contrast(&mut self, more: bool) {
+        self.more_contrast = more;
     }
 
     /// How the window was divided in the last frame.
@@ -602,6 +611,17 @@ impl PlaygroundApp {
             .map(|l| l.title(s))
     }
 
+    /// The page's title: the lesson's, then the app's (« Composition Q2·Q1 — Quaternion
+    /// Playground »), for the browser's tab and history and an embed's `<iframe title>`.
+    #[must_use]
+    pub fn page_title(&self) -> String {
+        let app = self.lang.strings().app_title;
+        match self.lesson_title(self.current_lesson()) {
+            Some(lesson) => format!("{lesson} — {app}"),
+            None => app.to_owned(),
+        }
+    }
+
     /// The ids of the lessons that have an animation.
     #[must_use]
     pub fn animated_lesson_ids(&self) -> Vec<&'static str> {
@@ -704,9 +724,9 @@ impl PlaygroundApp {
             }
         }
         self.touch |= ui.input(egui::InputState::has_touch_screen);
-        let text_style = (self.large_text, self.touch);
+        let text_style = (self.large_text, self.touch, self.more_contrast);
         if self.text_style_applied != Some(text_style) {
-            style::set_text_style(ui.ctx(), self.large_text, self.touch);
+            style::set_text_style(ui.ctx(), self.large_text, self.touch, self.more_contrast);
             self.text_style_applied = Some(text_style);
             ui.ctx().request_repaint();
         }
@@ -846,6 +866,7 @@ impl PlaygroundApp {
                         s.help_drag,
                         s.help_wheel,
                         s.help_double_click,
+                        s.view_keys,
                         s.help_touch,
                     ] {
                         ui.label(line);

@@ -68,6 +68,48 @@ pub fn ticks(lo: f32, hi: f32, scale: Scale<'_>) -> Vec<f32> {
     (first..=last).map(|k| k as f32 * step).collect()
 }
 
+/// A value of `scale` in words: a log scale's value as the number itself (`2,5 × 10⁻⁴`).
+fn value_words(s: &crate::i18n::Strings, value: f32, scale: Scale<'_>) -> String {
+    match scale {
+        Scale::Linear(unit) => format!("{}{unit}", crate::num::fixed(s, value, 1)),
+        Scale::Log10 => crate::num::scientific(s, 10_f64.powf(f64::from(value)), 1),
+    }
+}
+
+/// The plot in words: its x range, each curve's first, last and largest finite value, and
+/// the cursor.
+fn told(s: &crate::i18n::Strings, plot: &Plot<'_>, series: &[Series<'_>]) -> String {
+    let mut told = s
+        .plot_told
+        .replace("{x}", plot.x.title)
+        .replace("{from}", &value_words(s, plot.x_range.0, plot.x.scale))
+        .replace("{to}", &value_words(s, plot.x_range.1, plot.x.scale));
+    for curve in series {
+        let mut finite = curve.points.iter().map(|p| p[1]).filter(|y| y.is_finite());
+        let Some(first) = finite.next() else {
+            continue;
+        };
+        let (last, max) = finite.fold((first, first), |(_, max), y| (y, max.max(y)));
+        let y = |v| value_words(s, v, plot.y.scale);
+        told.push(' ');
+        told.push_str(
+            &s.plot_told_series
+                .replace("{name}", curve.name)
+                .replace("{first}", &y(first))
+                .replace("{last}", &y(last))
+                .replace("{max}", &y(max)),
+        );
+    }
+    if let Some(x) = plot.cursor {
+        told.push(' ');
+        told.push_str(
+            &s.plot_told_cursor
+                .replace("{x}", &value_words(s, x, plot.x.scale)),
+        );
+    }
+    told
+}
+
 /// A tick value as its label: `10⁻³` on a log scale, else the number with its unit.
 #[must_use]
 pub fn tick_label(s: &crate::i18n::Strings, value: f32, scale: Scale<'_>) -> String {
@@ -112,6 +154,7 @@ pub fn line_plot(
         ui.allocate_exact_size(egui::vec2(width, plot.height), egui::Sense::hover());
     let label_owned = plot.label.to_owned();
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &label_owned));
+    crate::a11y::describe(ui, &response, || told(s, plot, series));
     let painter = ui.painter_at(rect);
     let visuals = ui.visuals();
     let text_color = visuals.text_color();

@@ -48,8 +48,14 @@ impl PlaygroundApp {
     #[must_use]
     pub fn embed_code(&mut self) -> String {
         let fragment = self.link();
+        // Named after the lesson: a deck's frames need names a screen reader can tell apart.
+        let title = self
+            .page_title()
+            .replace('&', "&amp;")
+            .replace('"', "&quot;")
+            .replace('<', "&lt;");
         format!(
-            "<iframe src=\"{}?embed#{fragment}\" width=\"960\" height=\"540\" style=\"border:0\" allow=\"fullscreen\" title=\"Quaternion Playground\"></iframe>",
+            "<iframe src=\"{}?embed#{fragment}\" width=\"960\" height=\"540\" style=\"border:0\" allow=\"fullscreen\" title=\"{title}\"></iframe>",
             self.page_url
         )
     }

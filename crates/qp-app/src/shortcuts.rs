@@ -19,11 +19,28 @@ pub(crate) fn shortcuts(ctx: &egui::Context) -> Shortcuts {
     if ctx.egui_wants_keyboard_input() {
         return Shortcuts::default();
     }
+    // A widget the keyboard focused takes Space (a button's click) and the arrows (a
+    // slider's steps; a 3D view turns with them): they do not also play or step.
+    let focused = ctx.memory(egui::Memory::focused).is_some();
+    let space = !focused || crate::viewport::has_keyboard(ctx);
+    let arrows = !focused;
     ctx.input(|i| Shortcuts {
         // Holding Space or R must not flicker; holding an arrow steps on (key repeat).
-        toggle_play: presses(i, egui::Key::Space, false),
-        step_forward: presses(i, egui::Key::ArrowRight, true),
-        step_back: presses(i, egui::Key::ArrowLeft, true),
+        toggle_play: if space {
+            presses(i, egui::Key::Space, false)
+        } else {
+            0
+        },
+        step_forward: if arrows {
+            presses(i, egui::Key::ArrowRight, true)
+        } else {
+            0
+        },
+        step_back: if arrows {
+            presses(i, egui::Key::ArrowLeft, true)
+        } else {
+            0
+        },
         reset: presses(i, egui::Key::R, false),
     })
 }

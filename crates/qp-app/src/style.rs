@@ -22,6 +22,12 @@ const ICONS: &str = "egui-icons";
 pub const TEXT: egui::Color32 = egui::Color32::from_gray(205);
 /// Weak text (disabled controls, hints): 7.1:1.
 pub const WEAK_TEXT: egui::Color32 = egui::Color32::from_gray(165);
+/// Text when the reader asks for more contrast (`prefers-contrast: more`): white.
+pub const MORE_TEXT: egui::Color32 = egui::Color32::WHITE;
+/// Weak text then: [`TEXT`]'s grey.
+pub const MORE_WEAK_TEXT: egui::Color32 = TEXT;
+/// The outlines of fields, buttons and separators then, 3:1 and more against the panels.
+pub const MORE_LINES: egui::Color32 = egui::Color32::from_gray(150);
 
 /// Colours by meaning, the same in every lesson. None is the red, green or blue of the world
 /// axes (x, y, z), which every 3D view shows: a sphere or curve of those colours read as an axis.
@@ -140,7 +146,7 @@ pub fn setup_context(ctx: &egui::Context) {
     // One theme everywhere: the viewport is dark, and links must look the same on every machine.
     ctx.set_theme(egui::ThemePreference::Dark);
     ctx.set_fonts(fonts());
-    set_text_style(ctx, false, false);
+    set_text_style(ctx, false, false, false);
     // Unhinted glyphs: running the fonts' hinting programs took about half of the first
     // frame's text layout in the page (wasm), for text that looks nearly the same.
     ctx.all_styles_mut(|style| {
@@ -153,8 +159,10 @@ pub fn setup_context(ctx: &egui::Context) {
 
 /// Text sizes and colours: every style at least the body size (egui's small text is 9 points,
 /// unreadable on a projector), `large` scales them all by [`LARGE_TEXT_SCALE`]; `touch` scales
-/// them by [`TOUCH_TEXT_SCALE`] too and makes every control at least [`TOUCH_TARGET`] high.
-pub fn set_text_style(ctx: &egui::Context, large: bool, touch: bool) {
+/// them by [`TOUCH_TEXT_SCALE`] too and makes every control at least [`TOUCH_TARGET`] high;
+/// `more_contrast` (the reader's `prefers-contrast: more`) makes text white and outlines
+/// every control.
+pub fn set_text_style(ctx: &egui::Context, large: bool, touch: bool, more_contrast: bool) {
     use egui::{FontFamily, FontId, TextStyle};
     let k = if large { LARGE_TEXT_SCALE } else { 1.0 } * if touch { TOUCH_TEXT_SCALE } else { 1.0 };
     let spacing = egui::style::Spacing::default();
@@ -186,8 +194,20 @@ pub fn set_text_style(ctx: &egui::Context, large: bool, touch: bool) {
         ]
         .into();
         if style.visuals.dark_mode {
+            let dark = egui::Visuals::dark();
+            style.visuals.widgets = dark.widgets;
             style.visuals.widgets.noninteractive.fg_stroke.color = TEXT;
             style.visuals.weak_text_color = Some(WEAK_TEXT);
+            if more_contrast {
+                let w = &mut style.visuals.widgets;
+                w.noninteractive.fg_stroke.color = MORE_TEXT;
+                w.noninteractive.bg_stroke.color = MORE_LINES;
+                for state in [&mut w.inactive, &mut w.hovered, &mut w.active, &mut w.open] {
+                    state.fg_stroke.color = MORE_TEXT;
+                    state.bg_stroke = egui::Stroke::new(state.bg_stroke.width.max(1.0), MORE_LINES);
+                }
+                style.visuals.weak_text_color = Some(MORE_WEAK_TEXT);
+            }
         }
     });
 }
@@ -231,7 +251,7 @@ mod tests {
     fn styled(large: bool) -> egui::Style {
         let ctx = egui::Context::default();
         setup_context(&ctx);
-        set_text_style(&ctx, large, false);
+        set_text_style(&ctx, large, false, false);
         (*ctx.style_of(egui::Theme::Dark)).clone()
     }
 
@@ -278,18 +298,29 @@ mod tests {
     fn touch_screens_get_larger_text_and_finger_sized_controls_and_lose_them_again() {
         let ctx = egui::Context::default();
         setup_context(&ctx);
-        set_text_style(&ctx, false, true);
+        set_text_style(&ctx, false, true, false);
         let touch = (*ctx.style_of(egui::Theme::Dark)).clone();
         assert!(touch.spacing.interact_size.y >= TOUCH_TARGET);
         let body = touch.text_styles[&egui::TextStyle::Body].size;
         assert!((body - BODY_SIZE * TOUCH_TEXT_SCALE).abs() < 1e-4, "{body}");
-        set_text_style(&ctx, false, false);
+        set_text_style(&ctx, false, false, false);
         let mouse = (*ctx.style_of(egui::Theme::Dark)).clone();
         assert_eq!(
             mouse.spacing.interact_size,
             egui::style::Spacing::default().interact_size
         );
         assert!((mouse.text_styles[&egui::TextStyle::Body].size - BODY_SIZE).abs() < 1e-4);
+    }
+
+    /// The looks of an interactive widget, by name.
+    fn widget_states(v: &egui::Visuals) -> [(&'static str, &egui::style::WidgetVisuals); 4] {
+        let w = &v.widgets;
+        [
+            ("inactive", &w.inactive),
+            ("hovered", &w.hovered),
+            ("active", &w.active),
+            ("open", &w.open),
+        ]
     }
 
     #[test]
@@ -304,17 +335,40 @@ mod tests {
         );
         assert!(contrast(v.weak_text_color(), panel) >= 4.5);
         assert!(contrast(v.strong_text_color(), panel) >= 7.0);
-        let w = &v.widgets;
-        for (name, state) in [
-            ("inactive", &w.inactive),
-            ("hovered", &w.hovered),
-            ("active", &w.active),
-            ("open", &w.open),
-        ] {
+        for (name, state) in widget_states(&v) {
             let c = contrast(state.fg_stroke.color, state.weak_bg_fill);
             assert!(c >= 4.5, "{name} widget text: {c}");
         }
         // The colour egui gave body text before: 5.1:1, under AAA.
         assert!(contrast(egui::Color32::from_gray(140), panel) < 7.0);
+    }
+
+    #[test]
+    fn more_contrast_makes_text_white_and_outlines_every_control() {
+        let ctx = egui::Context::default();
+        setup_context(&ctx);
+        let before = ctx.style_of(egui::Theme::Dark).visuals.clone();
+        set_text_style(&ctx, false, false, true);
+        let v = ctx.style_of(egui::Theme::Dark).visuals.clone();
+        let panel = v.panel_fill;
+        assert!(contrast(v.text_color(), panel) > contrast(before.text_color(), panel));
+        assert!(contrast(v.text_color(), panel) >= 15.0);
+        assert!(contrast(v.weak_text_color(), panel) >= 7.0);
+        for (name, state) in widget_states(&v) {
+            let c = contrast(state.fg_stroke.color, state.weak_bg_fill);
+            assert!(c >= 7.0, "{name} widget text: {c}");
+            // WCAG 1.4.11: a control's outline 3:1 against what is around it.
+            let edge = contrast(state.bg_stroke.color, panel);
+            assert!(
+                state.bg_stroke.width >= 1.0 && edge >= 3.0,
+                "{name} outline: {edge}"
+            );
+        }
+        // And back: the reader's setting off, the usual colours.
+        set_text_style(&ctx, false, false, false);
+        assert_eq!(
+            ctx.style_of(egui::Theme::Dark).visuals.text_color(),
+            before.text_color()
+        );
     }
 }

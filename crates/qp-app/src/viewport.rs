@@ -146,6 +146,63 @@ pub fn set_scenes_drawn(ctx: &egui::Context, drawn: bool) {
     ctx.data_mut(|d| d.insert_temp(no_scenes_id(), !drawn));
 }
 
+fn focused_view_id() -> egui::Id {
+    egui::Id::unique("qp_viewport_focused")
+}
+
+/// Whether a 3D view has the keyboard's focus (its arrows turn it: they do not step the
+/// lesson's animation).
+#[must_use]
+pub fn has_keyboard(ctx: &egui::Context) -> bool {
+    let focused = ctx.memory(egui::Memory::focused);
+    focused.is_some() && focused == ctx.data(|d| d.get_temp::<egui::Id>(focused_view_id()))
+}
+
+/// A turn of the view per arrow key press, radians.
+const KEY_TURN: f32 = std::f32::consts::PI / 12.0;
+/// The distance's factor per + press (− divides by it).
+const KEY_ZOOM: f32 = 0.85;
+
+/// The focused view's keys: the arrows orbit as a drag the same way would, + and − zoom,
+/// 0 goes back to the default camera (held keys repeat).
+fn turn_by_keys(ui: &egui::Ui, response: &egui::Response, camera: &mut OrbitCamera) {
+    use egui::Key;
+    ui.data_mut(|d| d.insert_temp(focused_view_id(), response.id));
+    // The arrows are the view's while it has the focus: egui would move the focus with them.
+    ui.memory_mut(|m| {
+        m.set_focus_lock_filter(
+            response.id,
+            egui::EventFilter {
+                horizontal_arrows: true,
+                vertical_arrows: true,
+                ..Default::default()
+            },
+        );
+    });
+    let presses = |keys: &[egui::Key]| {
+        ui.input(|i| {
+            i.events
+                .iter()
+                .filter(|e| {
+                    matches!(e, egui::Event::Key { key, pressed: true, .. } if keys.contains(key))
+                })
+                .count() as f32
+        })
+    };
+    let right = presses(&[Key::ArrowRight]) - presses(&[Key::ArrowLeft]);
+    let down = presses(&[Key::ArrowDown]) - presses(&[Key::ArrowUp]);
+    let closer = presses(&[Key::Plus, Key::Equals]) - presses(&[Key::Minus]);
+    if right != 0.0 || down != 0.0 {
+        camera.orbit(-right * KEY_TURN, down * KEY_TURN);
+    }
+    if closer != 0.0 {
+        camera.zoom(KEY_ZOOM.powf(closer));
+    }
+    if presses(&[Key::Num0]) > 0.0 {
+        *camera = OrbitCamera::default();
+    }
+}
+
 fn locked_id() -> egui::Id {
     egui::Id::unique("qp_viewport_locked")
 }
@@ -323,6 +380,11 @@ fn show_framed(
     }
     if response.double_clicked() {
         *camera = OrbitCamera::default();
+    }
+    // egui's focus, whether or not the canvas has the page's: in the page the keyboard is
+    // in the accessibility tree's element for the view (`Response::has_focus` needs both).
+    if ui.memory(|m| m.has_focus(response.id)) && sense.senses_drag() {
+        turn_by_keys(ui, &response, camera);
     }
     let seen_from = OrbitCamera {
         distance: camera.distance * zoom_out,

@@ -150,6 +150,29 @@ pub fn remove() {
     });
 }
 
+/// What the mirror did over some frames: the benchmark mode reports it beside the frame
+/// times, so that the tree's cost can be told apart from the rest of the frame.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Work {
+    /// Trees egui built and the mirror applied.
+    pub trees: u32,
+    /// Nodes that differed from their last version (each one written to the DOM).
+    pub changed: u32,
+    /// Wall time spent applying them, milliseconds.
+    pub ms: f64,
+}
+
+/// The mirror's work since the last call (zero without a mirror), and starts again.
+pub fn take_work() -> Work {
+    with_mirror(|m| std::mem::take(&mut m.work)).unwrap_or_default()
+}
+
+fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
+
 fn with_mirror<R>(f: impl FnOnce(&mut Mirror) -> R) -> Option<R> {
     MIRROR.with(|m| m.try_borrow_mut().ok()?.as_mut().map(f))
 }
@@ -305,6 +328,8 @@ struct Mirror {
     tabbed: bool,
     /// The name last given to eframe's typing input.
     typing_name: String,
+    /// What the mirror did since [`take_work`] last read it.
+    work: Work,
     _listeners: Vec<Closure<dyn FnMut(web_sys::Event)>>,
 }
 
@@ -345,6 +370,7 @@ impl Mirror {
             focusing: false,
             tabbed: false,
             typing_name: String::new(),
+            work: Work::default(),
             status,
             repeat: false,
             tree_at: f64::NEG_INFINITY,
@@ -356,6 +382,13 @@ impl Mirror {
     /// Applies one tree update: new and changed nodes rewrite their elements, children are
     /// put in their order, nodes no longer in the tree leave the page.
     fn apply(&mut self, update: TreeUpdate, scale: f32) {
+        let started = now_ms();
+        self.apply_update(update, scale);
+        self.work.trees += 1;
+        self.work.ms += now_ms() - started;
+    }
+
+    fn apply_update(&mut self, update: TreeUpdate, scale: f32) {
         if let Some(tree) = &update.tree {
             self.tree_root = Some(tree.root);
         }
@@ -368,6 +401,7 @@ impl Mirror {
             match self.nodes.get_mut(&id) {
                 Some(entry) if entry.node == node => {}
                 Some(entry) if entry.kind.same_element(kind) => {
+                    self.work.changed += 1;
                     if entry.node.children() != node.children() {
                         parents.push(id);
                     }
@@ -624,6 +658,16 @@ impl Mirror {
                         .push(request(Action::SetValue, Some(ActionData::Value(text))));
                 }
             }
+            "keydown" if entry.kind == Kind::Block => {
+                let Some(key) = event.dyn_ref::<web_sys::KeyboardEvent>() else {
+                    return false;
+                };
+                // A focused view's keys go to egui, as they would from the canvas.
+                if let Some(pressed) = view_key(&key.key()) {
+                    key.prevent_default();
+                    self.events.extend(key_press(pressed));
+                }
+            }
             "keydown" if entry.kind == Kind::Field => {
                 let Some(key) = event.dyn_ref::<web_sys::KeyboardEvent>() else {
                     return false;
@@ -648,6 +692,21 @@ impl Mirror {
 
 fn is_focus_request(event: &egui::Event) -> bool {
     matches!(event, egui::Event::AccessKitActionRequest(r) if r.action == Action::Focus)
+}
+
+/// The keys a focused 3D view takes (`KeyboardEvent.key` names).
+fn view_key(name: &str) -> Option<egui::Key> {
+    Some(match name {
+        "ArrowLeft" => egui::Key::ArrowLeft,
+        "ArrowRight" => egui::Key::ArrowRight,
+        "ArrowUp" => egui::Key::ArrowUp,
+        "ArrowDown" => egui::Key::ArrowDown,
+        "+" => egui::Key::Plus,
+        "=" => egui::Key::Equals,
+        "-" => egui::Key::Minus,
+        "0" => egui::Key::Num0,
+        _ => return None,
+    })
 }
 
 /// A key pressed and released, as egui hears it from a keyboard.
@@ -731,6 +790,12 @@ fn write_node(
         })
     }) {
         attribute(element, "aria-labelledby", by.as_deref());
+    }
+    // A picture that takes the focus (a 3D view: its keys turn it) is in the Tab order.
+    if let Some(tab) = changed(&|n| {
+        (kind == Kind::Block && n.supports_action(Action::Focus)).then(|| "0".to_owned())
+    }) {
+        attribute(element, "tabindex", tab.as_deref());
     }
     if let Some(description) = changed(&|n| n.description().map(str::to_owned)) {
         attribute(element, "aria-description", description.as_deref());

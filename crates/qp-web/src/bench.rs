@@ -69,6 +69,8 @@ pub struct Bench {
     app_ms: Vec<f64>,
     results: Vec<String>,
     done: bool,
+    /// The accessibility mirror's work over the lesson's measured frames.
+    tree_work: crate::a11y::Work,
 }
 
 fn percentile(sorted: &[f64], p: f64) -> f64 {
@@ -93,6 +95,7 @@ impl Bench {
             app_ms: Vec::with_capacity(FRAMES),
             results: Vec::new(),
             done: false,
+            tree_work: crate::a11y::Work::default(),
         }
     }
 
@@ -132,6 +135,7 @@ impl Bench {
                     // Trace marks: `cargo xtask bench-web` reads the thread CPU time of the
                     // animation frames between them from a Chrome trace.
                     crate::marks::mark(&format!("qp-bench-start:{}", self.ids[self.lesson]));
+                    let _ = crate::a11y::take_work();
                 }
                 // The first frame's predecessor belongs to the previous lesson's rest.
                 if !self.app_ms.is_empty()
@@ -144,6 +148,7 @@ impl Bench {
                 }
                 if self.frame_ms.len() >= FRAMES {
                     crate::marks::mark(&format!("qp-bench-end:{}", self.ids[self.lesson]));
+                    self.tree_work = crate::a11y::take_work();
                     app.set_playing(false);
                     self.phase = Phase::Settle {
                         until: now_ms + SETTLE.as_secs_f64() * 1e3,
@@ -194,7 +199,7 @@ impl Bench {
                     let mut own = std::mem::take(&mut self.app_ms);
                     own.sort_by(f64::total_cmp);
                     self.results.push(format!(
-                        "{{\"lesson\":\"{}\",\"frames\":{},\"median_ms\":{:.3},\"p99_ms\":{:.3},\"max_ms\":{:.3},\"app_median_ms\":{:.3},\"app_p99_ms\":{:.3},\"paused_repaints\":{},\"settle_ms\":{:.0}}}",
+                        "{{\"lesson\":\"{}\",\"frames\":{},\"median_ms\":{:.3},\"p99_ms\":{:.3},\"max_ms\":{:.3},\"app_median_ms\":{:.3},\"app_p99_ms\":{:.3},\"paused_repaints\":{},\"settle_ms\":{:.0},\"trees\":{},\"changed_nodes\":{},\"mirror_ms\":{:.1}}}",
                         self.ids[self.lesson],
                         whole.len(),
                         percentile(&whole, 0.5),
@@ -203,7 +208,10 @@ impl Bench {
                         percentile(&own, 0.5),
                         percentile(&own, 0.99),
                         frames,
-                        settle_ms
+                        settle_ms,
+                        self.tree_work.trees,
+                        self.tree_work.changed,
+                        self.tree_work.ms
                     ));
                     self.lesson += 1;
                     self.done = self.lesson == self.ids.len();

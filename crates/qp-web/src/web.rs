@@ -299,18 +299,14 @@ fn widgets_json(rects: &[(&str, egui::Rect)]) -> String {
 
 /// The document speaks `lang` (a screen reader picks its voice by it) and its title names
 /// the lesson, for tabs and history.
-fn name_the_page(lang: Lang, lesson_title: Option<&str>) {
+fn name_the_page(lang: Lang, title: &str) {
     let Some(document) = web_sys::window().and_then(|w| w.document()) else {
         return;
     };
     if let Some(html) = document.document_element() {
         let _ = html.set_attribute("lang", lang.code());
     }
-    let app = lang.strings().app_title;
-    document.set_title(&match lesson_title {
-        Some(lesson) => format!("{lesson} — {app}"),
-        None => app.to_owned(),
-    });
+    document.set_title(title);
 }
 
 /// Whether the page matches a CSS media query (false where the browser cannot say).
@@ -403,7 +399,7 @@ impl eframe::App for WebApp {
         if (lesson, lang) != self.lesson_shown {
             let _ = self.canvas.set_attribute("data-lesson", lesson);
             self.lesson_shown = (lesson, lang);
-            name_the_page(lang, self.inner.lesson_title(lesson));
+            name_the_page(lang, &self.inner.page_title());
         }
         // The layout's regions too, for the tests of phones and tablets.
         let mut rects = self.inner.labelled_rects();
@@ -716,6 +712,7 @@ impl WebHandle {
                     // Before the link is read: a link that plays opens paused for reduced motion.
                     app.set_touch_screen(media_matches("(pointer: coarse)"));
                     app.set_reduced_motion(media_matches("(prefers-reduced-motion: reduce)"));
+                    app.set_more_contrast(media_matches("(prefers-contrast: more)"));
                     app.set_export_supported(true);
                     app.set_page_url(&page_url());
                     let fragment = current_fragment();

@@ -210,6 +210,10 @@ fn the_share_section_writes_the_embed_options_into_the_embed_code() {
         code.contains("?embed#v=1&l=rotate&lang=en&full=0&lock=1&vals=1\""),
         "{code}"
     );
+    assert!(
+        code.contains("title=\"Rotation by a quaternion — Quaternion Playground\""),
+        "the frame is named after its lesson: {code}"
+    );
     // The embed opened from that code shows what was chosen.
     let fragment = code
         .split_once('#')

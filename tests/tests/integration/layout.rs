@@ -1,6 +1,6 @@
 //! Text that a reader cannot read whole: labels cut at the edge of their panel or window, in
 //! every lesson, both languages, on every screen the page is made for (phones, a tablet, a
-//! laptop) and in the slide embed.
+//! laptop, the narrowest window and the browser zoom WCAG asks for) and in the slide embed.
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
@@ -71,7 +71,12 @@ fn no_text_is_cut_at_the_edge_of_its_panel_and_no_embed_is_blank_in_any_lesson_o
     let screens = super::devices::SCREENS
         .map(|(_, size, touch)| (size, false, touch))
         .into_iter()
-        .chain([((960.0, 540.0), true, false), ((390.0, 844.0), true, true)]);
+        .chain([((960.0, 540.0), true, false), ((390.0, 844.0), true, true)])
+        // WCAG 1.4.10 and 1.4.4: 320 CSS pixels wide, and a 1280×800 window at 200 % zoom.
+        .chain([
+            ((320.0, 640.0), false, false),
+            ((640.0, 400.0), false, false),
+        ]);
     for (size, embed, touch) in screens {
         for lang in Lang::ALL {
             for id in &ids {

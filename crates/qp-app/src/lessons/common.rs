@@ -137,6 +137,31 @@ pub fn format_quat(s: &Strings, q: Quat<f32>) -> String {
     crate::num::signed_tuple(s, q.to_wxyz().map(f64::from), 4)
 }
 
+/// A rotation in words, « 90,0° autour de (+1,000 ; +0,000 ; +0,000) » (the identity has
+/// no axis: it is said about z).
+#[must_use]
+pub fn told_turn(s: &Strings, q: Quat<f32>) -> String {
+    let aa = q.to_axis_angle();
+    s.told_turn
+        .replace(
+            "{angle}",
+            &format!("{}°", crate::num::fixed(s, aa.angle.to_degrees(), 1)),
+        )
+        .replace(
+            "{axis}",
+            &crate::num::signed_tuple(s, aa.axis.to_array().map(f64::from), 3),
+        )
+}
+
+/// Where the aeroplane turned by `q` points: its nose (+x) and its fin (+z), in words.
+#[must_use]
+pub fn told_pose(s: &Strings, q: Quat<f32>) -> String {
+    let said = |v: Vec3<f32>| crate::num::signed_tuple(s, v.to_array().map(f64::from), 2);
+    s.told_pose
+        .replace("{nose}", &said(q.rotate_sandwich(Vec3::new(1.0, 0.0, 0.0))))
+        .replace("{fin}", &said(q.rotate_sandwich(Vec3::new(0.0, 0.0, 1.0))))
+}
+
 /// The largest |‖q‖ − 1| of the rotations drawn since [`take_worst_unit_error`] last read it,
 /// as f32 bits (for non-negative floats their order is the bits' order; NaN is above all).
 static WORST_UNIT_ERROR: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);

@@ -67,6 +67,30 @@ fn fmt_c(s: &Strings, z: Complex<f32>) -> String {
     format!("{} {} i", num::signed(s, z.re, 3), num::signed(s, z.im, 3))
 }
 
+impl ComplexLesson {
+    /// What the plane shows, in words.
+    fn told(&self, s: &Strings) -> String {
+        let name = if self.swapped { "z2·z1" } else { "z1·z2" };
+        if self.timeline.playing {
+            return s.complex_told_playing.replace("{product}", name);
+        }
+        // The argument in [0°, 360°), as the arcs from 1 draw it.
+        let arg = |z: Complex<f32>| {
+            let degrees = z.im.atan2(z.re).to_degrees().rem_euclid(360.0);
+            format!("{}°", num::fixed(s, degrees, 1))
+        };
+        let (z1, z2, p) = (self.z1(), self.z2(), self.product());
+        s.complex_told
+            .replace("{z1}", &fmt_c(s, z1))
+            .replace("{a1}", &arg(z1))
+            .replace("{z2}", &fmt_c(s, z2))
+            .replace("{a2}", &arg(z2))
+            .replace("{product}", name)
+            .replace("{p}", &fmt_c(s, p))
+            .replace("{ap}", &arg(p))
+    }
+}
+
 impl Lesson for ComplexLesson {
     fn id(&self) -> &'static str {
         "complex"
@@ -144,6 +168,7 @@ impl Lesson for ComplexLesson {
         let (rect, response) = ui.allocate_exact_size(size, crate::viewport::sense(ui));
         response
             .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, s.complex_canvas));
+        crate::a11y::describe(ui, &response, || self.told(s));
         let painter = ui.painter_at(rect);
         painter.add(crate::viewport::background(
             rect,

@@ -54,6 +54,8 @@ pub struct CompositionLesson {
     views: [bool; 2],
     /// "Predict, then reveal": Q2·Q1 and its single rotation hidden until predicted.
     predict: common::Prediction<4>,
+    /// The phase last seen, so that a new one is announced while playing.
+    phase_seen: Option<usize>,
 }
 
 impl Default for CompositionLesson {
@@ -71,6 +73,7 @@ impl Default for CompositionLesson {
             unlinked: false,
             views: [true; 2],
             predict: common::Prediction::default(),
+            phase_seen: None,
         }
     }
 }
@@ -180,6 +183,47 @@ impl CompositionLesson {
         } else {
             ui.label(s.now_single);
         }
+    }
+
+    /// What a view of the chain applied in `order` shows, in words, after its `caption`
+    /// (`names`: the product as the view writes it).
+    fn told(&self, s: &Strings, order: &[usize], caption: &str, names: &str) -> String {
+        if self.timeline.playing {
+            return format!("{caption}. {}", s.compose_told_playing);
+        }
+        let phase = (self.timeline.t.floor() as usize).min(order.len());
+        format!("{caption}. {}", self.told_phase(s, order, phase, names))
+    }
+
+    /// Phase `phase` of the chain applied in `order`, in words.
+    fn told_phase(&self, s: &Strings, order: &[usize], phase: usize, names: &str) -> String {
+        let n = order.len();
+        if let Some(&r) = order.get(phase) {
+            return s
+                .compose_step
+                .replace("{k}", &(phase + 1).to_string())
+                .replace("{n}", &n.to_string())
+                .replace("{r}", &(r + 1).to_string())
+                .replace("{turn}", &common::told_turn(s, self.chain[r].quat));
+        }
+        if self.predict.hides() {
+            return s.compose_single_hidden.replace("{names}", names);
+        }
+        let total = product(&order.iter().map(|&i| self.chain[i].quat).collect::<Vec<_>>());
+        s.compose_single_told
+            .replace("{names}", names)
+            .replace("{turn}", &common::told_turn(s, total))
+    }
+
+    /// Announces each new phase while playing, as the phase strip shows it to the eye.
+    fn announce_phase(&mut self, ctx: &egui::Context, s: &Strings) {
+        let n = self.chain.len();
+        let phase = (self.timeline.t.floor() as usize).min(n);
+        if self.timeline.playing && self.phase_seen.is_some_and(|seen| seen != phase) {
+            let forward: Vec<usize> = (0..n).collect();
+            crate::a11y::announce(ctx, self.told_phase(s, &forward, phase, &Self::names(n)));
+        }
+        self.phase_seen = Some(phase);
     }
 
     fn names(n: usize) -> String {
@@ -363,6 +407,7 @@ impl Lesson for CompositionLesson {
     }
 
     fn central(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
+        self.announce_phase(ui.ctx(), cx.s);
         if !cx.has_renderer {
             ui.centered_and_justified(|ui| ui.label(cx.s.no_gpu));
             return;
@@ -381,14 +426,11 @@ impl Lesson for CompositionLesson {
             egui::vec2(size.x, size.y / 2.0)
         };
         let caption_forward = format!("{} = {}", cx.s.order_as_set, Self::names(n));
-        let caption_backward = format!(
-            "{} = {}",
-            cx.s.order_reversed,
-            (1..=n)
-                .map(|i| format!("Q{i}"))
-                .collect::<Vec<_>>()
-                .join("·")
-        );
+        let names_backward = (1..=n)
+            .map(|i| format!("Q{i}"))
+            .collect::<Vec<_>>()
+            .join("·");
+        let caption_backward = format!("{} = {names_backward}", cx.s.order_reversed);
         let layout = if wide {
             egui::Layout::left_to_right(egui::Align::Min)
         } else {
@@ -397,7 +439,11 @@ impl Lesson for CompositionLesson {
         let band = viewport::caption_band(ui, half.x, &[&caption_forward, &caption_backward]);
         ui.with_layout(layout, |ui| {
             ui.spacing_mut().item_spacing = egui::Vec2::ZERO;
-            for (k, (order, caption)) in [(forward, caption_forward), (backward, caption_backward)]
+            let views = [
+                (forward, caption_forward, Self::names(n)),
+                (backward, caption_backward, names_backward),
+            ];
+            for (k, (order, caption, names)) in views
                 .into_iter()
                 .enumerate()
                 .filter(|(k, _)| self.views[*k])
@@ -405,10 +451,15 @@ impl Lesson for CompositionLesson {
                 let scene = self.scene(&order, t);
                 let camera = if self.unlinked { k } else { 0 };
                 // Each view in a column of its own: the caption's band above the picture.
-                ui.allocate_ui_with_layout(half, egui::Layout::top_down(egui::Align::Min), |ui| {
-                    viewport::View::new(cx.s, k as u64, half)
-                        .caption(&caption, egui::Color32::WHITE, band)
-                        .show(ui, &mut self.cameras[camera], scene);
+                let view = ui
+                    .allocate_ui_with_layout(half, egui::Layout::top_down(egui::Align::Min), |ui| {
+                        viewport::View::new(cx.s, k as u64, half)
+                            .caption(&caption, egui::Color32::WHITE, band)
+                            .show(ui, &mut self.cameras[camera], scene)
+                    })
+                    .inner;
+                crate::a11y::describe_view(ui, cx.s, &view, || {
+                    self.told(cx.s, &order, &caption, &names)
                 });
             }
         });

@@ -563,6 +563,57 @@ impl ExercisesLesson {
         }
     }
 
+    /// What each of `p`'s pictures shows, in words, in [`Self::scenes`]' order: where the
+    /// aeroplanes point and how the nose moves, as a sighted student sees them (never which
+    /// picture is right).
+    fn told_pictures(s: &Strings, p: &Problem, answer: [f32; 4]) -> Vec<String> {
+        let pose = |q: Quat<f64>| common::told_pose(s, q.cast());
+        match p.kind {
+            Kind::ReachGhost | Kind::Euler => {
+                let now = p.typed_rotation(typed(answer)).unwrap_or_else(Quat::identity);
+                vec![
+                    s.ex_view_target
+                        .replace("{target}", &pose(p.target()))
+                        .replace("{now}", &pose(now)),
+                ]
+            }
+            Kind::PickComposition => p
+                .picks
+                .iter()
+                .zip(LETTERS)
+                .map(|(&pick, letter)| {
+                    s.ex_view_pick
+                        .replace("{letter}", letter)
+                        .replace("{pose}", &pose(p.pick_at(pick, 1.0)))
+                })
+                .collect(),
+            Kind::PickSlerpPath => p
+                .picks
+                .iter()
+                .zip(LETTERS)
+                .map(|(&pick, letter)| {
+                    let nose = |k: u32| {
+                        p.pick_at(pick, f64::from(k) / 8.0)
+                            .rotate_sandwich(Vec3::new(1.0, 0.0, 0.0))
+                    };
+                    let said = |v: Vec3<f64>| num::signed_tuple(s, v.to_array(), 2);
+                    let steps: Vec<String> = (0..8)
+                        .map(|k| {
+                            let degrees = nose(k).angle_between(nose(k + 1)).to_degrees();
+                            format!("{}°", num::fixed(s, degrees, 0))
+                        })
+                        .collect();
+                    s.ex_view_path
+                        .replace("{letter}", letter)
+                        .replace("{from}", &said(nose(0)))
+                        .replace("{to}", &said(nose(8)))
+                        .replace("{steps}", &steps.join(", "))
+                })
+                .collect(),
+            _ => Vec::new(),
+        }
+    }
+
     fn pictures_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>, i: usize, p: &Problem) {
         let scenes = Self::scenes(p, self.answers[i]);
         if scenes.is_empty() {
@@ -588,7 +639,14 @@ impl ExercisesLesson {
                         ui.strong(LETTERS[j]);
                     }
                     let id = 1000 + (i * 3 + j) as u64;
-                    viewport::show(ui, cx.s, id, size, &mut self.cameras[i], scene);
+                    let view = viewport::show(ui, cx.s, id, size, &mut self.cameras[i], scene);
+                    let answer = self.answers[i];
+                    crate::a11y::describe_view(ui, cx.s, &view, || {
+                        Self::told_pictures(cx.s, p, answer)
+                            .into_iter()
+                            .nth(j)
+                            .unwrap_or_default()
+                    });
                 });
             }
         });

@@ -180,7 +180,60 @@ impl InterpolationLesson {
         });
         let size = ui.available_size();
         let scene = self.method_scene(&[self.page], t);
-        viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+        let view = viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+        crate::a11y::describe_view(ui, cx.s, &view, || self.told(cx.s, &[self.page], t));
+    }
+
+    /// What a view of `methods` at `t` shows, in words.
+    fn told(&self, s: &'static Strings, methods: &[Shown], t: f32) -> String {
+        if self.timeline.playing {
+            let names: Vec<&str> = methods.iter().map(|m| m.name(s)).collect();
+            return s.interp_told_playing.replace("{methods}", &names.join(", "));
+        }
+        if self.predict.hides() {
+            return s.interp_told_hidden.to_owned();
+        }
+        let degrees = |a: f64| format!("{}°", crate::num::fixed(s, a.to_degrees(), 1));
+        let (q0, _) = self.endpoints();
+        methods
+            .iter()
+            .map(|&m| {
+                let angle = interp::rotation_angle_between(q0, self.rotation_at(m, f64::from(t)));
+                let total = interp::rotation_angle_between(q0, self.rotation_at(m, 1.0));
+                let mut told = s
+                    .interp_told
+                    .replace("{method}", m.name(s))
+                    .replace("{t}", &crate::num::fixed(s, t, 2))
+                    .replace("{angle}", &degrees(angle))
+                    .replace("{total}", &degrees(total));
+                // Lerp and the matrix lerp change the aeroplane's size: a cube root of volume.
+                let size = self.matrix_at(m, f64::from(t)).determinant().cbrt();
+                if (size - 1.0).abs() > 0.005 {
+                    told.push_str(
+                        &s.interp_told_size
+                            .replace("{size}", &crate::num::fixed(s, size, 2)),
+                    );
+                }
+                told
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+
+    /// The keyframe view at `t`, in words.
+    fn told_keys(&self, s: &Strings, t: f32) -> String {
+        let Some(spline) = self.squad() else {
+            return String::new();
+        };
+        let last = (self.keys.len() - 1) as f64;
+        let u = f64::from(t) * last;
+        let from = (u.floor() as usize).min(self.keys.len() - 2) + 1;
+        s.interp_told_keys
+            .replace("{k}", &self.keys.len().to_string())
+            .replace("{t}", &crate::num::fixed(s, t, 2))
+            .replace("{from}", &from.to_string())
+            .replace("{to}", &(from + 1).to_string())
+            .replace("{pose}", &common::told_pose(s, spline.eval(u).cast()))
     }
 
     fn endpoints(&self) -> (Quat<f64>, Quat<f64>) {
@@ -494,14 +547,16 @@ impl Lesson for InterpolationLesson {
         self.paged = None;
         if self.keyframe_mode {
             let scene = self.keyframe_scene(t);
-            viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+            let view = viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+            crate::a11y::describe_view(ui, cx.s, &view, || self.told_keys(cx.s, t));
             return;
         }
         self.refresh_curves();
         let methods = self.enabled();
         if self.overlay || methods.len() <= 1 {
             let scene = self.method_scene(&methods, t);
-            viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+            let view = viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+            crate::a11y::describe_view(ui, cx.s, &view, || self.told(cx.s, &methods, t));
             return;
         }
         // Side by side: a grid with one viewport per method, sharing one camera; upright
@@ -532,9 +587,10 @@ impl Lesson for InterpolationLesson {
             let rect = egui::Rect::from_min_size(pos, cell);
             let scene = self.method_scene(&[m], t);
             let mut child = ui.new_child(egui::UiBuilder::new().max_rect(rect));
-            viewport::View::new(cx.s, k as u64, cell)
+            let view = viewport::View::new(cx.s, k as u64, cell)
                 .caption(m.name(cx.s), m.color(), band)
                 .show(&mut child, &mut camera, scene);
+            crate::a11y::describe_view(&child, cx.s, &view, || self.told(cx.s, &[m], t));
         }
         self.camera = camera;
         ui.allocate_rect(

@@ -50,6 +50,37 @@ impl PolarLesson {
         Quat::from_wxyz(self.q)
     }
 
+    /// What the view shows, in words.
+    fn told(&self, s: &Strings) -> String {
+        let q = self.quat();
+        let (Ok(polar), Ok(unit)) = (Polar::from_quat(q), q.normalize()) else {
+            return s.polar_zero.to_owned();
+        };
+        let u = Vec3::from_array(self.u);
+        let turned = unit.rotate_sandwich(u);
+        let image = if self.inverse {
+            turned
+        } else {
+            turned * polar.scale()
+        };
+        let told = match (polar.axis, self.inverse) {
+            (None, _) => s
+                .polar_told_real
+                .replace("{scale}", &num::fixed(s, if self.inverse { 1.0 } else { polar.scale() }, 3)),
+            (Some(n), true) => s.polar_told_inverse.replace("{n}", &fmt_v(s, n)),
+            (Some(n), false) => s
+                .polar_told
+                .replace("{n}", &fmt_v(s, n))
+                .replace("{scale}", &num::fixed(s, polar.scale(), 3)),
+        };
+        told.replace(
+            "{angle}",
+            &format!("{}°", num::fixed(s, polar.rotation_angle().to_degrees(), 1)),
+        )
+        .replace("{u}", &num::signed_tuple(s, self.u.map(f64::from), 2))
+        .replace("{image}", &fmt_v(s, image))
+    }
+
     fn scene(&self, polar: Polar<f32>) -> Scene {
         let mut scene = Scene::default();
         scene.add_world_axes(1.7);
@@ -226,7 +257,8 @@ impl Lesson for PolarLesson {
             },
             |p| self.scene(p),
         );
-        viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+        let view = viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+        crate::a11y::describe_view(ui, cx.s, &view, || self.told(cx.s));
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {

@@ -358,6 +358,36 @@ impl RepresentLesson {
         a
     }
 
+    /// What the view shows, in words: the angles drawn, where the aeroplane points, and
+    /// whether the gimbals are locked.
+    fn told(&self, s: &Strings) -> String {
+        if self.timeline.playing {
+            let moving = if self.timeline.t < 1.0 {
+                s.gimbal_moving_first
+            } else {
+                s.gimbal_moving_third
+            };
+            return format!("{} {moving}", s.tag(s.now_playing));
+        }
+        let seq = sequence(self.seq);
+        let angles = self.drawn_angles(s);
+        let q = Quat::from_euler(seq, angles).cast::<f32>();
+        let degrees = angles.map(f64::to_degrees);
+        let mut told = s
+            .represent_told
+            .replace("{seq}", &seq.to_string())
+            .replace("{angles}", &{
+                let each = degrees.map(|d| format!("{}°", crate::num::signed(s, d, 1)));
+                format!("({})", each.join(s.list_separator))
+            })
+            .replace("{pose}", &common::told_pose(s, q));
+        if seq.gimbal_lock_closeness(angles[1]) > 0.995 {
+            told.push(' ');
+            told.push_str(s.gimbal_locked);
+        }
+        told
+    }
+
     fn scene(&self, s: &Strings) -> Scene {
         let mut scene = Scene::default();
         scene.add_world_axes(1.9);
@@ -688,7 +718,8 @@ impl Lesson for RepresentLesson {
         }
         let size = ui.available_size();
         let scene = self.scene(cx.s);
-        viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+        let view = viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+        crate::a11y::describe_view(ui, cx.s, &view, || self.told(cx.s));
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {

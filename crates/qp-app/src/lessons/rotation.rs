@@ -283,7 +283,7 @@ impl Lesson for RotationLesson {
         let size = ui.available_size();
         let scene = self.scene();
         let view = viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
-        crate::a11y::describe(ui, &view, &self.told(cx.s));
+        crate::a11y::describe_view(ui, cx.s, &view, || self.told(cx.s));
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {

@@ -84,6 +84,20 @@ impl Sphere3Lesson {
         interp::slerp(a, b, f64::from(self.timeline.t), Path::Shortest).cast()
     }
 
+    /// What the view shows, in words.
+    fn told(&self, s: &Strings) -> String {
+        let pole = if self.from_minus_k { "−k" } else { "−1" };
+        if self.timeline.playing {
+            return s.sphere3_told_playing.replace("{pole}", pole);
+        }
+        s.sphere3_told
+            .replace("{pole}", pole)
+            .replace("{q}", &format_quat(s, self.current()))
+            .replace("{t}", &crate::num::fixed(s, self.timeline.t, 2))
+            .replace("{q0}", &format_quat(s, self.start.quat))
+            .replace("{q1}", &format_quat(s, self.end.quat))
+    }
+
     fn scene(&self) -> Scene {
         let mut scene = Scene::default();
         scene.add_world_axes(1.2);
@@ -195,7 +209,8 @@ impl Lesson for Sphere3Lesson {
         }
         let size = ui.available_size();
         let scene = self.scene();
-        viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+        let view = viewport::show(ui, cx.s, 0, size, &mut self.camera, scene);
+        crate::a11y::describe_view(ui, cx.s, &view, || self.told(cx.s));
     }
 
     fn visit_link(&mut self, v: &mut dyn Visitor) {
