@@ -13,7 +13,7 @@
 import fs from "node:fs";
 import path from "node:path";
 import { createRequire } from "node:module";
-import { launch, watch, waitForFrames, quiet, assert } from "./lib.mjs";
+import { launch, watch, waitForFrames, quiet, assert, decode } from "./lib.mjs";
 
 const ARIA_DIR = path.join(path.dirname(new URL(import.meta.url).pathname), "aria");
 const AXE = createRequire(import.meta.url).resolve("axe-core/axe.min.js");
@@ -180,6 +180,37 @@ export async function a11ySuite(URL_BASE, check) {
       for (const says of exercise.answer_says.map(told)) assert(right.includes(says), `after the right answer the tree does not say ${JSON.stringify(says)}`);
       assert(!right.includes(told(exercise.mistake_says[1])), "the mistake is still named after the right answer");
       assert((await said()) === exercise.answer_says[1], `the live region says ${await said()}`);
+    });
+    await check("accessibility: an embedded lesson tells its view and shows its strip and values in the tree", async () => {
+      await open(`${URL_BASE}?embed#v=1&l=rotate&lang=fr&n=0,0,1&a=90&vals=1&strip=1`);
+      const tree = (await page.locator("#qp-a11y").ariaSnapshot()).replace(/\u00a0/g, " ");
+      assert(tree.includes("2Φ = 90,0°, Φ = 45,0°"), `the overlay's values are not in the tree:\n${tree}`);
+      assert(/button "Lecture"/.test(tree) && /slider /.test(tree), `the strip is not in the tree:\n${tree}`);
+      const told = await page.getByRole("img").first().getAttribute("aria-description");
+      assert(/^L'avion a tourné de 90,0° autour de N = \(\+0,000/.test(told || ""), `the embedded view says ${told}`);
+    });
+    await check("accessibility: prefers-contrast: more whitens the body text; forced colours leave the drawing as it is and the tree unseen", async () => {
+      // The brightest pixel of the lesson's first sentence (body text), found by its text.
+      const brightest = async () => {
+        const box = await page.locator("#qp-a11y").getByText(/^The unit quaternion cos Φ/).boundingBox();
+        const shot = decode(await page.screenshot({ clip: box }));
+        let max = 0;
+        for (let i = 0; i < shot.data.length; i += 4) max = Math.max(max, Math.min(shot.data[i], shot.data[i + 1], shot.data[i + 2]));
+        return max;
+      };
+      await page.emulateMedia({ contrast: "no-preference", forcedColors: "none" });
+      await open(link(URL_BASE, "rotate", "en"));
+      const usual = await brightest();
+      await page.emulateMedia({ contrast: "more" });
+      await open(link(URL_BASE, "rotate", "en"));
+      const more = await brightest();
+      assert(usual < 215 && more >= 245, `the text's brightest pixel: ${usual} usually, ${more} with more contrast`);
+      await page.emulateMedia({ contrast: "no-preference", forcedColors: "active" });
+      await open(link(URL_BASE, "rotate", "en"));
+      const seen = await page.evaluate(() => getComputedStyle(document.getElementById("qp-a11y")).opacity);
+      assert(seen === "0", `with forced colours the tree's opacity is ${seen}`);
+      assert((await brightest()) < 215, "forced colours changed the drawn text");
+      await page.emulateMedia({ contrast: "no-preference", forcedColors: "none" });
     });
     await check("accessibility: no page error on the way", async () => {
       assert(problems.pageErrors.length === 0, `page errors: ${problems.pageErrors.slice(0, 3)}`);

@@ -20,7 +20,7 @@ use wasm_bindgen::closure::Closure;
 
 /// How often, at most, the tree follows an animation that plays by itself (values that
 /// change every frame reach a screen reader a few times a second, not sixty).
-const TREE_EVERY: std::time::Duration = std::time::Duration::from_millis(250);
+const TREE_EVERY: std::time::Duration = std::time::Duration::from_millis(500);
 
 /// The mirror's element id; the element of node `n` is `qp-a11y-n`.
 const ROOT_ID: &str = "qp-a11y";
