@@ -63,9 +63,12 @@ const WATCH_ERRORS = `
 const SETTLE = `return new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));`;
 
 /** Draws one event and performs it through `driver`; returns what it did, for the failure message. */
-async function act(driver, random, lessons, size, labelled) {
+async function act(driver, random, lessons, size, every) {
   const pick = (list) => list[Math.floor(random() * list.length)];
   const [w, h] = size.current;
+  // A widget scrolled out of the window cannot be pressed (W3C WebDriver refuses to move
+  // a pointer there): only those whose middle is in the window.
+  const labelled = every.filter(([, [x, y, bw, bh]]) => x + bw / 2 >= 0 && y + bh / 2 >= 0 && x + bw / 2 < w && y + bh / 2 < h);
   const at = () => [Math.floor(random() * w), Math.floor(random() * h)];
   const kind = random();
   if (kind < 0.2) {
