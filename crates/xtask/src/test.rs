@@ -26,6 +26,7 @@ impl Tally {
 /// Runs `cmd`, echoing its stdout line by line, and returns (success, stdout).
 fn run_capture(cmd: &mut Command) -> (bool, String) {
     eprintln!("$ {}", describe(cmd));
+    let started = std::time::Instant::now();
     let child = cmd.stdout(Stdio::piped()).stderr(Stdio::inherit()).spawn();
     let mut child = match child {
         Ok(c) => c,
@@ -43,6 +44,12 @@ fn run_capture(cmd: &mut Command) -> (bool, String) {
         }
     }
     let ok = child.wait().is_ok_and(|s| s.success());
+    // Each step's time, so a slower CI shows where it grew.
+    eprintln!(
+        "# {:.0} s: {}",
+        started.elapsed().as_secs_f64(),
+        describe(cmd)
+    );
     (ok, all)
 }
 
