@@ -167,16 +167,28 @@ export async function a11ySuite(URL_BASE, check) {
         }
         await group.getByRole("button", { name: "Check" }).press("Enter");
         await quiet(page, 300, 20000);
-        return page.locator("#qp-a11y").ariaSnapshot();
+      };
+      // The tree as a screen reader would read it once it says all of `says` (it may
+      // follow the picture by up to the page's 500 ms between trees), or after 3 s.
+      const tree = async (says) => {
+        let snapshot = "";
+        for (let i = 0; i < 30; i++) {
+          snapshot = await page.locator("#qp-a11y").ariaSnapshot();
+          if (says.every((s) => snapshot.includes(s))) break;
+          await page.waitForTimeout(100);
+        }
+        return snapshot;
       };
       // What the host hears (exercise.json) numbers each verdict; the tree shows it under
       // the exercise's numbered prompt.
       const told = (says) => says.replace(/^\d+\. /, "");
       const said = async () => (await page.getByRole("status").textContent()).replace(/\u00a0/g, " ").trim();
-      const wrong = await answer(exercise.mistake);
+      await answer(exercise.mistake);
+      const wrong = await tree(exercise.mistake_says.map(told));
       assert((await said()) === exercise.mistake_says[1], `the live region says ${await said()}`);
       for (const says of exercise.mistake_says.map(told)) assert(wrong.includes(says), `after the wrong answer the tree does not say ${JSON.stringify(says)}`);
-      const right = await answer(exercise.answer);
+      await answer(exercise.answer);
+      const right = await tree(exercise.answer_says.map(told));
       for (const says of exercise.answer_says.map(told)) assert(right.includes(says), `after the right answer the tree does not say ${JSON.stringify(says)}`);
       assert(!right.includes(told(exercise.mistake_says[1])), "the mistake is still named after the right answer");
       assert((await said()) === exercise.answer_says[1], `the live region says ${await said()}`);

@@ -119,13 +119,55 @@ export async function waitForFrames(page, n, timeout = 60000) {
   }
 }
 
-/** Clicks the middle of the page's button (or the view) with this label, where the page last drew it. */
-export async function press(page, label, timeout = 30000) {
-  const handle = await page.waitForFunction((label) => {
-    const widgets = JSON.parse(document.getElementById("qp-canvas").dataset.widgets || "{}");
-    return widgets[label] || null;
-  }, label, { timeout });
-  const [x, y, w, h] = await handle.jsonValue();
+/**
+ * Where the page's accessibility tree (#qp-a11y, each element over its widget) has the
+ * element of `role` named `name` (exactly; any name when omitted): [x, y, width, height] in
+ * CSS pixels, waiting for it up to `timeout`. The lesson's pictures are `main`, its controls
+ * the region "Controls".
+ */
+export async function boxOf(page, role, name, timeout = 30000) {
+  const el = page.locator("#qp-a11y").getByRole(role, name === undefined ? {} : { name, exact: true }).first();
+  await el.waitFor({ state: "attached", timeout });
+  const b = await el.boundingBox();
+  assert(b, `the tree's ${role} "${name}" has no box`);
+  return [b.x, b.y, b.width, b.height];
+}
+
+/** The same, or null at once when the tree has no such element. */
+export async function boxIfAny(page, role, name) {
+  const el = page.locator("#qp-a11y").getByRole(role, name === undefined ? {} : { name, exact: true });
+  return (await el.count()) ? boxOf(page, role, name) : null;
+}
+
+/**
+ * Runs in the page (WebDriver's scripts, where there is no getByRole): each named element of
+ * `doc`'s accessibility tree by its name as a screen reader reads it (aria-labelledby's
+ * texts, aria-label or its text), with its box; "qp:picture" the `main` landmark and
+ * "qp:panel" the controls region. Pass it as `(${treeBoxes})(document)`.
+ */
+export function treeBoxes(doc) {
+  const out = {};
+  const root = doc.getElementById("qp-a11y");
+  if (!root) return out;
+  const text = (el) => (el ? el.textContent.trim() : "");
+  const nameOf = (el) => {
+    const by = el.getAttribute("aria-labelledby");
+    if (by) return by.split(" ").map((id) => text(doc.getElementById(id))).join(" ").trim();
+    return el.getAttribute("aria-label") || text(el);
+  };
+  for (const el of root.querySelectorAll("button, input, [role=img], [role=main], [role=region]")) {
+    const r = el.getBoundingClientRect();
+    if (!(r.width > 0 && r.height > 0)) continue;
+    const role = el.getAttribute("role");
+    const key = role === "main" ? "qp:picture" : role === "region" ? "qp:panel" : nameOf(el);
+    if (key && !(key in out)) out[key] = [r.x, r.y, r.width, r.height];
+  }
+  return out;
+}
+
+/** Clicks the middle of the tree's element of `role` named `label`, as a pointer would. */
+export async function press(page, label, role = "button", timeout = 30000) {
+  const [x, y, w, h] = await boxOf(page, role, label, timeout);
   await page.mouse.click(x + w / 2, y + h / 2);
 }
 
@@ -206,9 +248,10 @@ export function changedPixels(a, b, tol = 12) {
 /**
  * Waits until `count()` (a frame counter) stays the same for `ms`, then checks that it stays so
  * for `hold` more: what "it sleeps" means for a frame that may still finish a frame or two
- * (a pause, a hover fade, the still picture it keeps for printing). Throws with `what`.
+ * (a pause, a hover fade, the still picture it keeps for printing, the accessibility tree a
+ * last frame skipped, up to 500 ms later: hence `ms` above that). Throws with `what`.
  */
-export async function settles(count, what, ms = 500, hold = 800, timeout = 6000) {
+export async function settles(count, what, ms = 700, hold = 800, timeout = 6000) {
   const end = Date.now() + timeout;
   let last = await count();
   let since = Date.now();

@@ -17,6 +17,8 @@
 // separated ids), QP_LOAD_TIMEOUT_MS (per load, default 60000), QP_FRAMES (frames to wait for,
 // default 1), QP_NEW_SESSION_EVERY (a new browser every K loads, default 0: one for all; a new
 // WebKit per load hung at session creation in two of three runs, so the default keeps one).
+// QP_LOADS_ALLOWED: how many loads may fail (crash screen or no frame) and the run still pass,
+// default 0 (`cargo xtask test` allows 1 of 30 for WebKit's known fault, docs/testing.md).
 // Env knobs of JavaScriptCore (JSC_*) reach WebKit's web process through the driver's environment.
 import { MINIBROWSER, requireWebKit, sleep, startDriver } from "./webdriver.mjs";
 import { CHROMIUM, launch } from "./lib.mjs";
@@ -30,6 +32,7 @@ const LOAD_TIMEOUT_MS = Number(process.env.QP_LOAD_TIMEOUT_MS || 60000);
 const FRAMES = Number(process.env.QP_FRAMES || 1);
 const NEW_SESSION_EVERY = Number(process.env.QP_NEW_SESSION_EVERY || 0);
 const ENGINE = process.env.QP_ENGINE || "webkit";
+const ALLOWED = Number(process.env.QP_LOADS_ALLOWED || 0);
 
 if (!Number.isInteger(N) || N < 1) {
   console.error("usage: node loads.mjs N   (QP_URL=http://host:port/, QP_ENGINE=webkit|firefox|chromium)");
@@ -186,4 +189,6 @@ const seconds = ((Date.now() - started) / 1000).toFixed(0);
 console.log(
   `done: ${N} loads, ${drawn} drawn, ${restarted} restarted at start, ${crashes.length} crashes, ${timeouts.length} timeouts in ${seconds} s (backend ${[...backends].join(",") || "?"})`,
 );
-process.exit(crashes.length || timeouts.length ? 1 : 0);
+const failed = crashes.length + timeouts.length;
+if (failed && failed <= ALLOWED) console.log(`${failed} failed load(s), within the ${ALLOWED} allowed (QP_LOADS_ALLOWED)`);
+process.exit(failed > ALLOWED ? 1 : 0);

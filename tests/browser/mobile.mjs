@@ -2,7 +2,7 @@
 // (orbit, pinch, tap), typing through the on-screen keyboard's input, reduced motion, a change
 // of device pixel ratio and of orientation, and the link preview's tags.
 import fs from "node:fs";
-import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, quiet, assert } from "./lib.mjs";
+import { launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, quiet, assert, boxOf, boxIfAny } from "./lib.mjs";
 
 // Name, CSS width and height, device pixel ratio, the layout the page must choose.
 const SCREENS = [
@@ -12,21 +12,9 @@ const SCREENS = [
 ];
 
 
-async function widgets(page) {
-  return JSON.parse((await page.getAttribute("#qp-canvas", "data-widgets")) || "{}");
-}
-
-async function waitForWidget(page, label) {
-  const handle = await page.waitForFunction((label) => {
-    const w = JSON.parse(document.getElementById("qp-canvas").dataset.widgets || "{}");
-    return w[label] || null;
-  }, label, { timeout: 30000 });
-  return handle.jsonValue();
-}
-
-/** A finger's tap in the middle of the widget with this label. */
-async function tap(page, label) {
-  const [x, y, w, h] = await waitForWidget(page, label);
+/** A finger's tap in the middle of the tree's element of `role` named `label`. */
+async function tap(page, label, role = "button") {
+  const [x, y, w, h] = await boxOf(page, role, label);
   await page.touchscreen.tap(x + w / 2, y + h / 2);
 }
 
@@ -35,9 +23,9 @@ async function tap(page, label) {
  * release as a click only within 0.8 s of its own time, which a frame of a software GPU on a
  * loaded two-core machine can exceed.
  */
-async function tapUntil(page, label, done, arg) {
+async function tapUntil(page, label, done, arg, role = "button") {
   for (let k = 0; ; k++) {
-    await tap(page, label);
+    await tap(page, label, role);
     try {
       await page.waitForFunction(done, arg, { timeout: 8000 });
       return;
@@ -99,13 +87,12 @@ export async function mobileSuite(URL_BASE, check) {
         for (const id of ids) {
           await page.evaluate((id) => (location.hash = `#v=1&l=${id}`), id);
           await page.waitForFunction((id) => document.getElementById("qp-canvas").dataset.lesson === id, id);
-          await quiet(page, 300, 20000);
+          await quiet(page, 600, 20000);
           const layout = await page.getAttribute("#qp-canvas", "data-layout");
           if (layout !== expected) found.push(`${id}: layout ${layout}`);
-          const w = await widgets(page);
-          const [px, py, pw, ph] = w["qp:picture"];
+          const [px, py, pw, ph] = await boxOf(page, "main");
           if ((pw * ph) / (width * height) < 0.5) found.push(`${id}: the picture is ${pw}×${ph}`);
-          const panel = w["qp:panel"];
+          const panel = await boxIfAny(page, "region", "Controls");
           if (panel && panel[0] + panel[2] > width + 0.5) found.push(`${id}: the panel ends at ${panel[0] + panel[2]}`);
           const page_ = await page.evaluate(() => ({
             scroll: document.documentElement.scrollWidth,
@@ -132,9 +119,9 @@ export async function mobileSuite(URL_BASE, check) {
         await check("tablet: the side panel folds away for a wide picture and comes back", async () => {
           await page.evaluate(() => (location.hash = "#v=1&l=interpolate"));
           await page.waitForFunction(() => document.getElementById("qp-canvas").dataset.lesson === "interpolate");
-          const beside = (await widgets(page))["qp:picture"];
-          await tapUntil(page, "◀ Hide the panel", (w0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][2] > w0 + 250, beside[2]);
-          await tapUntil(page, "▶ Controls", (w0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][2] === w0, beside[2]);
+          const beside = (await boxOf(page, "main"));
+          await tapUntil(page, "◀ Hide the panel", (w0) => document.querySelector("#qp-a11y [role=main]").getBoundingClientRect().width > w0 + 250, beside[2]);
+          await tapUntil(page, "▶ Controls", (w0) => document.querySelector("#qp-a11y [role=main]").getBoundingClientRect().width - w0 < 1, beside[2]);
         });
       }
     } finally {
@@ -153,7 +140,7 @@ async function phoneTouch(page, check, width, height) {
   await check("phone: one finger orbits the camera (the picture and the link's camera change)", async () => {
     const before = await settledHash(page);
     const shot = decode(await page.screenshot());
-    const [x, y, w, h] = (await widgets(page))["qp:picture"];
+    const [x, y, w, h] = (await boxOf(page, "main"));
     const c = [x + w / 2, y + h / 2];
     await touchGesture(cdp, [[[c[0] - 80, c[1]], [c[0] + 80, c[1] + 30]]]);
     const after = await settledHash(page);
@@ -163,7 +150,7 @@ async function phoneTouch(page, check, width, height) {
   });
   await check("phone: a two-finger pinch zooms the view in, does not orbit, and does not zoom the page", async () => {
     const before = camera(await settledHash(page));
-    const [x, y, w, h] = (await widgets(page))["qp:picture"];
+    const [x, y, w, h] = (await boxOf(page, "main"));
     const c = [x + w / 2, y + h / 2];
     await touchGesture(cdp, [
       [[c[0] - 30, c[1]], [c[0] - 140, c[1]]],
@@ -176,7 +163,7 @@ async function phoneTouch(page, check, width, height) {
     assert(Math.abs(after[0] - before[0]) < 0.05 && Math.abs(after[1] - before[1]) < 0.05, `orbited: ${before} → ${after}`);
   });
   await check("phone: a double tap on the picture resets the camera (real touch events)", async () => {
-    const [x, y, w, h] = (await widgets(page))["qp:picture"];
+    const [x, y, w, h] = (await boxOf(page, "main"));
     const at = [{ x: x + w / 2, y: y + h / 2 }];
     assert(camera(await settledHash(page)) !== null, "the camera was not turned before");
     // At a finger's pace: awaited one by one, each event waits for a frame of the software
@@ -189,13 +176,13 @@ async function phoneTouch(page, check, width, height) {
     assert(camera(after) === null, `the camera stayed turned: ${after}`);
   });
   await check("phone: a tap closes and opens the controls sheet", async () => {
-    const open = (await widgets(page))["qp:picture"];
-    await tapUntil(page, "▼ Hide the controls", (h0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][3] > h0 + 200, open[3]);
-    await tapUntil(page, "▲ Show the controls", (h0) => JSON.parse(document.getElementById("qp-canvas").dataset.widgets)["qp:picture"][3] === h0, open[3]);
+    const open = (await boxOf(page, "main"));
+    await tapUntil(page, "▼ Hide the controls", (h0) => document.querySelector("#qp-a11y [role=main]").getBoundingClientRect().height > h0 + 200, open[3]);
+    await tapUntil(page, "▲ Show the controls", (h0) => document.querySelector("#qp-a11y [role=main]").getBoundingClientRect().height - h0 < 1, open[3]);
   });
   await check("phone: a tap on a number field focuses the keyboard's input; typed digits and Enter change the value", async () => {
     const before = await settledHash(page);
-    await tap(page, "Axis N x");
+    await tap(page, "Axis N x", "spinbutton");
     await page.waitForFunction(() => document.activeElement && document.activeElement.tagName === "INPUT", null, { timeout: 10000 });
     await page.keyboard.press("Control+A");
     await page.keyboard.insertText("0");
@@ -208,13 +195,13 @@ async function phoneTouch(page, check, width, height) {
   await check("phone: a field in the lower half keeps the focus and takes typing when the keyboard shrinks the window", async () => {
     await page.evaluate(() => (location.hash = "#v=1&l=rotate&n=1,1,1"));
     await settledHash(page);
-    await tap(page, "Axis N x");
+    await tap(page, "Axis N x", "spinbutton");
     await page.waitForFunction(() => document.activeElement && document.activeElement.tagName === "INPUT", null, { timeout: 10000 });
     // The on-screen keyboard, as interactive-widget=resizes-content makes it: 40 % less window.
     await page.setViewportSize({ width, height: Math.round(height * 0.6) });
     await page.waitForFunction((h) => innerHeight === h, Math.round(height * 0.6), { timeout: 10000 });
-    await quiet(page, 400, 20000);
-    const field = (await widgets(page))["Axis N x"];
+    await quiet(page, 600, 20000);
+    const field = (await boxOf(page, "spinbutton", "Axis N x"));
     const seen = await page.evaluate(() => ({ active: document.activeElement && document.activeElement.tagName, h: innerHeight }));
     try {
       assert(seen.active === "INPUT", `the keyboard's input lost the focus: ${JSON.stringify(seen)}`);
@@ -232,7 +219,7 @@ async function phoneTouch(page, check, width, height) {
     await page.evaluate(() => (location.hash = "#v=1&l=rotate&n=1,1,1"));
     await settledHash(page);
     // Tapped again if a frame came too late for egui to count the tap (see tapUntil).
-    await tapUntil(page, "Axis N x", () => document.activeElement && document.activeElement.tagName === "INPUT").catch(async () => {
+    await tapUntil(page, "Axis N x", () => document.activeElement && document.activeElement.tagName === "INPUT", undefined, "spinbutton").catch(async () => {
       const seen = await page.evaluate(() => `${document.activeElement?.tagName}#${document.activeElement?.id}, ${location.hash}`);
       throw new Error(`three taps on "Axis N x" gave the focus to ${seen}, not the keyboard's input`);
     });
@@ -244,8 +231,8 @@ async function phoneTouch(page, check, width, height) {
     }, seenHeight);
     try {
       await canvasHeight(page, seenHeight);
-      await quiet(page, 400, 20000);
-      const field = (await widgets(page))["Axis N x"];
+      await quiet(page, 600, 20000);
+      const field = (await boxOf(page, "spinbutton", "Axis N x"));
       const seen = await page.evaluate(() => ({ active: document.activeElement && document.activeElement.tagName, window: innerHeight }));
       assert(seen.window === height, `the window itself changed: ${seen.window}`);
       assert(seen.active === "INPUT", `the keyboard's input lost the focus: ${JSON.stringify(seen)}`);
@@ -269,12 +256,12 @@ async function phoneTouch(page, check, width, height) {
     await page.reload();
     await page.waitForFunction(() => Number(document.getElementById("qp-canvas").dataset.frames) > 2, null, { timeout: 60000 });
     const before = await settledHash(page);
-    const [x, y, w, h] = await waitForWidget(page, "Axis N x");
+    const [x, y, w, h] = await boxOf(page, "spinbutton", "Axis N x");
     const from = [x + w / 2, y + h / 2];
     await touchGesture(cdp, [[from, [from[0] + 4, from[1] - 140]]]);
     const after = await settledHash(page);
     assert(after === before, `the swipe changed the state: ${before} → ${after}`);
-    const moved = (await widgets(page))["Axis N x"];
+    const moved = (await boxOf(page, "spinbutton", "Axis N x"));
     assert(!moved || moved[1] < y - 60, `the controls did not scroll: y ${y} → ${moved && moved[1]}`);
   });
   // Turning the phone resizes the page at the same pixel ratio. (A change of the ratio itself

@@ -1,5 +1,5 @@
 // The monkey in the page: random events from a fixed seed on the built page — clicks and
-// drags anywhere, the wheel, clicks on the labelled widgets and typing into them, keys, lesson
+// drags anywhere, the wheel, clicks on the widgets of the accessibility tree and typing into them, keys, lesson
 // and language switches by the address, window resizes. After every event: no error screen,
 // no page error, no NaN or infinity in the link or in the values the page tells a host
 // (`qp:get`). Every CHECK_EVERY events and at the end, the page is paused and its link opened
@@ -9,7 +9,7 @@
 // The native monkey (tests/tests/integration/monkey.rs) runs far more events and also compares
 // pictures; this one checks the web glue (address, history, messages, resizes of the canvas).
 // `QP_BROWSER_MONKEY_EVENTS` and `QP_MONKEY_SEED` change the count and the seed.
-import { launch, watch, assert, mouseDrag } from "./lib.mjs";
+import { launch, watch, assert, mouseDrag, treeBoxes } from "./lib.mjs";
 
 const EVENTS = Number(process.env.QP_BROWSER_MONKEY_EVENTS || 50);
 const SEED = Number(process.env.QP_MONKEY_SEED || 0x5eed);
@@ -36,7 +36,7 @@ function generator(seed) {
 const ASK_STATE = `
   const c = document.getElementById("qp-canvas");
   const seen = { state: document.body.dataset.state || "", errors: window.qpMonkeyErrors || [], lessons: (c && c.dataset.lessons) || "",
-    widgets: JSON.parse((c && c.dataset.widgets) || "{}"), frames: Number((c && c.dataset.frames) || 0),
+    widgets: (${treeBoxes})(document), frames: Number((c && c.dataset.frames) || 0),
     error: (document.getElementById("qp-error") || {}).textContent || "" };
   if (seen.state === "error") return seen;
   const message = arguments[0];

@@ -15,7 +15,7 @@ import path from "node:path";
 import { openEngine } from "./engines.mjs";
 import { serveDeck } from "./reveal.mjs";
 import { monkeyRun } from "./monkey.mjs";
-import { checks, decode, coverage, pixel, changedPixels, assert } from "./lib.mjs";
+import { checks, decode, coverage, pixel, changedPixels, assert, treeBoxes } from "./lib.mjs";
 import { sleep } from "./webdriver.mjs";
 
 const BASE = (process.env.QP_URL || "http://127.0.0.1:8080/").replace(/#.*$/, "");
@@ -37,7 +37,7 @@ const STATE = `
     backend: (c && c.dataset.backend) || "",
     lesson: (c && c.dataset.lesson) || "",
     lessons: (c && c.dataset.lessons) || "",
-    widgets: JSON.parse((c && c.dataset.widgets) || "{}"),
+    widgets: (${treeBoxes})(document),
     hash: location.hash,
     detail: (document.getElementById("qp-error-detail") || {}).textContent || "",
     canvas: c ? { width: c.width, height: c.height, css: [c.clientWidth, c.clientHeight] } : null,
@@ -179,7 +179,7 @@ async function suite(engineName) {
         await tab.go("about:blank");
         const s = await open(tab, `${BASE}#v=1&l=rotate&n=1,1,1`);
         await settle(tab);
-        const { widgets, inner } = await tab.run(`return { widgets: JSON.parse(document.getElementById("qp-canvas").dataset.widgets), inner: innerHeight };`);
+        const { widgets, inner } = await tab.run(`return { widgets: (${treeBoxes})(document), inner: innerHeight };`);
         const seenHeight = Math.round(inner * 0.6);
         const field = widgets["Axis N x"];
         assert(field && field[1] > seenHeight, `"Axis N x" is not where the keyboard would cover it: ${JSON.stringify(field)}, ${inner} high (${s.canvas.css})`);
@@ -193,7 +193,7 @@ async function suite(engineName) {
         );
         await settle(tab);
         const seen = await tab.run(`const c = document.getElementById("qp-canvas");
-          return { css: c.clientHeight, active: document.activeElement && document.activeElement.tagName, field: JSON.parse(c.dataset.widgets)["Axis N x"] };`);
+          return { css: c.clientHeight, active: document.activeElement && document.activeElement.tagName, field: (${treeBoxes})(document)["Axis N x"] };`);
         assert(seen.css === seenHeight, `the canvas is ${seen.css} high, the part seen ${seenHeight}`);
         assert(seen.active === "INPUT", `the app's input lost the focus: ${JSON.stringify(seen)}`);
         assert(seen.field && seen.field[1] >= 0 && seen.field[1] + seen.field[3] <= seenHeight, `the field is outside the part seen: ${JSON.stringify(seen.field)} in ${seenHeight}`);
@@ -217,7 +217,7 @@ async function suite(engineName) {
         `${BASE}#v=1&l=rotate&n=1,1,1`,
       );
       const inFrame = `const f = document.getElementById("course"), d = f.contentDocument, c = d && d.getElementById("qp-canvas");
-        return c ? { frames: Number(c.dataset.frames || 0), widgets: JSON.parse(c.dataset.widgets || "{}"), hash: f.contentWindow.location.hash,
+        return c ? { frames: Number(c.dataset.frames || 0), widgets: (${treeBoxes})(d), hash: f.contentWindow.location.hash,
           at: [f.offsetLeft, f.offsetTop], active: d.activeElement && d.activeElement.tagName } : null;`;
       let seen = null;
       for (let i = 0; i < 600 && !(seen && seen.frames > 2 && seen.widgets["Axis N x"]); i++) {

@@ -1,6 +1,6 @@
 // Browser end-to-end suite: the built page (dist/) in Debian's headless Chromium, both backends.
 // Prints one line per check and ends with `N passed, M failed`.
-import { checks, launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, frameCount, quiet, stillShot, playFor, assert } from "./lib.mjs";
+import { checks, launch, watch, waitForFrames, decode, coverage, pixel, changedPixels, frameCount, quiet, stillShot, playFor, assert, boxOf } from "./lib.mjs";
 import { shareSuite } from "./share.mjs";
 import { mobileSuite } from "./mobile.mjs";
 import { revealSuite } from "./reveal.mjs";
@@ -189,7 +189,7 @@ async function backendChoice(browser) {
     await page.mouse.move(5, 5);
     const after = await stillShot(page);
     // The picture only: the side panel now says why.
-    const [x, y, w, h] = JSON.parse(await page.getAttribute("#qp-canvas", "data-widgets"))["qp:picture"].map(Math.round);
+    const [x, y, w, h] = (await boxOf(page, "main")).map(Math.round);
     let changed = 0;
     for (let j = y; j < y + h; j++) {
       for (let i = x; i < x + w; i++) {

@@ -364,7 +364,7 @@ export async function shareSuite(URL_BASE, check) {
       const values = async () => (await selfState(page)).values;
       const answer = async (numbers) => {
         for (const [label, value] of [["1", numbers[0]], ["i", numbers[1]], ["j", numbers[2]], ["k", numbers[3]]]) {
-          await press(page, label);
+          await press(page, label, "spinbutton");
           await page.keyboard.press("Control+A");
           await page.keyboard.type(value);
           await page.keyboard.press("Enter");

@@ -31,6 +31,24 @@ pub fn unseen_heading(ui: &egui::Ui, text: &str, level: usize) {
     });
 }
 
+/// Makes the panel `ui` draws in a landmark a screen reader lists (`Role::Main` for the
+/// lesson's pictures, a named `Role::Region` for the controls), over `rect`: egui gives a
+/// panel a role but no bounds, and the page's tests find the regions by them.
+pub fn landmark(ui: &egui::Ui, role: Role, label: Option<&str>, rect: egui::Rect) {
+    ui.ctx().accesskit_node_builder(ui.unique_id(), |node| {
+        node.set_role(role);
+        if let Some(label) = label {
+            node.set_label(label);
+        }
+        node.set_bounds(egui::accesskit::Rect {
+            x0: rect.min.x.into(),
+            y0: rect.min.y.into(),
+            x1: rect.max.x.into(),
+            y1: rect.max.y.into(),
+        });
+    });
+}
+
 /// Says in words what a picture (`response`, a plot or the plane) shows now. `told` runs
 /// only on the frames that build the tree.
 pub fn describe(ui: &egui::Ui, response: &egui::Response, told: impl FnOnce() -> String) {

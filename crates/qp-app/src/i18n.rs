@@ -109,8 +109,6 @@ pub struct Strings {
     pub help_arrows: &'static str,
     pub help_reset: &'static str,
     pub help_touch: &'static str,
-    /// The first axis field's name for the page's tests ("Axis N x").
-    pub axis_x_field: &'static str,
     /// The phone's menu (lessons, language, help) and its controls sheet's toggle.
     pub menu: &'static str,
     pub controls_show: &'static str,
@@ -118,6 +116,9 @@ pub struct Strings {
     /// The compact layout's side panel: fold it away, bring it back.
     pub panel_hide: &'static str,
     pub panel_show: &'static str,
+    /// The landmark of the side panel or the phone's sheet, for a screen reader's list of
+    /// regions.
+    pub controls_region: &'static str,
     /// A link that plays, opened paused because the system asks for reduced motion.
     pub reduced_motion_paused: &'static str,
     pub close: &'static str,
@@ -612,6 +613,11 @@ pub struct Strings {
     /// The angle plot's vertical axis.
     pub stab_axis_angle: &'static str,
     pub stab_legend: &'static str,
+    /// The plots' curves as their words name them: the matrix, the quaternion, each repaired.
+    pub stab_curve_matrix: &'static str,
+    pub stab_curve_quat: &'static str,
+    pub stab_curve_matrix_repaired: &'static str,
+    pub stab_curve_quat_repaired: &'static str,
     /// The lecture's stability claim when this run's quaternion angle error is the larger: `{n}`, `{ratio}`.
     pub stab_claim_contradicted: &'static str,
     /// The same when it is the smaller.
@@ -730,13 +736,13 @@ pub const EN: Strings = Strings {
     help_double_click: "Double-click: reset the camera",
     help_arrows: "Left / Right arrows: step back / forward",
     help_reset: "R: reset — back to the link the lesson was opened with, or to the lesson's defaults",
-    axis_x_field: "Axis N x",
     help_touch: "Touch: one finger orbits or drags, two fingers pinch to zoom, a double tap resets the camera",
     menu: "≡ Menu",
     controls_show: "▲ Show the controls",
     controls_hide: "▼ Hide the controls",
     panel_hide: "◀ Hide the panel",
     panel_show: "▶ Controls",
+    controls_region: "Controls",
     reduced_motion_paused: "Paused: your system asks for reduced motion. Press Play (Space) to start the animation.",
     close: "Close",
     reset: "Reset (R)",
@@ -1176,6 +1182,10 @@ pub const EN: Strings = Strings {
     stab_plot_angle: "Angle error against N, in degrees, log scales",
     stab_axis_angle: "angle error (°)",
     stab_legend: "Repair: re-orthonormalise the matrix (one polar step) or renormalise the quaternion after every composition.",
+    stab_curve_matrix: "matrix",
+    stab_curve_quat: "quaternion",
+    stab_curve_matrix_repaired: "matrix re-orthonormalised",
+    stab_curve_quat_repaired: "quaternion renormalised",
     stab_claim_contradicted: "The lecture says quaternions are numerically more stable. For staying a rotation they are (upper plot). For the angle this run says otherwise: after N = {n} compositions the quaternion's angle error is {ratio} times the matrix's.",
     stab_claim_holds: "The lecture says quaternions are numerically more stable. For staying a rotation they are (upper plot); in this run the angle agrees: after N = {n} compositions the quaternion's angle error is {ratio} times the matrix's.",
 };
@@ -1212,13 +1222,13 @@ pub const FR: Strings = Strings {
     help_double_click: "Double-clic\u{a0}: recentrer la caméra",
     help_arrows: "Flèches gauche / droite\u{a0}: reculer / avancer d'un pas",
     help_reset: "R\u{a0}: réinitialiser — revenir au lien qui a ouvert la leçon, ou à ses valeurs par défaut",
-    axis_x_field: "Axe N x",
     help_touch: "Au toucher\u{a0}: un doigt fait tourner ou déplace, deux doigts pincent pour zoomer, un double appui recentre la caméra",
     menu: "≡ Menu",
     controls_show: "▲ Afficher les commandes",
     controls_hide: "▼ Masquer les commandes",
     panel_hide: "◀ Masquer le panneau",
     panel_show: "▶ Commandes",
+    controls_region: "Commandes",
     reduced_motion_paused: "En pause\u{a0}: votre système demande moins d’animations. Appuyez sur Lecture (Espace) pour lancer l’animation.",
     close: "Fermer",
     reset: "Réinitialiser (R)",
@@ -1658,6 +1668,10 @@ pub const FR: Strings = Strings {
     stab_plot_angle: "Erreur d'angle en fonction de N, en degrés, échelles logarithmiques",
     stab_axis_angle: "erreur d'angle (°)",
     stab_legend: "Réparation\u{a0}: réorthonormaliser la matrice (un pas polaire) ou renormaliser le quaternion après chaque composition.",
+    stab_curve_matrix: "matrice",
+    stab_curve_quat: "quaternion",
+    stab_curve_matrix_repaired: "matrice réorthonormalisée",
+    stab_curve_quat_repaired: "quaternion renormalisé",
     stab_claim_contradicted: "Le cours dit les quaternions plus stables numériquement. Pour rester une rotation, ils le sont (graphique du haut). Pour l'angle, ce calcul dit le contraire\u{a0}: après N = {n} compositions, l'erreur d'angle du quaternion vaut {ratio} fois celle de la matrice.",
     stab_claim_holds: "Le cours dit les quaternions plus stables numériquement. Pour rester une rotation, ils le sont (graphique du haut)\u{a0}; ici l'angle va dans le même sens\u{a0}: après N = {n} compositions, l'erreur d'angle du quaternion vaut {ratio} fois celle de la matrice.",
 };

@@ -22,9 +22,10 @@ pub mod timeline;
 pub mod touch;
 pub mod viewport;
 
-pub use share::{Export, label_widget};
+pub use share::Export;
 pub use style::setup_context;
 
+use egui::accesskit::Role;
 use i18n::{Lang, Strings};
 pub use layout::Layout;
 use lessons::{Command, Lesson, LessonContext};
@@ -161,10 +162,6 @@ pub struct PlaygroundApp {
     export: Option<Export>,
     /// Where the central view was drawn last frame (points), to crop screenshots.
     central_rect: egui::Rect,
-    /// The page's buttons drawn this frame, by label, for tests that press them by meaning.
-    buttons: Vec<(&'static str, egui::Rect)>,
-    /// The lessons' widgets labelled for tests, as of the last frame.
-    lesson_widgets: Vec<(&'static str, egui::Rect)>,
     /// When a recording started (seconds of egui time).
     recording_since: Option<f64>,
     /// The lesson a link opened and that link's fragment: what Reset returns to.
@@ -260,8 +257,6 @@ impl PlaygroundApp {
             screenshot: ScreenshotSlot::default(),
             export: None,
             central_rect: egui::Rect::NOTHING,
-            buttons: Vec::new(),
-            lesson_widgets: Vec::new(),
             recording_since: None,
             opened: None,
             open_full_link: true,
@@ -700,8 +695,6 @@ impl PlaygroundApp {
         let s = self.lang.strings();
         viewport::set_reduced(ui.ctx(), self.reduced_quality());
         viewport::set_scenes_drawn(ui.ctx(), self.draw_scenes);
-        self.buttons.clear();
-        self.lesson_widgets = share::take_lesson_widgets(ui.ctx());
         let mut keys = shortcuts(ui.ctx());
         // A locked embed shows what was prepared: only Space (play, pause) still acts.
         let locked = self.embed && self.embed_options.locked;
@@ -803,7 +796,7 @@ impl PlaygroundApp {
                 egui::Area::new(egui::Id::unique("unfold_panel"))
                     .anchor(egui::Align2::LEFT_BOTTOM, [8.0, -8.0])
                     .show(ui.ctx(), |ui| {
-                        if self.button(ui, label).clicked() {
+                        if ui.button(label).clicked() {
                             self.panel_folded = false;
                         }
                     });
@@ -815,11 +808,12 @@ impl PlaygroundApp {
                     .exact_size(width)
                     .resizable(false)
                     .show(ui, |ui| {
+                        let rect = ui.max_rect();
+                        a11y::landmark(ui, Role::Region, Some(s.controls_region), rect);
                         egui::ScrollArea::vertical().show(ui, |ui| {
                             let title = ui.heading(s.app_title);
                             a11y::heading(ui, &title, 1);
-                            if layout == Layout::Compact && self.button(ui, s.panel_hide).clicked()
-                            {
+                            if layout == Layout::Compact && ui.button(s.panel_hide).clicked() {
                                 self.panel_folded = true;
                             }
                             self.settings_ui(ui, s);
@@ -1002,6 +996,7 @@ impl PlaygroundApp {
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
                 self.central_rect = ui.max_rect();
+                a11y::landmark(ui, Role::Main, None, self.central_rect);
                 self.lessons[self.current].central(ui, cx);
             });
     }
@@ -1016,7 +1011,7 @@ impl PlaygroundApp {
             .inner_margin(margin);
         egui::Panel::top("phone_bar").frame(bar).show(ui, |ui| {
             ui.horizontal(|ui| {
-                let menu = ui.menu_button(s.menu, |ui| {
+                ui.menu_button(s.menu, |ui| {
                     ui.set_max_width(window.x - 40.0);
                     self.settings_ui(ui, s);
                     ui.separator();
@@ -1026,7 +1021,6 @@ impl PlaygroundApp {
                         ui.close();
                     }
                 });
-                self.buttons.push((s.menu, menu.response.rect));
                 let title = ui.add(
                     egui::Label::new(
                         egui::RichText::new(self.lessons[self.current].title(s)).strong(),
@@ -1051,9 +1045,9 @@ impl PlaygroundApp {
             sheet
         };
         let panel = sheet.show(ui, |ui| {
+            a11y::landmark(ui, Role::Region, Some(s.controls_region), ui.max_rect());
             let full = egui::Button::new(toggle).min_size(egui::vec2(ui.available_width(), 0.0));
             let response = ui.add(full);
-            self.buttons.push((toggle, response.rect));
             if response.clicked() {
                 self.sheet_open = !self.sheet_open;
             }
@@ -1095,6 +1089,7 @@ impl PlaygroundApp {
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
                 self.central_rect = ui.max_rect();
+                a11y::landmark(ui, Role::Main, None, self.central_rect);
                 self.lessons[self.current].central(ui, cx);
             });
         let picture = self.central_rect;
@@ -1155,18 +1150,18 @@ impl PlaygroundApp {
             return;
         };
         let play = if timeline.playing { s.pause } else { s.play };
-        if self.button(ui, play).clicked() {
+        if ui.button(play).clicked() {
             self.command(Command::TogglePlay);
         }
-        if self
-            .button(ui, s.step_back)
+        if ui
+            .button(s.step_back)
             .on_hover_text(s.step_back_hint)
             .clicked()
         {
             self.command(Command::Step(-1));
         }
-        if self
-            .button(ui, s.step_forward)
+        if ui
+            .button(s.step_forward)
             .on_hover_text(s.step_forward_hint)
             .clicked()
         {
@@ -1223,7 +1218,7 @@ impl PlaygroundApp {
             } else {
                 s.fullscreen_enter
             };
-            let button = self.button(ui, label);
+            let button = ui.button(label);
             if button.clicked() {
                 self.fullscreen_request = true;
             }

@@ -61,45 +61,7 @@ impl PlaygroundApp {
     }
 }
 
-/// Where a lesson drew a widget the browser tests reach by its label (the first one so
-/// labelled this frame); the app lists it in [`PlaygroundApp::labelled_rects`].
-pub fn label_widget(ui: &egui::Ui, label: &'static str, rect: egui::Rect) {
-    ui.ctx().data_mut(|d| {
-        let list = d.get_temp_mut_or_default::<Vec<(&'static str, egui::Rect)>>(widgets_id());
-        if !list.iter().any(|(l, _)| *l == label) {
-            list.push((label, rect));
-        }
-    });
-}
-
-fn widgets_id() -> egui::Id {
-    egui::Id::unique("qp_lesson_widgets")
-}
-
-/// The lesson widgets labelled in this frame, emptying the list for the next.
-pub(crate) fn take_lesson_widgets(ctx: &egui::Context) -> Vec<(&'static str, egui::Rect)> {
-    ctx.data_mut(|d| std::mem::take(d.get_temp_mut_or_default::<Vec<_>>(widgets_id())))
-}
-
 impl PlaygroundApp {
-    /// A button of the page's own (share, export) that tests may press by its label.
-    pub(crate) fn button(&mut self, ui: &mut egui::Ui, label: &'static str) -> egui::Response {
-        let response = ui.button(label);
-        self.buttons.push((label, response.rect));
-        response
-    }
-
-    /// Where the page's share and export buttons and the central view were last drawn, by
-    /// label (the view by [`Strings::viewport`]), in points: the browser tests press them
-    /// through the page, where there is no accessibility tree to find them by.
-    #[must_use]
-    pub fn labelled_rects(&self) -> Vec<(&'static str, egui::Rect)> {
-        let mut out = self.buttons.clone();
-        out.push((self.lang.strings().viewport, self.central_rect));
-        out.extend(self.lesson_widgets.iter().copied());
-        out
-    }
-
     /// Copy link, copy embed code, and on the page a PNG of the view or a `WebM` recording.
     pub(crate) fn share_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
         let heading = ui.strong(s.share);
@@ -107,12 +69,12 @@ impl PlaygroundApp {
         ui.small(s.share_hint);
         let now = ui.input(|i| i.time);
         ui.horizontal_wrapped(|ui| {
-            if self.button(ui, s.copy_link).clicked() {
+            if ui.button(s.copy_link).clicked() {
                 let url = self.share_url();
                 ui.ctx().copy_text(url);
                 self.copied_at = Some(now);
             }
-            if self.button(ui, s.copy_embed).clicked() {
+            if ui.button(s.copy_embed).clicked() {
                 let code = self.embed_code();
                 ui.ctx().copy_text(code);
                 self.copied_at = Some(now);
@@ -130,7 +92,7 @@ impl PlaygroundApp {
         }
         if self.export_supported {
             ui.horizontal_wrapped(|ui| {
-                if self.button(ui, s.save_png).clicked() {
+                if ui.button(s.save_png).clicked() {
                     let slot = self.screenshot.clone();
                     let ctx = ui.ctx().clone();
                     ui.ctx().request_screenshot(move |image| {
@@ -140,7 +102,7 @@ impl PlaygroundApp {
                         ctx.request_repaint();
                     });
                 }
-                if self.button(ui, s.record_video).clicked() {
+                if ui.button(s.record_video).clicked() {
                     self.lessons[self.current].set_playing(true);
                     self.export = Some(Export::Video { seconds: 4.0 });
                     self.recording_since = Some(now);

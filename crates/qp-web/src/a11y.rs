@@ -21,6 +21,8 @@ use wasm_bindgen::closure::Closure;
 /// How often, at most, the tree follows an animation that plays by itself (values that
 /// change every frame reach a screen reader a few times a second, not sixty).
 const TREE_EVERY: std::time::Duration = std::time::Duration::from_millis(500);
+/// The frames after one with input that build the tree whatever the time.
+const AFTER_INPUT: u8 = 2;
 
 /// The mirror's element id; the element of node `n` is `qp-a11y-n`.
 const ROOT_ID: &str = "qp-a11y";
@@ -75,7 +77,14 @@ impl egui::Plugin for Plugin {
                 return building;
             }
             let due = now - m.tree_at >= TREE_EVERY.as_secs_f64() || now < m.tree_at;
-            let building = eventful || due;
+            // What an input changes (a verdict, a panel that opens) often shows a frame or
+            // two after it: those frames build the tree too.
+            let building = eventful || due || m.after_input > 0;
+            m.after_input = if eventful {
+                AFTER_INPUT
+            } else {
+                m.after_input.saturating_sub(1)
+            };
             m.decided = (now, building);
             if building {
                 m.tree_at = now;
@@ -98,10 +107,15 @@ impl egui::Plugin for Plugin {
         if let Some(update) = output.platform_output.accesskit_update.take() {
             let scale = ctx.zoom_factor();
             with_mirror(|m| m.apply(update, scale));
-        } else if with_mirror(|m| !m.decided.1).unwrap_or(false) {
-            // A frame without its tree asks for the one that brings the tree up to date
-            // (after the pass, so that the request is for a frame to come).
-            ctx.request_repaint_after(TREE_EVERY);
+        } else if let Some(wait) = with_mirror(|m| {
+            let (now, building) = m.decided;
+            (!building).then(|| (m.tree_at + TREE_EVERY.as_secs_f64() - now).max(0.0))
+        })
+        .flatten()
+        {
+            // A frame without its tree asks for the one that brings the tree up to date, as
+            // soon as one is due (after the pass, so that the request is for a frame to come).
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait));
         }
     }
 }
@@ -283,8 +297,9 @@ fn aria_role(role: Role) -> Option<&'static str> {
         Role::ProgressIndicator => "progressbar",
         Role::Status => "status",
         Role::Alert => "alert",
-        // egui's panels are unnamed panes: a region only when something names it.
+        // egui's panels are unnamed panes: a landmark only where the app makes one.
         Role::Region => "region",
+        Role::Main => "main",
         Role::Tooltip => "tooltip",
         Role::Table | Role::Grid => "table",
         Role::Row => "row",
@@ -319,6 +334,8 @@ struct Mirror {
     tree_at: f64,
     /// The frame (its input time) last decided for, and whether it builds the tree.
     decided: (f64, bool),
+    /// How many of the coming frames still build the tree because of a recent input.
+    after_input: u8,
     /// The polite live region, after the tree.
     status: web_sys::HtmlElement,
     /// Whether the last words said were marked as a repeat.
@@ -375,6 +392,7 @@ impl Mirror {
             repeat: false,
             tree_at: f64::NEG_INFINITY,
             decided: (f64::NEG_INFINITY, true),
+            after_input: 0,
             _listeners: listeners,
         })
     }

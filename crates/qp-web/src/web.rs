@@ -243,8 +243,6 @@ struct WebApp {
     lesson_shown: (&'static str, Lang),
     /// The CSS size the canvas is capped at last (see `fit_the_gpu`).
     canvas_cap: String,
-    /// The JSON last written to the canvas's `data-widgets`.
-    widgets_shown: String,
     /// A framed playground's still picture for printing (none on a page of its own).
     still: Option<Still>,
     /// Whether the start went well (see [`StartCheck`]).
@@ -279,24 +277,6 @@ fn is_pointer_event(event: &egui::Event) -> bool {
 const PANIC_TEST_FRAME: u64 = 1;
 
 /// `{"label": [x, y, width, height], …}` in CSS pixels of the full-window canvas (egui points).
-fn widgets_json(rects: &[(&str, egui::Rect)]) -> String {
-    let entries: Vec<String> = rects
-        .iter()
-        .filter(|(_, r)| r.is_positive() && r.is_finite())
-        .map(|(label, r)| {
-            let label = label.replace('\\', "\\\\").replace('"', "\\\"");
-            format!(
-                "\"{label}\":[{:.1},{:.1},{:.1},{:.1}]",
-                r.min.x,
-                r.min.y,
-                r.width(),
-                r.height()
-            )
-        })
-        .collect();
-    format!("{{{}}}", entries.join(","))
-}
-
 /// The document speaks `lang` (a screen reader picks its voice by it) and its title names
 /// the lesson, for tabs and history.
 fn name_the_page(lang: Lang, title: &str) {
@@ -385,13 +365,7 @@ impl eframe::App for WebApp {
         let _ = self
             .canvas
             .set_attribute("data-frames", &self.frames.to_string());
-        let view = {
-            let label = self.inner.lang().strings().viewport;
-            self.inner
-                .labelled_rects()
-                .into_iter()
-                .find_map(|(l, r)| (l == label).then_some(r))
-        };
+        let view = Some(self.inner.regions().1);
         self.start_check
             .after_frame(ui.ctx(), &self.canvas, self.frames, view);
         let lesson = self.inner.current_lesson();
@@ -401,10 +375,6 @@ impl eframe::App for WebApp {
             self.lesson_shown = (lesson, lang);
             name_the_page(lang, &self.inner.page_title());
         }
-        // The layout's regions too, for the tests of phones and tablets.
-        let mut rects = self.inner.labelled_rects();
-        let (panel, picture) = self.inner.regions();
-        rects.extend([("qp:panel", panel), ("qp:picture", picture)]);
         let layout = match self.inner.layout() {
             qp_app::Layout::Desktop => "desktop",
             qp_app::Layout::Compact => "compact",
@@ -412,11 +382,6 @@ impl eframe::App for WebApp {
         };
         if self.canvas.get_attribute("data-layout").as_deref() != Some(layout) {
             let _ = self.canvas.set_attribute("data-layout", layout);
-        }
-        let widgets = widgets_json(&rects);
-        if widgets != self.widgets_shown {
-            let _ = self.canvas.set_attribute("data-widgets", &widgets);
-            self.widgets_shown = widgets;
         }
         if let Some(bench) = &mut self.bench
             && let Some(report) = bench.after_frame(
@@ -744,7 +709,6 @@ impl WebHandle {
                         ctx: cc.egui_ctx.clone(),
                         lesson_shown: ("", lang),
                         canvas_cap: String::new(),
-                        widgets_shown: String::new(),
                         still: (query_flag("embed") || in_a_frame()).then(Still::default),
                         start_check: StartCheck::new(on_webgpu),
                         webgpu_device: device.filter(|_| on_webgpu),

@@ -515,3 +515,60 @@ fn on_a_phone_one_finger_turns_the_main_picture_and_a_double_tap_resets_its_came
         "a double tap did not reset the camera"
     );
 }
+
+/// Presses Tab until the control named `label` has the focus (at most `n` presses).
+fn tab_to(h: &mut Harness<'static, PlaygroundApp>, label: &str, n: usize) {
+    for _ in 0..n {
+        if h.query_by_label(label).is_some_and(|c| c.is_focused()) {
+            return;
+        }
+        h.key_press(egui::Key::Tab);
+        h.run();
+    }
+    panic!("Tab never reached {label:?}");
+}
+
+/// Presses Enter on the focused control and lets the page settle.
+fn enter(h: &mut Harness<'static, PlaygroundApp>) {
+    h.key_press(egui::Key::Enter);
+    h.run_steps(3);
+}
+
+#[test]
+fn the_phone_menu_and_sheet_open_and_close_from_the_keyboard() {
+    let s = Lang::En.strings();
+    let mut h = harness("rotate", (390.0, 844.0), false);
+    // The menu: Tab to it, Enter opens it, Escape closes it and the lesson is unchanged.
+    tab_to(&mut h, s.menu, 5);
+    enter(&mut h);
+    assert!(
+        h.query_by_label(s.help).is_some(),
+        "Enter did not open the menu"
+    );
+    h.key_press(egui::Key::Escape);
+    h.run_steps(3);
+    assert!(
+        h.query_by_label(s.help).is_none(),
+        "Escape did not close the menu"
+    );
+    // A lesson chosen from the menu by the keyboard alone.
+    tab_to(&mut h, s.menu, 5);
+    enter(&mut h);
+    let title = h.state().lesson_title("compose").expect("compose");
+    tab_to(&mut h, title, 40);
+    enter(&mut h);
+    assert_eq!(h.state().current_lesson(), "compose");
+    // The sheet: its toggle takes Enter, closing it and opening it again.
+    tab_to(&mut h, s.controls_hide, 40);
+    enter(&mut h);
+    assert!(
+        h.query_by_label(s.reset).is_none(),
+        "Enter did not close the sheet"
+    );
+    tab_to(&mut h, s.controls_show, 40);
+    enter(&mut h);
+    assert!(
+        h.query_by_label(s.reset).is_some(),
+        "Enter did not open the sheet"
+    );
+}

@@ -122,10 +122,6 @@ pub fn axis_fields(ui: &mut egui::Ui, s: &'static Strings, axis: &mut [f32; 3]) 
         // Named "Axis N x": the row's name, then the field's.
         .labelled_by(axis_label.id)
         .labelled_by(label.id);
-        // The browser tests type into the first axis's x by this name.
-        if name == s.axis_x {
-            crate::label_widget(ui, s.axis_x_field, field.rect);
-        }
         changed |= field.changed();
     }
     changed
@@ -352,7 +348,6 @@ fn fields_row(
                     .max_decimals(max_decimals),
             )
             .labelled_by(l.id);
-            crate::share::label_widget(ui, label, field.rect);
             changed |= field.changed();
         }
     });

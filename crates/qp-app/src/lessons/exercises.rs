@@ -673,7 +673,6 @@ impl ExercisesLesson {
             }
             ui.horizontal_wrapped(|ui| {
                 let check = ui.button(s.ex_check);
-                crate::share::label_widget(ui, s.ex_check, check.rect);
                 if check.clicked() {
                     self.checked[i] = true;
                     let verdict = if form.is_choice() && self.answers[i][0] == 0.0 {

@@ -170,21 +170,21 @@ impl Lesson for StabilityLesson {
                 let light_red = egui::Color32::from_rgb(255, 170, 170);
                 let light_blue = egui::Color32::from_rgb(170, 210, 255);
                 let mut constraint = vec![
-                    series(run, "matrix", red, |s| s.matrix_orthogonality),
-                    series(run, "quat", blue, |s| s.quat_norm_error),
+                    series(run, s.stab_curve_matrix, red, |s| s.matrix_orthogonality),
+                    series(run, s.stab_curve_quat, blue, |s| s.quat_norm_error),
                 ];
                 let mut angle = vec![
-                    series(run, "matrix", red, |s| s.matrix_angle_error.to_degrees()),
-                    series(run, "quat", blue, |s| s.quat_angle_error.to_degrees()),
+                    series(run, s.stab_curve_matrix, red, |s| s.matrix_angle_error.to_degrees()),
+                    series(run, s.stab_curve_quat, blue, |s| s.quat_angle_error.to_degrees()),
                 ];
                 if self.repair {
-                    constraint.push(series(run, "matrix+polar", light_red, |s| {
+                    constraint.push(series(run, s.stab_curve_matrix_repaired, light_red, |s| {
                         s.matrix_reortho_orthogonality
                     }));
-                    constraint.push(series(run, "quat+renorm", light_blue, |s| {
+                    constraint.push(series(run, s.stab_curve_quat_repaired, light_blue, |s| {
                         s.quat_renorm_norm_error
                     }));
-                    angle.push(series(run, "quat+renorm", light_blue, |s| {
+                    angle.push(series(run, s.stab_curve_quat_repaired, light_blue, |s| {
                         s.quat_renorm_angle_error.to_degrees()
                     }));
                 }
