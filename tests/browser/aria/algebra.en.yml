@@ -1,67 +1,69 @@
-- heading "Quaternion Playground" [level=1]
-- text: Language
-- button "Language English": English
-- button "Help"
-- checkbox "Large text"
-- heading "Lessons" [level=2]
-- 'button "2D: unit complex numbers"'
-- button "Quaternion algebra" [pressed]
-- button "Rotation by a quaternion"
-- 'button "Any quaternion: q, Φ, N and similarities"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Representations, gimbal lock"
-- button "The 3-sphere of unit quaternions"
-- 'button "Cost: memory and operations"'
-- 'button "Stability: drift in f32"'
-- button "Exercises"
-- heading "Quaternion algebra" [level=2]
-- text: Type two quaternions Q and Q′. The central panel multiplies them as the lecture does and checks its identities on your numbers. Q = a + bi + cj + dk 1
-- spinbutton "1": "1.00"
-- text: i
-- spinbutton "i": "2.00"
-- text: j
-- spinbutton "j": −1.00
-- text: k
-- spinbutton "k": "0.50"
-- text: Q′ = a′ + b′i + c′j + d′k 1
-- spinbutton "1": "0.50"
-- text: i
-- spinbutton "i": −1.00
-- text: j
-- spinbutton "j": "1.00"
-- text: k
-- spinbutton "k": "2.00"
-- text: Q* = +1.000 −2.000i +1.000j −0.500k ‖Q‖² = QQ* = a² + V² = 6.2500 ‖Q‖ = 2.5000 Q⁻¹ = Q*/‖Q‖² = +0.160 −0.320i +0.160j −0.080k
-- button "Reset (R)"
-- button "Lesson defaults"
-- heading "Share" [level=3]
-- text: "The link holds the whole state: lesson, rotations, t, camera, language."
-- button "Copy link"
-- button "Copy embed code"
-- button "Save PNG"
-- button "Record WebM (4 s)"
-- text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
-- 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
-- text: i² = j² = k² = ijk = −1 Row times column. Pick a cell to see why. · 1 i j k 1
-- button "1"
-- button "i"
-- button "j"
-- button "k"
-- text: i
-- button "i"
-- button "−1"
-- button "k" [pressed]
-- button "−j"
-- text: j
-- button "j"
-- button "−k"
-- button "−1"
-- button "i"
-- text: k
-- button "k"
-- button "j"
-- button "−i"
-- button "−1"
-- text: "i·j = k cyclic order (i → j → k → i), so +: multiply ijk = −1 (ijk = −1 read from another letter) on the right by k: ij·k² = −k, so ij = k. The product Q·Q′ in scalar/vector form With Q = a + V and Q′ = a′ + V′: Q·Q′ = (aa′ − V·V′) + (aV′ + a′V + V×V′). Q = a + V = +1.000 + (+2.000, −1.000, +0.500) Q′ = a′ + V′ = +0.500 + (−1.000, +1.000, +2.000) scalar part: aa′ − V·V′ = +0.500 − (−2.000) = +2.500 vector part: aV′ + a′V + V×V′ aV′ = (−1.000, +1.000, +2.000) a′V = (+1.000, −0.500, +0.250) V×V′ = (−2.500, −4.500, +1.000) ← the only term that changes sign with the order Q·Q′ = +2.500 −2.500i −4.000j +3.250k (computed in scalar/vector form) = +2.500 −2.500i −4.000j +3.250k Q′·Q = +2.500 +2.500i +5.000j +1.250k Q·Q′ − Q′·Q = +0.000 −5.000i −9.000j +2.000k = 2 V×V′ = (−5.000, −9.000, +2.000) The lecture's identities, on your numbers identity left side right side Q** = Q +1.000 +2.000i −1.000j +0.500k +1.000 +2.000i −1.000j +0.500k holds (Q+Q′)* = Q*+Q′* +1.500 −1.000i +0.000j −2.500k +1.500 −1.000i +0.000j −2.500k holds (Q·Q′)* = Q′*·Q* +2.500 +2.500i +4.000j −3.250k +2.500 +2.500i +4.000j −3.250k holds (Q·Q′)⁻¹ = Q′⁻¹·Q⁻¹ +0.064 +0.064i +0.102j −0.083k +0.064 +0.064i +0.102j −0.083k holds Q·Q* = ‖Q‖² +6.250 +0.000i +0.000j +0.000k +6.250 +0.000i +0.000j +0.000k holds"
+- region "Controls":
+  - heading "Quaternion Playground" [level=1]
+  - text: Language
+  - button "Language English": English
+  - button "Help"
+  - checkbox "Large text"
+  - heading "Lessons" [level=2]
+  - 'button "2D: unit complex numbers"'
+  - button "Quaternion algebra" [pressed]
+  - button "Rotation by a quaternion"
+  - 'button "Any quaternion: q, Φ, N and similarities"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Representations, gimbal lock"
+  - button "The 3-sphere of unit quaternions"
+  - 'button "Cost: memory and operations"'
+  - 'button "Stability: drift in f32"'
+  - button "Exercises"
+  - heading "Quaternion algebra" [level=2]
+  - text: Type two quaternions Q and Q′. The central panel multiplies them as the lecture does and checks its identities on your numbers. Q = a + bi + cj + dk 1
+  - spinbutton "1": "1.00"
+  - text: i
+  - spinbutton "i": "2.00"
+  - text: j
+  - spinbutton "j": −1.00
+  - text: k
+  - spinbutton "k": "0.50"
+  - text: Q′ = a′ + b′i + c′j + d′k 1
+  - spinbutton "1": "0.50"
+  - text: i
+  - spinbutton "i": −1.00
+  - text: j
+  - spinbutton "j": "1.00"
+  - text: k
+  - spinbutton "k": "2.00"
+  - text: Q* = +1.000 −2.000i +1.000j −0.500k ‖Q‖² = QQ* = a² + V² = 6.2500 ‖Q‖ = 2.5000 Q⁻¹ = Q*/‖Q‖² = +0.160 −0.320i +0.160j −0.080k
+  - button "Reset (R)"
+  - button "Lesson defaults"
+  - heading "Share" [level=3]
+  - text: "The link holds the whole state: lesson, rotations, t, camera, language."
+  - button "Copy link"
+  - button "Copy embed code"
+  - button "Save PNG"
+  - button "Record WebM (4 s)"
+  - text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
+  - 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
+- main:
+  - text: i² = j² = k² = ijk = −1 Row times column. Pick a cell to see why. · 1 i j k 1
+  - button "1"
+  - button "i"
+  - button "j"
+  - button "k"
+  - text: i
+  - button "i"
+  - button "−1"
+  - button "k" [pressed]
+  - button "−j"
+  - text: j
+  - button "j"
+  - button "−k"
+  - button "−1"
+  - button "i"
+  - text: k
+  - button "k"
+  - button "j"
+  - button "−i"
+  - button "−1"
+  - text: "i·j = k cyclic order (i → j → k → i), so +: multiply ijk = −1 (ijk = −1 read from another letter) on the right by k: ij·k² = −k, so ij = k. The product Q·Q′ in scalar/vector form With Q = a + V and Q′ = a′ + V′: Q·Q′ = (aa′ − V·V′) + (aV′ + a′V + V×V′). Q = a + V = +1.000 + (+2.000, −1.000, +0.500) Q′ = a′ + V′ = +0.500 + (−1.000, +1.000, +2.000) scalar part: aa′ − V·V′ = +0.500 − (−2.000) = +2.500 vector part: aV′ + a′V + V×V′ aV′ = (−1.000, +1.000, +2.000) a′V = (+1.000, −0.500, +0.250) V×V′ = (−2.500, −4.500, +1.000) ← the only term that changes sign with the order Q·Q′ = +2.500 −2.500i −4.000j +3.250k (computed in scalar/vector form) = +2.500 −2.500i −4.000j +3.250k Q′·Q = +2.500 +2.500i +5.000j +1.250k Q·Q′ − Q′·Q = +0.000 −5.000i −9.000j +2.000k = 2 V×V′ = (−5.000, −9.000, +2.000) The lecture's identities, on your numbers identity left side right side Q** = Q +1.000 +2.000i −1.000j +0.500k +1.000 +2.000i −1.000j +0.500k holds (Q+Q′)* = Q*+Q′* +1.500 −1.000i +0.000j −2.500k +1.500 −1.000i +0.000j −2.500k holds (Q·Q′)* = Q′*·Q* +2.500 +2.500i +4.000j −3.250k +2.500 +2.500i +4.000j −3.250k holds (Q·Q′)⁻¹ = Q′⁻¹·Q⁻¹ +0.064 +0.064i +0.102j −0.083k +0.064 +0.064i +0.102j −0.083k holds Q·Q* = ‖Q‖² +6.250 +0.000i +0.000j +0.000k +6.250 +0.000i +0.000j +0.000k holds"
 - status

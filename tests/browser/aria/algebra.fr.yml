@@ -1,67 +1,69 @@
-- heading "Quaternion Playground" [level=1]
-- text: Langue
-- button "Langue Français": Français
-- button "Aide"
-- checkbox "Grand texte"
-- heading "Leçons" [level=2]
-- 'button "2D : nombres complexes unitaires"'
-- button "Algèbre des quaternions" [pressed]
-- button "Rotation par un quaternion"
-- 'button "Tout quaternion : q, Φ, N et similitudes"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Représentations, blocage de cardan"
-- button "La 3-sphère des quaternions unitaires"
-- 'button "Coût : mémoire et opérations"'
-- 'button "Stabilité : dérive en f32"'
-- button "Exercices"
-- heading "Algèbre des quaternions" [level=2]
-- text: Tapez deux quaternions Q et Q′. Le panneau central les multiplie comme le cours et vérifie ses identités sur vos nombres. Q = a + bi + cj + dk 1
-- spinbutton "1": 1,00
-- text: i
-- spinbutton "i": 2,00
-- text: j
-- spinbutton "j": −1,00
-- text: k
-- spinbutton "k": 0,50
-- text: Q′ = a′ + b′i + c′j + d′k 1
-- spinbutton "1": 0,50
-- text: i
-- spinbutton "i": −1,00
-- text: j
-- spinbutton "j": 1,00
-- text: k
-- spinbutton "k": 2,00
-- text: Q* = +1,000 −2,000i +1,000j −0,500k ‖Q‖² = QQ* = a² + V² = 6,2500 ‖Q‖ = 2,5000 Q⁻¹ = Q*/‖Q‖² = +0,160 −0,320i +0,160j −0,080k
-- button "Réinitialiser (R)"
-- button "Valeurs par défaut de la leçon"
-- heading "Partager" [level=3]
-- text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
-- button "Copier le lien"
-- button "Copier le code d'intégration"
-- button "Image PNG"
-- button "Vidéo WebM (4 s)"
-- text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
-- 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
-- text: i² = j² = k² = ijk = −1 Chaque case vaut (ligne)·(colonne). Choisissez-en une pour voir pourquoi. · 1 i j k 1
-- button "1"
-- button "i"
-- button "j"
-- button "k"
-- text: i
-- button "i"
-- button "−1"
-- button "k" [pressed]
-- button "−j"
-- text: j
-- button "j"
-- button "−k"
-- button "−1"
-- button "i"
-- text: k
-- button "k"
-- button "j"
-- button "−i"
-- button "−1"
-- text: "i·j = k ordre cyclique (i → j → k → i), donc + : on multiplie à droite par k l'égalité ijk = −1 (ijk = −1 lu à partir d'une autre lettre) : ij·k² = −k, donc ij = k. Le produit Q·Q′ sous forme scalaire/vecteur Avec Q = a + V et Q′ = a′ + V′ : Q·Q′ = (aa′ − V·V′) + (aV′ + a′V + V×V′). Q = a + V = +1,000 + (+2,000 ; −1,000 ; +0,500) Q′ = a′ + V′ = +0,500 + (−1,000 ; +1,000 ; +2,000) partie scalaire : aa′ − V·V′ = +0,500 − (−2,000) = +2,500 partie vectorielle : aV′ + a′V + V×V′ aV′ = (−1,000 ; +1,000 ; +2,000) a′V = (+1,000 ; −0,500 ; +0,250) V×V′ = (−2,500 ; −4,500 ; +1,000) ← le seul terme qui change de signe avec l'ordre Q·Q′ = +2,500 −2,500i −4,000j +3,250k (calculé sous forme scalaire/vecteur) = +2,500 −2,500i −4,000j +3,250k Q′·Q = +2,500 +2,500i +5,000j +1,250k Q·Q′ − Q′·Q = +0,000 −5,000i −9,000j +2,000k = 2 V×V′ = (−5,000 ; −9,000 ; +2,000) Les identités du cours, sur vos nombres identité membre de gauche membre de droite Q** = Q +1,000 +2,000i −1,000j +0,500k +1,000 +2,000i −1,000j +0,500k vérifiée (Q+Q′)* = Q*+Q′* +1,500 −1,000i +0,000j −2,500k +1,500 −1,000i +0,000j −2,500k vérifiée (Q·Q′)* = Q′*·Q* +2,500 +2,500i +4,000j −3,250k +2,500 +2,500i +4,000j −3,250k vérifiée (Q·Q′)⁻¹ = Q′⁻¹·Q⁻¹ +0,064 +0,064i +0,102j −0,083k +0,064 +0,064i +0,102j −0,083k vérifiée Q·Q* = ‖Q‖² +6,250 +0,000i +0,000j +0,000k +6,250 +0,000i +0,000j +0,000k vérifiée"
+- region "Commandes":
+  - heading "Quaternion Playground" [level=1]
+  - text: Langue
+  - button "Langue Français": Français
+  - button "Aide"
+  - checkbox "Grand texte"
+  - heading "Leçons" [level=2]
+  - 'button "2D : nombres complexes unitaires"'
+  - button "Algèbre des quaternions" [pressed]
+  - button "Rotation par un quaternion"
+  - 'button "Tout quaternion : q, Φ, N et similitudes"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Représentations, blocage de cardan"
+  - button "La 3-sphère des quaternions unitaires"
+  - 'button "Coût : mémoire et opérations"'
+  - 'button "Stabilité : dérive en f32"'
+  - button "Exercices"
+  - heading "Algèbre des quaternions" [level=2]
+  - text: Tapez deux quaternions Q et Q′. Le panneau central les multiplie comme le cours et vérifie ses identités sur vos nombres. Q = a + bi + cj + dk 1
+  - spinbutton "1": 1,00
+  - text: i
+  - spinbutton "i": 2,00
+  - text: j
+  - spinbutton "j": −1,00
+  - text: k
+  - spinbutton "k": 0,50
+  - text: Q′ = a′ + b′i + c′j + d′k 1
+  - spinbutton "1": 0,50
+  - text: i
+  - spinbutton "i": −1,00
+  - text: j
+  - spinbutton "j": 1,00
+  - text: k
+  - spinbutton "k": 2,00
+  - text: Q* = +1,000 −2,000i +1,000j −0,500k ‖Q‖² = QQ* = a² + V² = 6,2500 ‖Q‖ = 2,5000 Q⁻¹ = Q*/‖Q‖² = +0,160 −0,320i +0,160j −0,080k
+  - button "Réinitialiser (R)"
+  - button "Valeurs par défaut de la leçon"
+  - heading "Partager" [level=3]
+  - text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
+  - button "Copier le lien"
+  - button "Copier le code d'intégration"
+  - button "Image PNG"
+  - button "Vidéo WebM (4 s)"
+  - text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
+  - 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
+- main:
+  - text: i² = j² = k² = ijk = −1 Chaque case vaut (ligne)·(colonne). Choisissez-en une pour voir pourquoi. · 1 i j k 1
+  - button "1"
+  - button "i"
+  - button "j"
+  - button "k"
+  - text: i
+  - button "i"
+  - button "−1"
+  - button "k" [pressed]
+  - button "−j"
+  - text: j
+  - button "j"
+  - button "−k"
+  - button "−1"
+  - button "i"
+  - text: k
+  - button "k"
+  - button "j"
+  - button "−i"
+  - button "−1"
+  - text: "i·j = k ordre cyclique (i → j → k → i), donc + : on multiplie à droite par k l'égalité ijk = −1 (ijk = −1 lu à partir d'une autre lettre) : ij·k² = −k, donc ij = k. Le produit Q·Q′ sous forme scalaire/vecteur Avec Q = a + V et Q′ = a′ + V′ : Q·Q′ = (aa′ − V·V′) + (aV′ + a′V + V×V′). Q = a + V = +1,000 + (+2,000 ; −1,000 ; +0,500) Q′ = a′ + V′ = +0,500 + (−1,000 ; +1,000 ; +2,000) partie scalaire : aa′ − V·V′ = +0,500 − (−2,000) = +2,500 partie vectorielle : aV′ + a′V + V×V′ aV′ = (−1,000 ; +1,000 ; +2,000) a′V = (+1,000 ; −0,500 ; +0,250) V×V′ = (−2,500 ; −4,500 ; +1,000) ← le seul terme qui change de signe avec l'ordre Q·Q′ = +2,500 −2,500i −4,000j +3,250k (calculé sous forme scalaire/vecteur) = +2,500 −2,500i −4,000j +3,250k Q′·Q = +2,500 +2,500i +5,000j +1,250k Q·Q′ − Q′·Q = +0,000 −5,000i −9,000j +2,000k = 2 V×V′ = (−5,000 ; −9,000 ; +2,000) Les identités du cours, sur vos nombres identité membre de gauche membre de droite Q** = Q +1,000 +2,000i −1,000j +0,500k +1,000 +2,000i −1,000j +0,500k vérifiée (Q+Q′)* = Q*+Q′* +1,500 −1,000i +0,000j −2,500k +1,500 −1,000i +0,000j −2,500k vérifiée (Q·Q′)* = Q′*·Q* +2,500 +2,500i +4,000j −3,250k +2,500 +2,500i +4,000j −3,250k vérifiée (Q·Q′)⁻¹ = Q′⁻¹·Q⁻¹ +0,064 +0,064i +0,102j −0,083k +0,064 +0,064i +0,102j −0,083k vérifiée Q·Q* = ‖Q‖² +6,250 +0,000i +0,000j +0,000k +6,250 +0,000i +0,000j +0,000k vérifiée"
 - status

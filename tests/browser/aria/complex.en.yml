@@ -1,49 +1,51 @@
-- heading "Quaternion Playground" [level=1]
-- text: Language
-- button "Language English": English
-- button "Help"
-- checkbox "Large text"
-- heading "Lessons" [level=2]
-- 'button "2D: unit complex numbers" [pressed]'
-- button "Quaternion algebra"
-- button "Rotation by a quaternion"
-- 'button "Any quaternion: q, Φ, N and similarities"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Representations, gimbal lock"
-- button "The 3-sphere of unit quaternions"
-- 'button "Cost: memory and operations"'
-- 'button "Stability: drift in f32"'
-- button "Exercises"
-- 'heading "2D: unit complex numbers" [level=2]'
-- text: A unit complex number z = cos θ + i sin θ turns the plane about (0, 0) by θ with one multiplication. Two numbers suffice; multiplying adds the angles, in either order.
-- button "Play"
-- button "<"
-- button ">"
-- checkbox "Loop" [checked]
-- slider "extra turn of z1": "0"
-- spinbutton "extra turn of z1": "0.00"
-- text: extra turn of z1
-- slider "Speed": "1.05000000074506"
-- spinbutton "Speed": "0.80"
-- text: Speed
-- slider "arg z1": "30"
-- spinbutton "arg z1": 30°
-- text: arg z1
-- slider "arg z2": "60"
-- spinbutton "arg z2": 60°
-- text: arg z2
-- checkbox "Compute z2·z1 instead of z1·z2"
-- text: "z1 = +0.866 +0.500 i z2 = +0.500 +0.866 i z1·z2 = +0.000 +1.000 i arg(z1·z2) = 90.0° = 30.0° + 60.0° |z1| = 1.0000, |z2| = 1.0000 |z1·z2 − z2·z1| = 0: in 2D the order does not matter. In 3D a triplet of numbers does not suffice: it takes a quadruplet, a scalar and a pure imaginary vector — the quaternion — and then the order matters."
-- button "Reset (R)"
-- button "Lesson defaults"
-- heading "Share" [level=3]
-- text: "The link holds the whole state: lesson, rotations, t, camera, language."
-- button "Copy link"
-- button "Copy embed code"
-- button "Save PNG"
-- button "Record WebM (4 s)"
-- text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
-- 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
-- img "The complex plane with z1, z2 and their product"
+- region "Controls":
+  - heading "Quaternion Playground" [level=1]
+  - text: Language
+  - button "Language English": English
+  - button "Help"
+  - checkbox "Large text"
+  - heading "Lessons" [level=2]
+  - 'button "2D: unit complex numbers" [pressed]'
+  - button "Quaternion algebra"
+  - button "Rotation by a quaternion"
+  - 'button "Any quaternion: q, Φ, N and similarities"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Representations, gimbal lock"
+  - button "The 3-sphere of unit quaternions"
+  - 'button "Cost: memory and operations"'
+  - 'button "Stability: drift in f32"'
+  - button "Exercises"
+  - 'heading "2D: unit complex numbers" [level=2]'
+  - text: A unit complex number z = cos θ + i sin θ turns the plane about (0, 0) by θ with one multiplication. Two numbers suffice; multiplying adds the angles, in either order.
+  - button "Play"
+  - button "<"
+  - button ">"
+  - checkbox "Loop" [checked]
+  - slider "extra turn of z1": "0"
+  - spinbutton "extra turn of z1": "0.00"
+  - text: extra turn of z1
+  - slider "Speed": "1.05000000074506"
+  - spinbutton "Speed": "0.80"
+  - text: Speed
+  - slider "arg z1": "30"
+  - spinbutton "arg z1": 30°
+  - text: arg z1
+  - slider "arg z2": "60"
+  - spinbutton "arg z2": 60°
+  - text: arg z2
+  - checkbox "Compute z2·z1 instead of z1·z2"
+  - text: "z1 = +0.866 +0.500 i z2 = +0.500 +0.866 i z1·z2 = +0.000 +1.000 i arg(z1·z2) = 90.0° = 30.0° + 60.0° |z1| = 1.0000, |z2| = 1.0000 |z1·z2 − z2·z1| = 0: in 2D the order does not matter. In 3D a triplet of numbers does not suffice: it takes a quadruplet, a scalar and a pure imaginary vector — the quaternion — and then the order matters."
+  - button "Reset (R)"
+  - button "Lesson defaults"
+  - heading "Share" [level=3]
+  - text: "The link holds the whole state: lesson, rotations, t, camera, language."
+  - button "Copy link"
+  - button "Copy embed code"
+  - button "Save PNG"
+  - button "Record WebM (4 s)"
+  - text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
+  - 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
+- main:
+  - img "The complex plane with z1, z2 and their product"
 - status

@@ -1,49 +1,51 @@
-- heading "Quaternion Playground" [level=1]
-- text: Langue
-- button "Langue Français": Français
-- button "Aide"
-- checkbox "Grand texte"
-- heading "Leçons" [level=2]
-- 'button "2D : nombres complexes unitaires" [pressed]'
-- button "Algèbre des quaternions"
-- button "Rotation par un quaternion"
-- 'button "Tout quaternion : q, Φ, N et similitudes"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Représentations, blocage de cardan"
-- button "La 3-sphère des quaternions unitaires"
-- 'button "Coût : mémoire et opérations"'
-- 'button "Stabilité : dérive en f32"'
-- button "Exercices"
-- 'heading "2D : nombres complexes unitaires" [level=2]'
-- text: Un nombre complexe unitaire z = cos θ + i sin θ tourne le plan autour de (0, 0) de θ par une simple multiplication. Deux nombres suffisent ; multiplier ajoute les angles, dans n'importe quel ordre.
-- button "Lecture"
-- button "<"
-- button ">"
-- checkbox "Boucle" [checked]
-- slider "tour ajouté à z1": "0"
-- spinbutton "tour ajouté à z1": 0,00
-- text: tour ajouté à z1
-- slider "Vitesse": "1.05000000074506"
-- spinbutton "Vitesse": 0,80
-- text: Vitesse
-- slider "arg z1": "30"
-- spinbutton "arg z1": 30°
-- text: arg z1
-- slider "arg z2": "60"
-- spinbutton "arg z2": 60°
-- text: arg z2
-- checkbox "Calculer z2·z1 au lieu de z1·z2"
-- text: "z1 = +0,866 +0,500 i z2 = +0,500 +0,866 i z1·z2 = +0,000 +1,000 i arg(z1·z2) = 90,0° = 30,0° + 60,0° |z1| = 1,0000, |z2| = 1,0000 |z1·z2 − z2·z1| = 0 : en 2D l'ordre n'importe pas. En 3D un triplet de nombres ne suffit pas : il faut un quadruplet, un scalaire et un vecteur imaginaire pur — le quaternion — et l'ordre compte alors."
-- button "Réinitialiser (R)"
-- button "Valeurs par défaut de la leçon"
-- heading "Partager" [level=3]
-- text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
-- button "Copier le lien"
-- button "Copier le code d'intégration"
-- button "Image PNG"
-- button "Vidéo WebM (4 s)"
-- text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
-- 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
-- img "Le plan complexe avec z1, z2 et leur produit"
+- region "Commandes":
+  - heading "Quaternion Playground" [level=1]
+  - text: Langue
+  - button "Langue Français": Français
+  - button "Aide"
+  - checkbox "Grand texte"
+  - heading "Leçons" [level=2]
+  - 'button "2D : nombres complexes unitaires" [pressed]'
+  - button "Algèbre des quaternions"
+  - button "Rotation par un quaternion"
+  - 'button "Tout quaternion : q, Φ, N et similitudes"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Représentations, blocage de cardan"
+  - button "La 3-sphère des quaternions unitaires"
+  - 'button "Coût : mémoire et opérations"'
+  - 'button "Stabilité : dérive en f32"'
+  - button "Exercices"
+  - 'heading "2D : nombres complexes unitaires" [level=2]'
+  - text: Un nombre complexe unitaire z = cos θ + i sin θ tourne le plan autour de (0, 0) de θ par une simple multiplication. Deux nombres suffisent ; multiplier ajoute les angles, dans n'importe quel ordre.
+  - button "Lecture"
+  - button "<"
+  - button ">"
+  - checkbox "Boucle" [checked]
+  - slider "tour ajouté à z1": "0"
+  - spinbutton "tour ajouté à z1": 0,00
+  - text: tour ajouté à z1
+  - slider "Vitesse": "1.05000000074506"
+  - spinbutton "Vitesse": 0,80
+  - text: Vitesse
+  - slider "arg z1": "30"
+  - spinbutton "arg z1": 30°
+  - text: arg z1
+  - slider "arg z2": "60"
+  - spinbutton "arg z2": 60°
+  - text: arg z2
+  - checkbox "Calculer z2·z1 au lieu de z1·z2"
+  - text: "z1 = +0,866 +0,500 i z2 = +0,500 +0,866 i z1·z2 = +0,000 +1,000 i arg(z1·z2) = 90,0° = 30,0° + 60,0° |z1| = 1,0000, |z2| = 1,0000 |z1·z2 − z2·z1| = 0 : en 2D l'ordre n'importe pas. En 3D un triplet de nombres ne suffit pas : il faut un quadruplet, un scalaire et un vecteur imaginaire pur — le quaternion — et l'ordre compte alors."
+  - button "Réinitialiser (R)"
+  - button "Valeurs par défaut de la leçon"
+  - heading "Partager" [level=3]
+  - text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
+  - button "Copier le lien"
+  - button "Copier le code d'intégration"
+  - button "Image PNG"
+  - button "Vidéo WebM (4 s)"
+  - text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
+  - 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
+- main:
+  - img "Le plan complexe avec z1, z2 et leur produit"
 - status

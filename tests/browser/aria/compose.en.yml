@@ -1,81 +1,83 @@
-- heading "Quaternion Playground" [level=1]
-- text: Language
-- button "Language English": English
-- button "Help"
-- checkbox "Large text"
-- heading "Lessons" [level=2]
-- 'button "2D: unit complex numbers"'
-- button "Quaternion algebra"
-- button "Rotation by a quaternion"
-- 'button "Any quaternion: q, Φ, N and similarities"'
-- button "Composition Q2·Q1" [pressed]
-- button "Interpolation"
-- button "Representations, gimbal lock"
-- button "The 3-sphere of unit quaternions"
-- 'button "Cost: memory and operations"'
-- 'button "Stability: drift in f32"'
-- button "Exercises"
-- heading "Composition Q2·Q1" [level=2]
-- text: "Applying R1 (quaternion Q1) then R2 (Q2) gives the rotation Q2·Q1. First view (left, or top in a tall window): the chain as set, then the single rotation Q2·Q1 (magenta axis) reaching the same place. Second view: the reverse order. Presets"
-- button "Presets Choose…": Choose…
-- text: R1 (Q1)
-- 'slider "Axis direction: drag the point on the ball"': "50"
-- text: Axis N x
-- spinbutton "Axis N x": "1.00"
-- text: "y"
-- spinbutton "Axis N y": "0.00"
-- text: z
-- spinbutton "Axis N z": "0.00"
-- slider "Angle": "90"
-- spinbutton "Angle": 90°
-- text: Angle R2 (Q2)
-- 'slider "Axis direction: drag the point on the ball"': "50"
-- text: Axis N x
-- spinbutton "Axis N x": "0.00"
-- text: "y"
-- spinbutton "Axis N y": "1.00"
-- text: z
-- spinbutton "Axis N z": "0.00"
-- slider "Angle": "90"
-- spinbutton "Angle": 90°
-- text: Angle
-- button "Add a rotation"
-- button "Remove the last" [disabled]
-- button "Swap order"
-- button "Play"
-- button "<"
-- button ">"
-- checkbox "Loop" [checked]
-- slider "phase": "0"
-- spinbutton "phase": "0.00"
-- text: phase
-- slider "Speed": "1.05000000074506"
-- spinbutton "Speed": "0.60"
-- text: "Speed Phases:"
-- button "R1" [pressed]
-- button "R2"
-- button "Single rotation Q2·Q1"
-- text: "Now applying: R1"
-- checkbox "One camera for both views" [checked]
-- text: "Views:"
-- checkbox "As set" [checked]
-- checkbox "Reversed" [checked]
-- checkbox "Predict, then reveal"
-- text: "Q2·Q1 = (+0.5000, +0.5000, +0.5000, −0.5000) Q1·Q2 = (+0.5000, +0.5000, +0.5000, +0.5000) M2·M1 = ±(+0.5000, +0.5000, +0.5000, −0.5000) From the matrix product Single rotation: 120.0° about (+0.577, +0.577, −0.577) The two orders give different rotations: the product does not commute. A matrix fixes its quaternion only up to sign (Q and −Q): it is shown with w ≥ 0."
-- button "Legend" [expanded]
-- text: "World axes: x red, y green, z blue Yellow arrow: the axis of the rotation being applied; magenta: the axis of the single rotation Faint aeroplane: the final orientation of that view's order Yellow curve: the path of the nose so far Aeroplane: nose orange, left wing red, right wing green, fin up"
-- button "Reset (R)"
-- button "Lesson defaults"
-- heading "Share" [level=3]
-- text: "The link holds the whole state: lesson, rotations, t, camera, language."
-- button "Copy link"
-- button "Copy embed code"
-- button "Save PNG"
-- button "Record WebM (4 s)"
-- text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
-- 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
-- text: As set = Q2·Q1
-- img "3D viewport"
-- text: Reversed = Q1·Q2
-- img "3D viewport"
+- region "Controls":
+  - heading "Quaternion Playground" [level=1]
+  - text: Language
+  - button "Language English": English
+  - button "Help"
+  - checkbox "Large text"
+  - heading "Lessons" [level=2]
+  - 'button "2D: unit complex numbers"'
+  - button "Quaternion algebra"
+  - button "Rotation by a quaternion"
+  - 'button "Any quaternion: q, Φ, N and similarities"'
+  - button "Composition Q2·Q1" [pressed]
+  - button "Interpolation"
+  - button "Representations, gimbal lock"
+  - button "The 3-sphere of unit quaternions"
+  - 'button "Cost: memory and operations"'
+  - 'button "Stability: drift in f32"'
+  - button "Exercises"
+  - heading "Composition Q2·Q1" [level=2]
+  - text: "Applying R1 (quaternion Q1) then R2 (Q2) gives the rotation Q2·Q1. First view (left, or top in a tall window): the chain as set, then the single rotation Q2·Q1 (magenta axis) reaching the same place. Second view: the reverse order. Presets"
+  - button "Presets Choose…": Choose…
+  - text: R1 (Q1)
+  - 'slider "Axis direction: drag the point on the ball"': "50"
+  - text: Axis N x
+  - spinbutton "Axis N x": "1.00"
+  - text: "y"
+  - spinbutton "Axis N y": "0.00"
+  - text: z
+  - spinbutton "Axis N z": "0.00"
+  - slider "Angle": "90"
+  - spinbutton "Angle": 90°
+  - text: Angle R2 (Q2)
+  - 'slider "Axis direction: drag the point on the ball"': "50"
+  - text: Axis N x
+  - spinbutton "Axis N x": "0.00"
+  - text: "y"
+  - spinbutton "Axis N y": "1.00"
+  - text: z
+  - spinbutton "Axis N z": "0.00"
+  - slider "Angle": "90"
+  - spinbutton "Angle": 90°
+  - text: Angle
+  - button "Add a rotation"
+  - button "Remove the last" [disabled]
+  - button "Swap order"
+  - button "Play"
+  - button "<"
+  - button ">"
+  - checkbox "Loop" [checked]
+  - slider "phase": "0"
+  - spinbutton "phase": "0.00"
+  - text: phase
+  - slider "Speed": "1.05000000074506"
+  - spinbutton "Speed": "0.60"
+  - text: "Speed Phases:"
+  - button "R1" [pressed]
+  - button "R2"
+  - button "Single rotation Q2·Q1"
+  - text: "Now applying: R1"
+  - checkbox "One camera for both views" [checked]
+  - text: "Views:"
+  - checkbox "As set" [checked]
+  - checkbox "Reversed" [checked]
+  - checkbox "Predict, then reveal"
+  - text: "Q2·Q1 = (+0.5000, +0.5000, +0.5000, −0.5000) Q1·Q2 = (+0.5000, +0.5000, +0.5000, +0.5000) M2·M1 = ±(+0.5000, +0.5000, +0.5000, −0.5000) From the matrix product Single rotation: 120.0° about (+0.577, +0.577, −0.577) The two orders give different rotations: the product does not commute. A matrix fixes its quaternion only up to sign (Q and −Q): it is shown with w ≥ 0."
+  - button "Legend" [expanded]
+  - text: "World axes: x red, y green, z blue Yellow arrow: the axis of the rotation being applied; magenta: the axis of the single rotation Faint aeroplane: the final orientation of that view's order Yellow curve: the path of the nose so far Aeroplane: nose orange, left wing red, right wing green, fin up"
+  - button "Reset (R)"
+  - button "Lesson defaults"
+  - heading "Share" [level=3]
+  - text: "The link holds the whole state: lesson, rotations, t, camera, language."
+  - button "Copy link"
+  - button "Copy embed code"
+  - button "Save PNG"
+  - button "Record WebM (4 s)"
+  - text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
+  - 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
+- main:
+  - text: As set = Q2·Q1
+  - img "3D viewport"
+  - text: Reversed = Q1·Q2
+  - img "3D viewport"
 - status

@@ -1,81 +1,83 @@
-- heading "Quaternion Playground" [level=1]
-- text: Langue
-- button "Langue Français": Français
-- button "Aide"
-- checkbox "Grand texte"
-- heading "Leçons" [level=2]
-- 'button "2D : nombres complexes unitaires"'
-- button "Algèbre des quaternions"
-- button "Rotation par un quaternion"
-- 'button "Tout quaternion : q, Φ, N et similitudes"'
-- button "Composition Q2·Q1" [pressed]
-- button "Interpolation"
-- button "Représentations, blocage de cardan"
-- button "La 3-sphère des quaternions unitaires"
-- 'button "Coût : mémoire et opérations"'
-- 'button "Stabilité : dérive en f32"'
-- button "Exercices"
-- heading "Composition Q2·Q1" [level=2]
-- text: "Appliquer R1 (quaternion Q1) puis R2 (Q2) donne la rotation Q2·Q1. Première vue (à gauche, ou en haut dans une fenêtre haute) : la chaîne telle que réglée, puis la rotation unique Q2·Q1 (axe magenta) qui arrive au même endroit. Seconde vue : l'ordre inverse. Préréglages"
-- button "Préréglages Choisir…": Choisir…
-- text: R1 (Q1)
-- 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
-- text: Axe N x
-- spinbutton "Axe N x": 1,00
-- text: "y"
-- spinbutton "Axe N y": 0,00
-- text: z
-- spinbutton "Axe N z": 0,00
-- slider "Angle": "90"
-- spinbutton "Angle": 90°
-- text: Angle R2 (Q2)
-- 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
-- text: Axe N x
-- spinbutton "Axe N x": 0,00
-- text: "y"
-- spinbutton "Axe N y": 1,00
-- text: z
-- spinbutton "Axe N z": 0,00
-- slider "Angle": "90"
-- spinbutton "Angle": 90°
-- text: Angle
-- button "Ajouter une rotation"
-- button "Retirer la dernière" [disabled]
-- button "Inverser l'ordre"
-- button "Lecture"
-- button "<"
-- button ">"
-- checkbox "Boucle" [checked]
-- slider "étape": "0"
-- spinbutton "étape": 0,00
-- text: étape
-- slider "Vitesse": "1.05000000074506"
-- spinbutton "Vitesse": 0,60
-- text: "Vitesse Étapes :"
-- button "R1" [pressed]
-- button "R2"
-- button "Rotation unique Q2·Q1"
-- text: "En cours : R1"
-- checkbox "Une seule caméra pour les deux vues" [checked]
-- text: "Vues :"
-- checkbox "Ordre choisi" [checked]
-- checkbox "Ordre inverse" [checked]
-- checkbox "Prédire, puis révéler"
-- text: "Q2·Q1 = (+0,5000 ; +0,5000 ; +0,5000 ; −0,5000) Q1·Q2 = (+0,5000 ; +0,5000 ; +0,5000 ; +0,5000) M2·M1 = ±(+0,5000 ; +0,5000 ; +0,5000 ; −0,5000) Du produit des matrices Rotation unique : 120,0° autour de (+0,577 ; +0,577 ; −0,577) Les deux ordres donnent des rotations différentes : le produit n'est pas commutatif. Une matrice ne fixe son quaternion qu'au signe près (Q et −Q) : il est affiché avec w ≥ 0."
-- button "Légende" [expanded]
-- text: "Axes du monde : x rouge, y vert, z bleu Flèche jaune : l'axe de la rotation en cours ; magenta : l'axe de la rotation unique Avion pâle : l'orientation finale dans l'ordre de cette vue Courbe jaune : le trajet du nez jusqu'ici Avion : nez orange, aile gauche rouge, aile droite verte, dérive en haut"
-- button "Réinitialiser (R)"
-- button "Valeurs par défaut de la leçon"
-- heading "Partager" [level=3]
-- text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
-- button "Copier le lien"
-- button "Copier le code d'intégration"
-- button "Image PNG"
-- button "Vidéo WebM (4 s)"
-- text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
-- 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
-- text: Ordre choisi = Q2·Q1
-- img "Vue 3D"
-- text: Ordre inverse = Q1·Q2
-- img "Vue 3D"
+- region "Commandes":
+  - heading "Quaternion Playground" [level=1]
+  - text: Langue
+  - button "Langue Français": Français
+  - button "Aide"
+  - checkbox "Grand texte"
+  - heading "Leçons" [level=2]
+  - 'button "2D : nombres complexes unitaires"'
+  - button "Algèbre des quaternions"
+  - button "Rotation par un quaternion"
+  - 'button "Tout quaternion : q, Φ, N et similitudes"'
+  - button "Composition Q2·Q1" [pressed]
+  - button "Interpolation"
+  - button "Représentations, blocage de cardan"
+  - button "La 3-sphère des quaternions unitaires"
+  - 'button "Coût : mémoire et opérations"'
+  - 'button "Stabilité : dérive en f32"'
+  - button "Exercices"
+  - heading "Composition Q2·Q1" [level=2]
+  - text: "Appliquer R1 (quaternion Q1) puis R2 (Q2) donne la rotation Q2·Q1. Première vue (à gauche, ou en haut dans une fenêtre haute) : la chaîne telle que réglée, puis la rotation unique Q2·Q1 (axe magenta) qui arrive au même endroit. Seconde vue : l'ordre inverse. Préréglages"
+  - button "Préréglages Choisir…": Choisir…
+  - text: R1 (Q1)
+  - 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
+  - text: Axe N x
+  - spinbutton "Axe N x": 1,00
+  - text: "y"
+  - spinbutton "Axe N y": 0,00
+  - text: z
+  - spinbutton "Axe N z": 0,00
+  - slider "Angle": "90"
+  - spinbutton "Angle": 90°
+  - text: Angle R2 (Q2)
+  - 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
+  - text: Axe N x
+  - spinbutton "Axe N x": 0,00
+  - text: "y"
+  - spinbutton "Axe N y": 1,00
+  - text: z
+  - spinbutton "Axe N z": 0,00
+  - slider "Angle": "90"
+  - spinbutton "Angle": 90°
+  - text: Angle
+  - button "Ajouter une rotation"
+  - button "Retirer la dernière" [disabled]
+  - button "Inverser l'ordre"
+  - button "Lecture"
+  - button "<"
+  - button ">"
+  - checkbox "Boucle" [checked]
+  - slider "étape": "0"
+  - spinbutton "étape": 0,00
+  - text: étape
+  - slider "Vitesse": "1.05000000074506"
+  - spinbutton "Vitesse": 0,60
+  - text: "Vitesse Étapes :"
+  - button "R1" [pressed]
+  - button "R2"
+  - button "Rotation unique Q2·Q1"
+  - text: "En cours : R1"
+  - checkbox "Une seule caméra pour les deux vues" [checked]
+  - text: "Vues :"
+  - checkbox "Ordre choisi" [checked]
+  - checkbox "Ordre inverse" [checked]
+  - checkbox "Prédire, puis révéler"
+  - text: "Q2·Q1 = (+0,5000 ; +0,5000 ; +0,5000 ; −0,5000) Q1·Q2 = (+0,5000 ; +0,5000 ; +0,5000 ; +0,5000) M2·M1 = ±(+0,5000 ; +0,5000 ; +0,5000 ; −0,5000) Du produit des matrices Rotation unique : 120,0° autour de (+0,577 ; +0,577 ; −0,577) Les deux ordres donnent des rotations différentes : le produit n'est pas commutatif. Une matrice ne fixe son quaternion qu'au signe près (Q et −Q) : il est affiché avec w ≥ 0."
+  - button "Légende" [expanded]
+  - text: "Axes du monde : x rouge, y vert, z bleu Flèche jaune : l'axe de la rotation en cours ; magenta : l'axe de la rotation unique Avion pâle : l'orientation finale dans l'ordre de cette vue Courbe jaune : le trajet du nez jusqu'ici Avion : nez orange, aile gauche rouge, aile droite verte, dérive en haut"
+  - button "Réinitialiser (R)"
+  - button "Valeurs par défaut de la leçon"
+  - heading "Partager" [level=3]
+  - text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
+  - button "Copier le lien"
+  - button "Copier le code d'intégration"
+  - button "Image PNG"
+  - button "Vidéo WebM (4 s)"
+  - text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
+  - 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
+- main:
+  - text: Ordre choisi = Q2·Q1
+  - img "Vue 3D"
+  - text: Ordre inverse = Q1·Q2
+  - img "Vue 3D"
 - status

@@ -1,33 +1,34 @@
-- heading "Quaternion Playground" [level=1]
-- text: Language
-- button "Language English": English
-- button "Help"
-- checkbox "Large text"
-- heading "Lessons" [level=2]
-- 'button "2D: unit complex numbers"'
-- button "Quaternion algebra"
-- button "Rotation by a quaternion"
-- 'button "Any quaternion: q, Φ, N and similarities"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Representations, gimbal lock"
-- button "The 3-sphere of unit quaternions"
-- 'button "Cost: memory and operations" [pressed]'
-- 'button "Stability: drift in f32"'
-- button "Exercises"
-- 'heading "Cost: memory and operations" [level=2]'
-- text: How much do rotations cost? Every count below was produced just now by running the library's own code with a scalar that counts its operations. Memory (numbers stored) measured lecture Rotation matrix 9 9 Quaternion 4 4 Axis and angle 4 4 Rotation vector (axis × angle) 3 3 The rotation vector stores 3 numbers, but axis and angle must be recovered by a normalisation (a square root) before use.
-- button "Time it in this browser"
-- text: Runs 200 000 operations of each kind, three times, in WebAssembly on this device.
-- button "Reset (R)"
-- button "Lesson defaults"
-- heading "Share" [level=3]
-- text: "The link holds the whole state: lesson, rotations, t, camera, language."
-- button "Copy link"
-- button "Copy embed code"
-- button "Save PNG"
-- button "Record WebM (4 s)"
-- text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
-- 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
-- text: "Composing two rotations code run × + − sin cos ÷ sqrt total lecture Mat3 * Mat3 27 18 0 0 45 = lecture (45) Quat * Quat 16 12 0 0 28 = lecture (28) Quat::mul_scalar_vector_form 16 12 0 0 28 = lecture (28) Formulas Mat3 * Mat3: (R₂R₁)ij = Σk R₂ik R₁kj Quat * Quat: Q₂Q₁ = (w₂w₁ − x₂x₁ − y₂y₁ − z₂z₁) + (w₂x₁ + x₂w₁ + y₂z₁ − z₂y₁)i + … Quat::mul_scalar_vector_form: (aa′ − V·V′) + (aV′ + a′V + V×V′) Rotating one vector code run × + − sin cos ÷ sqrt total lecture Mat3::mul_vec3 9 6 0 0 15 = lecture (15) Quat::to_mat3 + Mat3::mul_vec3 21 18 0 0 39 = lecture (39) AxisAngle::rotate_textbook 23 16 2 0 41 = lecture (41) Quat::rotate_direct 18 12 0 0 30 better: 30 against 39 Quat::mul_vec3 15 15 0 0 30 better: 30 against 39 Quat::rotate_sandwich 32 24 0 0 56 worse: 56 against 39 AxisAngle::rotate_via_matrix 21 16 2 0 39 better: 39 against 41 AxisAngle::rotate_rodrigues 19 12 2 0 33 better: 33 against 41 Formulas Mat3::mul_vec3: v′ = R v Quat::to_mat3 + Mat3::mul_vec3: R(Q), v′ = R(Q) v AxisAngle::rotate_textbook: R = cos θ I + sin θ [N]x + (1 − cos θ) N Nᵀ, v′ = R v Quat::rotate_direct: v + 2r×(r×v + wv) Quat::mul_vec3: v + w t + r×t Quat::rotate_sandwich: Q(0 + U)Q* AxisAngle::rotate_via_matrix: R = c I + s [N]x + (tN) Nᵀ, t = 1 − c, v′ = R v AxisAngle::rotate_rodrigues: v cos θ + (N×v) sin θ + N (N·v)(1 − cos θ) Conversions code run × + − sin cos ÷ sqrt total lecture Quat::to_mat3 12 12 0 0 24 not in the lecture AxisAngle::to_mat3_textbook 14 10 2 0 26 not in the lecture AxisAngle::to_mat3 12 10 2 0 24 not in the lecture RotationVector::to_axis_angle 6 4 0 7 17 not in the lecture Formulas Quat::to_mat3: 1 − 2(y²+z²), 2(xy − wz), … AxisAngle::to_mat3_textbook: c + x²(1 − c), xy(1 − c) − z s, … AxisAngle::to_mat3: tx·x + c, tx·y − s z, … RotationVector::to_axis_angle: θ = ‖θN‖, N = θN/θ Rotating many vectors by one quaternion: 1000 ×: 9012 ×, 6012 + − (matrix once, then 9 × and 6 + − per vector: 9n + 12 and 6n + 12) Measured time per operation (this device) Press the button in the side panel to time the operations here."
+- region "Controls":
+  - heading "Quaternion Playground" [level=1]
+  - text: Language
+  - button "Language English": English
+  - button "Help"
+  - checkbox "Large text"
+  - heading "Lessons" [level=2]
+  - 'button "2D: unit complex numbers"'
+  - button "Quaternion algebra"
+  - button "Rotation by a quaternion"
+  - 'button "Any quaternion: q, Φ, N and similarities"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Representations, gimbal lock"
+  - button "The 3-sphere of unit quaternions"
+  - 'button "Cost: memory and operations" [pressed]'
+  - 'button "Stability: drift in f32"'
+  - button "Exercises"
+  - 'heading "Cost: memory and operations" [level=2]'
+  - text: How much do rotations cost? Every count below was produced just now by running the library's own code with a scalar that counts its operations. Memory (numbers stored) measured lecture Rotation matrix 9 9 Quaternion 4 4 Axis and angle 4 4 Rotation vector (axis × angle) 3 3 The rotation vector stores 3 numbers, but axis and angle must be recovered by a normalisation (a square root) before use.
+  - button "Time it in this browser"
+  - text: Runs 200 000 operations of each kind, three times, in WebAssembly on this device.
+  - button "Reset (R)"
+  - button "Lesson defaults"
+  - heading "Share" [level=3]
+  - text: "The link holds the whole state: lesson, rotations, t, camera, language."
+  - button "Copy link"
+  - button "Copy embed code"
+  - button "Save PNG"
+  - button "Record WebM (4 s)"
+  - text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
+  - 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
+- main: "Composing two rotations code run × + − sin cos ÷ sqrt total lecture Mat3 * Mat3 27 18 0 0 45 = lecture (45) Quat * Quat 16 12 0 0 28 = lecture (28) Quat::mul_scalar_vector_form 16 12 0 0 28 = lecture (28) Formulas Mat3 * Mat3: (R₂R₁)ij = Σk R₂ik R₁kj Quat * Quat: Q₂Q₁ = (w₂w₁ − x₂x₁ − y₂y₁ − z₂z₁) + (w₂x₁ + x₂w₁ + y₂z₁ − z₂y₁)i + … Quat::mul_scalar_vector_form: (aa′ − V·V′) + (aV′ + a′V + V×V′) Rotating one vector code run × + − sin cos ÷ sqrt total lecture Mat3::mul_vec3 9 6 0 0 15 = lecture (15) Quat::to_mat3 + Mat3::mul_vec3 21 18 0 0 39 = lecture (39) AxisAngle::rotate_textbook 23 16 2 0 41 = lecture (41) Quat::rotate_direct 18 12 0 0 30 better: 30 against 39 Quat::mul_vec3 15 15 0 0 30 better: 30 against 39 Quat::rotate_sandwich 32 24 0 0 56 worse: 56 against 39 AxisAngle::rotate_via_matrix 21 16 2 0 39 better: 39 against 41 AxisAngle::rotate_rodrigues 19 12 2 0 33 better: 33 against 41 Formulas Mat3::mul_vec3: v′ = R v Quat::to_mat3 + Mat3::mul_vec3: R(Q), v′ = R(Q) v AxisAngle::rotate_textbook: R = cos θ I + sin θ [N]x + (1 − cos θ) N Nᵀ, v′ = R v Quat::rotate_direct: v + 2r×(r×v + wv) Quat::mul_vec3: v + w t + r×t Quat::rotate_sandwich: Q(0 + U)Q* AxisAngle::rotate_via_matrix: R = c I + s [N]x + (tN) Nᵀ, t = 1 − c, v′ = R v AxisAngle::rotate_rodrigues: v cos θ + (N×v) sin θ + N (N·v)(1 − cos θ) Conversions code run × + − sin cos ÷ sqrt total lecture Quat::to_mat3 12 12 0 0 24 not in the lecture AxisAngle::to_mat3_textbook 14 10 2 0 26 not in the lecture AxisAngle::to_mat3 12 10 2 0 24 not in the lecture RotationVector::to_axis_angle 6 4 0 7 17 not in the lecture Formulas Quat::to_mat3: 1 − 2(y²+z²), 2(xy − wz), … AxisAngle::to_mat3_textbook: c + x²(1 − c), xy(1 − c) − z s, … AxisAngle::to_mat3: tx·x + c, tx·y − s z, … RotationVector::to_axis_angle: θ = ‖θN‖, N = θN/θ Rotating many vectors by one quaternion: 1000 ×: 9012 ×, 6012 + − (matrix once, then 9 × and 6 + − per vector: 9n + 12 and 6n + 12) Measured time per operation (this device) Press the button in the side panel to time the operations here."
 - status

@@ -1,33 +1,34 @@
-- heading "Quaternion Playground" [level=1]
-- text: Langue
-- button "Langue Français": Français
-- button "Aide"
-- checkbox "Grand texte"
-- heading "Leçons" [level=2]
-- 'button "2D : nombres complexes unitaires"'
-- button "Algèbre des quaternions"
-- button "Rotation par un quaternion"
-- 'button "Tout quaternion : q, Φ, N et similitudes"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Représentations, blocage de cardan"
-- button "La 3-sphère des quaternions unitaires"
-- 'button "Coût : mémoire et opérations" [pressed]'
-- 'button "Stabilité : dérive en f32"'
-- button "Exercices"
-- 'heading "Coût : mémoire et opérations" [level=2]'
-- text: Combien coûtent les rotations ? Chaque nombre ci-dessous vient d'être produit en exécutant le code de la bibliothèque avec un scalaire qui compte ses opérations. Mémoire (nombres stockés) mesuré cours Matrice de rotation 9 9 Quaternion 4 4 Axe et angle 4 4 Vecteur rotation (axe × angle) 3 3 Le vecteur rotation stocke 3 nombres, mais il faut retrouver l'axe et l'angle par une normalisation (une racine carrée) avant usage.
-- button "Chronométrer dans ce navigateur"
-- text: Exécute 200 000 opérations de chaque sorte, trois fois, en WebAssembly sur cet appareil.
-- button "Réinitialiser (R)"
-- button "Valeurs par défaut de la leçon"
-- heading "Partager" [level=3]
-- text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
-- button "Copier le lien"
-- button "Copier le code d'intégration"
-- button "Image PNG"
-- button "Vidéo WebM (4 s)"
-- text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
-- 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
-- text: "Composition de deux rotations code exécuté × + − sin cos ÷ sqrt total cours Mat3 * Mat3 27 18 0 0 45 = cours (45) Quat * Quat 16 12 0 0 28 = cours (28) Quat::mul_scalar_vector_form 16 12 0 0 28 = cours (28) Formules Mat3 * Mat3 : (R₂R₁)ij = Σk R₂ik R₁kj Quat * Quat : Q₂Q₁ = (w₂w₁ − x₂x₁ − y₂y₁ − z₂z₁) + (w₂x₁ + x₂w₁ + y₂z₁ − z₂y₁)i + … Quat::mul_scalar_vector_form : (aa′ − V·V′) + (aV′ + a′V + V×V′) Rotation d'un vecteur code exécuté × + − sin cos ÷ sqrt total cours Mat3::mul_vec3 9 6 0 0 15 = cours (15) Quat::to_mat3 + Mat3::mul_vec3 21 18 0 0 39 = cours (39) AxisAngle::rotate_textbook 23 16 2 0 41 = cours (41) Quat::rotate_direct 18 12 0 0 30 moins coûteux : 30 contre 39 Quat::mul_vec3 15 15 0 0 30 moins coûteux : 30 contre 39 Quat::rotate_sandwich 32 24 0 0 56 plus coûteux : 56 contre 39 AxisAngle::rotate_via_matrix 21 16 2 0 39 moins coûteux : 39 contre 41 AxisAngle::rotate_rodrigues 19 12 2 0 33 moins coûteux : 33 contre 41 Formules Mat3::mul_vec3 : v′ = R v Quat::to_mat3 + Mat3::mul_vec3 : R(Q), v′ = R(Q) v AxisAngle::rotate_textbook : R = cos θ I + sin θ [N]x + (1 − cos θ) N Nᵀ, v′ = R v Quat::rotate_direct : v + 2r×(r×v + wv) Quat::mul_vec3 : v + w t + r×t Quat::rotate_sandwich : Q(0 + U)Q* AxisAngle::rotate_via_matrix : R = c I + s [N]x + (tN) Nᵀ, t = 1 − c, v′ = R v AxisAngle::rotate_rodrigues : v cos θ + (N×v) sin θ + N (N·v)(1 − cos θ) Conversions code exécuté × + − sin cos ÷ sqrt total cours Quat::to_mat3 12 12 0 0 24 absent du cours AxisAngle::to_mat3_textbook 14 10 2 0 26 absent du cours AxisAngle::to_mat3 12 10 2 0 24 absent du cours RotationVector::to_axis_angle 6 4 0 7 17 absent du cours Formules Quat::to_mat3 : 1 − 2(y²+z²), 2(xy − wz), … AxisAngle::to_mat3_textbook : c + x²(1 − c), xy(1 − c) − z s, … AxisAngle::to_mat3 : tx·x + c, tx·y − s z, … RotationVector::to_axis_angle : θ = ‖θN‖, N = θN/θ Tourner beaucoup de vecteurs par un quaternion : 1 000 × : 9 012 × ; 6 012 + − (la matrice une fois, puis 9 × et 6 + − par vecteur : 9n + 12 et 6n + 12) Temps mesuré par opération (cet appareil) Appuyez sur le bouton du panneau latéral pour chronométrer ici."
+- region "Commandes":
+  - heading "Quaternion Playground" [level=1]
+  - text: Langue
+  - button "Langue Français": Français
+  - button "Aide"
+  - checkbox "Grand texte"
+  - heading "Leçons" [level=2]
+  - 'button "2D : nombres complexes unitaires"'
+  - button "Algèbre des quaternions"
+  - button "Rotation par un quaternion"
+  - 'button "Tout quaternion : q, Φ, N et similitudes"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Représentations, blocage de cardan"
+  - button "La 3-sphère des quaternions unitaires"
+  - 'button "Coût : mémoire et opérations" [pressed]'
+  - 'button "Stabilité : dérive en f32"'
+  - button "Exercices"
+  - 'heading "Coût : mémoire et opérations" [level=2]'
+  - text: Combien coûtent les rotations ? Chaque nombre ci-dessous vient d'être produit en exécutant le code de la bibliothèque avec un scalaire qui compte ses opérations. Mémoire (nombres stockés) mesuré cours Matrice de rotation 9 9 Quaternion 4 4 Axe et angle 4 4 Vecteur rotation (axe × angle) 3 3 Le vecteur rotation stocke 3 nombres, mais il faut retrouver l'axe et l'angle par une normalisation (une racine carrée) avant usage.
+  - button "Chronométrer dans ce navigateur"
+  - text: Exécute 200 000 opérations de chaque sorte, trois fois, en WebAssembly sur cet appareil.
+  - button "Réinitialiser (R)"
+  - button "Valeurs par défaut de la leçon"
+  - heading "Partager" [level=3]
+  - text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
+  - button "Copier le lien"
+  - button "Copier le code d'intégration"
+  - button "Image PNG"
+  - button "Vidéo WebM (4 s)"
+  - text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
+  - 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
+- main: "Composition de deux rotations code exécuté × + − sin cos ÷ sqrt total cours Mat3 * Mat3 27 18 0 0 45 = cours (45) Quat * Quat 16 12 0 0 28 = cours (28) Quat::mul_scalar_vector_form 16 12 0 0 28 = cours (28) Formules Mat3 * Mat3 : (R₂R₁)ij = Σk R₂ik R₁kj Quat * Quat : Q₂Q₁ = (w₂w₁ − x₂x₁ − y₂y₁ − z₂z₁) + (w₂x₁ + x₂w₁ + y₂z₁ − z₂y₁)i + … Quat::mul_scalar_vector_form : (aa′ − V·V′) + (aV′ + a′V + V×V′) Rotation d'un vecteur code exécuté × + − sin cos ÷ sqrt total cours Mat3::mul_vec3 9 6 0 0 15 = cours (15) Quat::to_mat3 + Mat3::mul_vec3 21 18 0 0 39 = cours (39) AxisAngle::rotate_textbook 23 16 2 0 41 = cours (41) Quat::rotate_direct 18 12 0 0 30 moins coûteux : 30 contre 39 Quat::mul_vec3 15 15 0 0 30 moins coûteux : 30 contre 39 Quat::rotate_sandwich 32 24 0 0 56 plus coûteux : 56 contre 39 AxisAngle::rotate_via_matrix 21 16 2 0 39 moins coûteux : 39 contre 41 AxisAngle::rotate_rodrigues 19 12 2 0 33 moins coûteux : 33 contre 41 Formules Mat3::mul_vec3 : v′ = R v Quat::to_mat3 + Mat3::mul_vec3 : R(Q), v′ = R(Q) v AxisAngle::rotate_textbook : R = cos θ I + sin θ [N]x + (1 − cos θ) N Nᵀ, v′ = R v Quat::rotate_direct : v + 2r×(r×v + wv) Quat::mul_vec3 : v + w t + r×t Quat::rotate_sandwich : Q(0 + U)Q* AxisAngle::rotate_via_matrix : R = c I + s [N]x + (tN) Nᵀ, t = 1 − c, v′ = R v AxisAngle::rotate_rodrigues : v cos θ + (N×v) sin θ + N (N·v)(1 − cos θ) Conversions code exécuté × + − sin cos ÷ sqrt total cours Quat::to_mat3 12 12 0 0 24 absent du cours AxisAngle::to_mat3_textbook 14 10 2 0 26 absent du cours AxisAngle::to_mat3 12 10 2 0 24 absent du cours RotationVector::to_axis_angle 6 4 0 7 17 absent du cours Formules Quat::to_mat3 : 1 − 2(y²+z²), 2(xy − wz), … AxisAngle::to_mat3_textbook : c + x²(1 − c), xy(1 − c) − z s, … AxisAngle::to_mat3 : tx·x + c, tx·y − s z, … RotationVector::to_axis_angle : θ = ‖θN‖, N = θN/θ Tourner beaucoup de vecteurs par un quaternion : 1 000 × : 9 012 × ; 6 012 + − (la matrice une fois, puis 9 × et 6 + − par vecteur : 9n + 12 et 6n + 12) Temps mesuré par opération (cet appareil) Appuyez sur le bouton du panneau latéral pour chronométrer ici."
 - status

@@ -1,188 +1,190 @@
-- heading "Quaternion Playground" [level=1]
-- text: Language
-- button "Language English": English
-- button "Help"
-- checkbox "Large text"
-- heading "Lessons" [level=2]
-- 'button "2D: unit complex numbers"'
-- button "Quaternion algebra"
-- button "Rotation by a quaternion"
-- 'button "Any quaternion: q, Φ, N and similarities"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Representations, gimbal lock"
-- button "The 3-sphere of unit quaternions"
-- 'button "Cost: memory and operations"'
-- 'button "Stability: drift in f32"'
-- button "Exercises" [pressed]
-- heading "Exercises" [level=2]
-- text: "Each exercise asks for numbers (a quaternion's 1, i, j, k; an axis and an angle; angles; counts) or a choice: answer, press Check, and the page says whether it is right and, when it is not, which classic mistake your answer is. Right so far: 0 of 12"
-- 'button "For the teacher: compose a set" [expanded]'
-- checkbox "products of i, j, k" [checked]
-- checkbox "a product Q·Q′" [checked]
-- checkbox "Q of an axis and an angle" [checked]
-- checkbox "R1 then R2" [checked]
-- checkbox "slerp half-way" [checked]
-- checkbox "reach the ghost" [checked]
-- checkbox "which picture is R1 then R2" [checked]
-- checkbox "which path is slerp's" [checked]
-- checkbox "Q of a matrix" [checked]
-- checkbox "Euler angles, the other convention" [checked]
-- checkbox "is this matrix a rotation?" [checked]
-- checkbox "operation counts" [checked]
-- slider "exercises": "12"
-- spinbutton "exercises": "12"
-- text: exercises
-- button "New numbers"
-- text: "Copy link (under Share) gives these exercises with these numbers to every student; a student's Copy link sends back the answers and their checks. Other numbers for this one changes one exercise alone: choose each one's numbers, then copy the link."
-- button "Reset (R)"
-- button "Lesson defaults"
-- heading "Share" [level=3]
-- text: "The link holds the whole state: lesson, rotations, t, camera, language."
-- button "Copy link"
-- button "Copy embed code"
-- button "Save PNG"
-- button "Record WebM (4 s)"
-- text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
-- 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
-- text: Exercises Type each answer with three decimals at most; Show me gives the answer and the steps.
-- group "Exercise 1":
-  - text: 1. Type the product ki. 1
-  - spinbutton "1": "0.00"
-  - text: i
-  - spinbutton "i": "0.00"
-  - text: j
-  - spinbutton "j": "0.00"
-  - text: k
-  - spinbutton "k": "0.00"
-  - button "Check"
-  - button "Show me"
-  - button "Other numbers for this one"
-- group "Exercise 2":
-  - text: "2. Q = 1 + 3i − j − k and Q′ = −2i − 2j − 3k: type Q·Q′. 1"
-  - spinbutton "1": "0.00"
-  - text: i
-  - spinbutton "i": "0.00"
-  - text: j
-  - spinbutton "j": "0.00"
-  - text: k
-  - spinbutton "k": "0.00"
-  - button "Check"
-  - button "Show me"
-  - button "Other numbers for this one"
-- group "Exercise 3":
-  - text: 3. Type the unit quaternion Q of the rotation by 120° about N = (+1.000, +0.000, +0.000). 1
-  - spinbutton "1": "0.00"
-  - text: i
-  - spinbutton "i": "0.00"
-  - text: j
-  - spinbutton "j": "0.00"
-  - text: k
-  - spinbutton "k": "0.00"
-  - button "Check"
-  - button "Show me"
-  - button "Other numbers for this one"
-- group "Exercise 4":
-  - text: "4. R1 turns by 180° about (+1.000, +0.000, +0.000), then R2 by 120° about (+0.000, +0.000, +1.000): type the quaternion of R1 then R2. 1"
-  - spinbutton "1": "0.00"
-  - text: i
-  - spinbutton "i": "0.00"
-  - text: j
-  - spinbutton "j": "0.00"
-  - text: k
-  - spinbutton "k": "0.00"
-  - button "Check"
-  - button "Show me"
-  - button "Other numbers for this one"
-- group "Exercise 5":
-  - text: "5. q0 turns by 90° and q1 by 210°, both about N = (+0.000, +0.707, −0.707): type slerp(q0, q1, 1/2). 1"
-  - spinbutton "1": "0.00"
-  - text: i
-  - spinbutton "i": "0.00"
-  - text: j
-  - spinbutton "j": "0.00"
-  - text: k
-  - spinbutton "k": "0.00"
-  - button "Check"
-  - button "Show me"
-  - button "Other numbers for this one"
-- group "Exercise 6":
-  - text: 6. Type an axis N and an angle 2Φ (degrees) that turn the aeroplane onto its ghost. The ghost turned about x, y, z or a diagonal such as (1, 1, 0), by a multiple of 15°; drag the picture to see it from all sides.
-  - img "3D viewport"
-  - text: "N: x"
-  - 'spinbutton "N: x"': "0.00"
-  - text: "y"
-  - spinbutton "y": "0.00"
-  - text: z
-  - spinbutton "z": "0.00"
-  - text: 2Φ (°)
-  - spinbutton "2Φ (°)": "0"
-  - button "Check"
-  - button "Show me"
-  - button "Other numbers for this one"
-- group "Exercise 7":
-  - text: 7. R1 turns by 60° about (+0.000, +1.000, +0.000), then R2 by 90° about (+0.000, +0.000, +1.000). Which picture shows R1 then R2? (The faint aeroplane is where both start.) A
-  - img "3D viewport"
-  - text: B
-  - img "3D viewport"
-  - text: C
-  - img "3D viewport"
-  - radio "Picture A"
-  - radio "Picture B"
-  - radio "Picture C"
-  - button "Check"
-  - button "Show me"
-  - button "Other numbers for this one"
-- group "Exercise 8":
-  - text: 8. Each picture takes the aeroplane from the faint ghost to the solid one; the dots mark the nose at t = 0, 1/8, 2/8, …, 1. Which path is slerp's? A
-  - img "3D viewport"
-  - text: B
-  - img "3D viewport"
-  - text: C
-  - img "3D viewport"
-  - radio "Picture A"
-  - radio "Picture B"
-  - radio "Picture C"
-  - button "Check"
-  - button "Show me"
-  - button "Other numbers for this one"
-- group "Exercise 9":
-  - text: "9. R is the rotation matrix below: type its unit quaternion Q. [ −0.500 −0.866 0.000 ] [ 0.866 −0.500 0.000 ] [ 0.000 0.000 1.000 ] 1"
-  - spinbutton "1": "0.00"
-  - text: i
-  - spinbutton "i": "0.00"
-  - text: j
-  - spinbutton "j": "0.00"
-  - text: k
-  - spinbutton "k": "0.00"
-  - button "Check"
-  - button "Show me"
-  - button "Other numbers for this one"
-- group "Exercise 10":
-  - text: 10. The aeroplane turns −60° about the fixed x axis, then 30° about the fixed y axis, then 45° about the fixed z axis. Type the same orientation as three turns α, then β, then γ (degrees) about its own z axis, its new y axis, its new x axis.
-  - img "3D viewport"
-  - text: α (°)
-  - spinbutton "α (°)": "0"
-  - text: β (°)
-  - spinbutton "β (°)": "0"
-  - text: γ (°)
-  - spinbutton "γ (°)": "0"
-  - button "Check"
-  - button "Show me"
-  - button "Other numbers for this one"
-- group "Exercise 11":
-  - text: 11. Is this matrix a rotation? [ 1.500 0.000 0.000 ] [ 0.000 −0.707 −0.707 ] [ 0.000 0.707 −0.707 ]
-  - radio "Yes"
-  - radio "No"
-  - button "Check"
-  - button "Show me"
-  - button "Other numbers for this one"
-- group "Exercise 12":
-  - text: "12. How many multiplications and additions does rotating a vector by a rotation matrix take, as the code counts them? (The lesson “Cost: memory and operations” has the tables.) multiplications"
-  - spinbutton "multiplications": "0"
-  - text: additions
-  - spinbutton "additions": "0"
-  - button "Check"
-  - button "Show me"
-  - button "Other numbers for this one"
+- region "Controls":
+  - heading "Quaternion Playground" [level=1]
+  - text: Language
+  - button "Language English": English
+  - button "Help"
+  - checkbox "Large text"
+  - heading "Lessons" [level=2]
+  - 'button "2D: unit complex numbers"'
+  - button "Quaternion algebra"
+  - button "Rotation by a quaternion"
+  - 'button "Any quaternion: q, Φ, N and similarities"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Representations, gimbal lock"
+  - button "The 3-sphere of unit quaternions"
+  - 'button "Cost: memory and operations"'
+  - 'button "Stability: drift in f32"'
+  - button "Exercises" [pressed]
+  - heading "Exercises" [level=2]
+  - text: "Each exercise asks for numbers (a quaternion's 1, i, j, k; an axis and an angle; angles; counts) or a choice: answer, press Check, and the page says whether it is right and, when it is not, which classic mistake your answer is. Right so far: 0 of 12"
+  - 'button "For the teacher: compose a set" [expanded]'
+  - checkbox "products of i, j, k" [checked]
+  - checkbox "a product Q·Q′" [checked]
+  - checkbox "Q of an axis and an angle" [checked]
+  - checkbox "R1 then R2" [checked]
+  - checkbox "slerp half-way" [checked]
+  - checkbox "reach the ghost" [checked]
+  - checkbox "which picture is R1 then R2" [checked]
+  - checkbox "which path is slerp's" [checked]
+  - checkbox "Q of a matrix" [checked]
+  - checkbox "Euler angles, the other convention" [checked]
+  - checkbox "is this matrix a rotation?" [checked]
+  - checkbox "operation counts" [checked]
+  - slider "exercises": "12"
+  - spinbutton "exercises": "12"
+  - text: exercises
+  - button "New numbers"
+  - text: "Copy link (under Share) gives these exercises with these numbers to every student; a student's Copy link sends back the answers and their checks. Other numbers for this one changes one exercise alone: choose each one's numbers, then copy the link."
+  - button "Reset (R)"
+  - button "Lesson defaults"
+  - heading "Share" [level=3]
+  - text: "The link holds the whole state: lesson, rotations, t, camera, language."
+  - button "Copy link"
+  - button "Copy embed code"
+  - button "Save PNG"
+  - button "Record WebM (4 s)"
+  - text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
+  - 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
+- main:
+  - text: Exercises Type each answer with three decimals at most; Show me gives the answer and the steps.
+  - group "Exercise 1":
+    - text: 1. Type the product ki. 1
+    - spinbutton "1": "0.00"
+    - text: i
+    - spinbutton "i": "0.00"
+    - text: j
+    - spinbutton "j": "0.00"
+    - text: k
+    - spinbutton "k": "0.00"
+    - button "Check"
+    - button "Show me"
+    - button "Other numbers for this one"
+  - group "Exercise 2":
+    - text: "2. Q = 1 + 3i − j − k and Q′ = −2i − 2j − 3k: type Q·Q′. 1"
+    - spinbutton "1": "0.00"
+    - text: i
+    - spinbutton "i": "0.00"
+    - text: j
+    - spinbutton "j": "0.00"
+    - text: k
+    - spinbutton "k": "0.00"
+    - button "Check"
+    - button "Show me"
+    - button "Other numbers for this one"
+  - group "Exercise 3":
+    - text: 3. Type the unit quaternion Q of the rotation by 120° about N = (+1.000, +0.000, +0.000). 1
+    - spinbutton "1": "0.00"
+    - text: i
+    - spinbutton "i": "0.00"
+    - text: j
+    - spinbutton "j": "0.00"
+    - text: k
+    - spinbutton "k": "0.00"
+    - button "Check"
+    - button "Show me"
+    - button "Other numbers for this one"
+  - group "Exercise 4":
+    - text: "4. R1 turns by 180° about (+1.000, +0.000, +0.000), then R2 by 120° about (+0.000, +0.000, +1.000): type the quaternion of R1 then R2. 1"
+    - spinbutton "1": "0.00"
+    - text: i
+    - spinbutton "i": "0.00"
+    - text: j
+    - spinbutton "j": "0.00"
+    - text: k
+    - spinbutton "k": "0.00"
+    - button "Check"
+    - button "Show me"
+    - button "Other numbers for this one"
+  - group "Exercise 5":
+    - text: "5. q0 turns by 90° and q1 by 210°, both about N = (+0.000, +0.707, −0.707): type slerp(q0, q1, 1/2). 1"
+    - spinbutton "1": "0.00"
+    - text: i
+    - spinbutton "i": "0.00"
+    - text: j
+    - spinbutton "j": "0.00"
+    - text: k
+    - spinbutton "k": "0.00"
+    - button "Check"
+    - button "Show me"
+    - button "Other numbers for this one"
+  - group "Exercise 6":
+    - text: 6. Type an axis N and an angle 2Φ (degrees) that turn the aeroplane onto its ghost. The ghost turned about x, y, z or a diagonal such as (1, 1, 0), by a multiple of 15°; drag the picture to see it from all sides.
+    - img "3D viewport"
+    - text: "N: x"
+    - 'spinbutton "N: x"': "0.00"
+    - text: "y"
+    - spinbutton "y": "0.00"
+    - text: z
+    - spinbutton "z": "0.00"
+    - text: 2Φ (°)
+    - spinbutton "2Φ (°)": "0"
+    - button "Check"
+    - button "Show me"
+    - button "Other numbers for this one"
+  - group "Exercise 7":
+    - text: 7. R1 turns by 60° about (+0.000, +1.000, +0.000), then R2 by 90° about (+0.000, +0.000, +1.000). Which picture shows R1 then R2? (The faint aeroplane is where both start.) A
+    - img "3D viewport"
+    - text: B
+    - img "3D viewport"
+    - text: C
+    - img "3D viewport"
+    - radio "Picture A"
+    - radio "Picture B"
+    - radio "Picture C"
+    - button "Check"
+    - button "Show me"
+    - button "Other numbers for this one"
+  - group "Exercise 8":
+    - text: 8. Each picture takes the aeroplane from the faint ghost to the solid one; the dots mark the nose at t = 0, 1/8, 2/8, …, 1. Which path is slerp's? A
+    - img "3D viewport"
+    - text: B
+    - img "3D viewport"
+    - text: C
+    - img "3D viewport"
+    - radio "Picture A"
+    - radio "Picture B"
+    - radio "Picture C"
+    - button "Check"
+    - button "Show me"
+    - button "Other numbers for this one"
+  - group "Exercise 9":
+    - text: "9. R is the rotation matrix below: type its unit quaternion Q. [ −0.500 −0.866 0.000 ] [ 0.866 −0.500 0.000 ] [ 0.000 0.000 1.000 ] 1"
+    - spinbutton "1": "0.00"
+    - text: i
+    - spinbutton "i": "0.00"
+    - text: j
+    - spinbutton "j": "0.00"
+    - text: k
+    - spinbutton "k": "0.00"
+    - button "Check"
+    - button "Show me"
+    - button "Other numbers for this one"
+  - group "Exercise 10":
+    - text: 10. The aeroplane turns −60° about the fixed x axis, then 30° about the fixed y axis, then 45° about the fixed z axis. Type the same orientation as three turns α, then β, then γ (degrees) about its own z axis, its new y axis, its new x axis.
+    - img "3D viewport"
+    - text: α (°)
+    - spinbutton "α (°)": "0"
+    - text: β (°)
+    - spinbutton "β (°)": "0"
+    - text: γ (°)
+    - spinbutton "γ (°)": "0"
+    - button "Check"
+    - button "Show me"
+    - button "Other numbers for this one"
+  - group "Exercise 11":
+    - text: 11. Is this matrix a rotation? [ 1.500 0.000 0.000 ] [ 0.000 −0.707 −0.707 ] [ 0.000 0.707 −0.707 ]
+    - radio "Yes"
+    - radio "No"
+    - button "Check"
+    - button "Show me"
+    - button "Other numbers for this one"
+  - group "Exercise 12":
+    - text: "12. How many multiplications and additions does rotating a vector by a rotation matrix take, as the code counts them? (The lesson “Cost: memory and operations” has the tables.) multiplications"
+    - spinbutton "multiplications": "0"
+    - text: additions
+    - spinbutton "additions": "0"
+    - button "Check"
+    - button "Show me"
+    - button "Other numbers for this one"
 - status

@@ -1,188 +1,190 @@
-- heading "Quaternion Playground" [level=1]
-- text: Langue
-- button "Langue Français": Français
-- button "Aide"
-- checkbox "Grand texte"
-- heading "Leçons" [level=2]
-- 'button "2D : nombres complexes unitaires"'
-- button "Algèbre des quaternions"
-- button "Rotation par un quaternion"
-- 'button "Tout quaternion : q, Φ, N et similitudes"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Représentations, blocage de cardan"
-- button "La 3-sphère des quaternions unitaires"
-- 'button "Coût : mémoire et opérations"'
-- 'button "Stabilité : dérive en f32"'
-- button "Exercices" [pressed]
-- heading "Exercices" [level=2]
-- text: "Chaque exercice demande des nombres (les 1, i, j, k d'un quaternion ; un axe et un angle ; des angles ; des nombres d'opérations) ou un choix : répondez, appuyez sur Vérifier, et la page dit si c'est juste et, sinon, quelle erreur classique est votre réponse. Justes pour l'instant : 0 sur 12"
-- 'button "Pour l''enseignant : composer une série" [expanded]'
-- checkbox "produits de i, j, k" [checked]
-- checkbox "un produit Q·Q′" [checked]
-- checkbox "Q d'un axe et d'un angle" [checked]
-- checkbox "R1 puis R2" [checked]
-- checkbox "slerp à mi-chemin" [checked]
-- checkbox "rejoindre le fantôme" [checked]
-- checkbox "quelle image est R1 puis R2" [checked]
-- checkbox "quel chemin est celui du slerp" [checked]
-- checkbox "Q d'une matrice" [checked]
-- checkbox "angles d'Euler, l'autre convention" [checked]
-- checkbox "cette matrice est-elle une rotation ?" [checked]
-- checkbox "nombres d'opérations" [checked]
-- slider "exercices": "12"
-- spinbutton "exercices": "12"
-- text: exercices
-- button "Nouveaux nombres"
-- text: "Copier le lien (sous Partager) donne ces exercices avec ces nombres à chaque élève ; le Copier le lien d'un élève renvoie ses réponses et leurs vérifications. D'autres nombres pour celui-ci change un seul exercice : choisissez les nombres de chacun, puis copiez le lien."
-- button "Réinitialiser (R)"
-- button "Valeurs par défaut de la leçon"
-- heading "Partager" [level=3]
-- text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
-- button "Copier le lien"
-- button "Copier le code d'intégration"
-- button "Image PNG"
-- button "Vidéo WebM (4 s)"
-- text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
-- 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
-- text: Exercices Tapez chaque réponse avec trois décimales au plus ; Montrez-moi donne la réponse et les étapes.
-- group "Exercice 1":
-  - text: 1. Tapez le produit ki. 1
-  - spinbutton "1": 0,00
-  - text: i
-  - spinbutton "i": 0,00
-  - text: j
-  - spinbutton "j": 0,00
-  - text: k
-  - spinbutton "k": 0,00
-  - button "Vérifier"
-  - button "Montrez-moi"
-  - button "D'autres nombres pour celui-ci"
-- group "Exercice 2":
-  - text: "2. Q = 1 + 3i − j − k et Q′ = −2i − 2j − 3k : tapez Q·Q′. 1"
-  - spinbutton "1": 0,00
-  - text: i
-  - spinbutton "i": 0,00
-  - text: j
-  - spinbutton "j": 0,00
-  - text: k
-  - spinbutton "k": 0,00
-  - button "Vérifier"
-  - button "Montrez-moi"
-  - button "D'autres nombres pour celui-ci"
-- group "Exercice 3":
-  - text: 3. Tapez le quaternion unitaire Q de la rotation de 120° autour de N = (+1,000 ; +0,000 ; +0,000). 1
-  - spinbutton "1": 0,00
-  - text: i
-  - spinbutton "i": 0,00
-  - text: j
-  - spinbutton "j": 0,00
-  - text: k
-  - spinbutton "k": 0,00
-  - button "Vérifier"
-  - button "Montrez-moi"
-  - button "D'autres nombres pour celui-ci"
-- group "Exercice 4":
-  - text: "4. R1 tourne de 180° autour de (+1,000 ; +0,000 ; +0,000), puis R2 de 120° autour de (+0,000 ; +0,000 ; +1,000) : tapez le quaternion de R1 puis R2. 1"
-  - spinbutton "1": 0,00
-  - text: i
-  - spinbutton "i": 0,00
-  - text: j
-  - spinbutton "j": 0,00
-  - text: k
-  - spinbutton "k": 0,00
-  - button "Vérifier"
-  - button "Montrez-moi"
-  - button "D'autres nombres pour celui-ci"
-- group "Exercice 5":
-  - text: "5. q0 tourne de 90° et q1 de 210°, autour du même N = (+0,000 ; +0,707 ; −0,707) : tapez slerp(q0, q1, 1/2). 1"
-  - spinbutton "1": 0,00
-  - text: i
-  - spinbutton "i": 0,00
-  - text: j
-  - spinbutton "j": 0,00
-  - text: k
-  - spinbutton "k": 0,00
-  - button "Vérifier"
-  - button "Montrez-moi"
-  - button "D'autres nombres pour celui-ci"
-- group "Exercice 6":
-  - text: 6. Tapez un axe N et un angle 2Φ (en degrés) qui amènent l'avion sur son fantôme. Le fantôme a tourné autour de x, y, z ou d'une diagonale comme (1, 1, 0), d'un multiple de 15° ; faites glisser l'image pour le voir sous tous les angles.
-  - img "Vue 3D"
-  - text: "N : x"
-  - 'spinbutton "N : x"': 0,00
-  - text: "y"
-  - spinbutton "y": 0,00
-  - text: z
-  - spinbutton "z": 0,00
-  - text: 2Φ (°)
-  - spinbutton "2Φ (°)": "0"
-  - button "Vérifier"
-  - button "Montrez-moi"
-  - button "D'autres nombres pour celui-ci"
-- group "Exercice 7":
-  - text: 7. R1 tourne de 60° autour de (+0,000 ; +1,000 ; +0,000), puis R2 de 90° autour de (+0,000 ; +0,000 ; +1,000). Quelle image montre R1 puis R2 ? (L'avion pâle est le départ commun.) A
-  - img "Vue 3D"
-  - text: B
-  - img "Vue 3D"
-  - text: C
-  - img "Vue 3D"
-  - radio "Image A"
-  - radio "Image B"
-  - radio "Image C"
-  - button "Vérifier"
-  - button "Montrez-moi"
-  - button "D'autres nombres pour celui-ci"
-- group "Exercice 8":
-  - text: 8. Chaque image mène l'avion du fantôme pâle à l'avion plein ; les points marquent le nez à t = 0, 1/8, 2/8, …, 1. Quel chemin est celui du slerp ? A
-  - img "Vue 3D"
-  - text: B
-  - img "Vue 3D"
-  - text: C
-  - img "Vue 3D"
-  - radio "Image A"
-  - radio "Image B"
-  - radio "Image C"
-  - button "Vérifier"
-  - button "Montrez-moi"
-  - button "D'autres nombres pour celui-ci"
-- group "Exercice 9":
-  - text: "9. R est la matrice de rotation ci-dessous : tapez son quaternion unitaire Q. [ −0,500 −0,866 0,000 ] [ 0,866 −0,500 0,000 ] [ 0,000 0,000 1,000 ] 1"
-  - spinbutton "1": 0,00
-  - text: i
-  - spinbutton "i": 0,00
-  - text: j
-  - spinbutton "j": 0,00
-  - text: k
-  - spinbutton "k": 0,00
-  - button "Vérifier"
-  - button "Montrez-moi"
-  - button "D'autres nombres pour celui-ci"
-- group "Exercice 10":
-  - text: 10. L'avion tourne de −60° autour de l'axe fixe x, puis de 30° autour de l'axe fixe y, puis de 45° autour de l'axe fixe z. Tapez la même orientation comme trois rotations α, puis β, puis γ (en degrés) autour de son propre axe z, son nouvel axe y, son nouvel axe x.
-  - img "Vue 3D"
-  - text: α (°)
-  - spinbutton "α (°)": "0"
-  - text: β (°)
-  - spinbutton "β (°)": "0"
-  - text: γ (°)
-  - spinbutton "γ (°)": "0"
-  - button "Vérifier"
-  - button "Montrez-moi"
-  - button "D'autres nombres pour celui-ci"
-- group "Exercice 11":
-  - text: 11. Cette matrice est-elle une rotation ? [ 1,500 0,000 0,000 ] [ 0,000 −0,707 −0,707 ] [ 0,000 0,707 −0,707 ]
-  - radio "Oui"
-  - radio "Non"
-  - button "Vérifier"
-  - button "Montrez-moi"
-  - button "D'autres nombres pour celui-ci"
-- group "Exercice 12":
-  - text: "12. Combien de multiplications et d'additions faut-il pour tourner un vecteur par une matrice de rotation, comptées en exécutant le code ? (La leçon « Coût : mémoire et opérations » a les tableaux.) multiplications"
-  - spinbutton "multiplications": "0"
-  - text: additions
-  - spinbutton "additions": "0"
-  - button "Vérifier"
-  - button "Montrez-moi"
-  - button "D'autres nombres pour celui-ci"
+- region "Commandes":
+  - heading "Quaternion Playground" [level=1]
+  - text: Langue
+  - button "Langue Français": Français
+  - button "Aide"
+  - checkbox "Grand texte"
+  - heading "Leçons" [level=2]
+  - 'button "2D : nombres complexes unitaires"'
+  - button "Algèbre des quaternions"
+  - button "Rotation par un quaternion"
+  - 'button "Tout quaternion : q, Φ, N et similitudes"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Représentations, blocage de cardan"
+  - button "La 3-sphère des quaternions unitaires"
+  - 'button "Coût : mémoire et opérations"'
+  - 'button "Stabilité : dérive en f32"'
+  - button "Exercices" [pressed]
+  - heading "Exercices" [level=2]
+  - text: "Chaque exercice demande des nombres (les 1, i, j, k d'un quaternion ; un axe et un angle ; des angles ; des nombres d'opérations) ou un choix : répondez, appuyez sur Vérifier, et la page dit si c'est juste et, sinon, quelle erreur classique est votre réponse. Justes pour l'instant : 0 sur 12"
+  - 'button "Pour l''enseignant : composer une série" [expanded]'
+  - checkbox "produits de i, j, k" [checked]
+  - checkbox "un produit Q·Q′" [checked]
+  - checkbox "Q d'un axe et d'un angle" [checked]
+  - checkbox "R1 puis R2" [checked]
+  - checkbox "slerp à mi-chemin" [checked]
+  - checkbox "rejoindre le fantôme" [checked]
+  - checkbox "quelle image est R1 puis R2" [checked]
+  - checkbox "quel chemin est celui du slerp" [checked]
+  - checkbox "Q d'une matrice" [checked]
+  - checkbox "angles d'Euler, l'autre convention" [checked]
+  - checkbox "cette matrice est-elle une rotation ?" [checked]
+  - checkbox "nombres d'opérations" [checked]
+  - slider "exercices": "12"
+  - spinbutton "exercices": "12"
+  - text: exercices
+  - button "Nouveaux nombres"
+  - text: "Copier le lien (sous Partager) donne ces exercices avec ces nombres à chaque élève ; le Copier le lien d'un élève renvoie ses réponses et leurs vérifications. D'autres nombres pour celui-ci change un seul exercice : choisissez les nombres de chacun, puis copiez le lien."
+  - button "Réinitialiser (R)"
+  - button "Valeurs par défaut de la leçon"
+  - heading "Partager" [level=3]
+  - text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
+  - button "Copier le lien"
+  - button "Copier le code d'intégration"
+  - button "Image PNG"
+  - button "Vidéo WebM (4 s)"
+  - text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
+  - 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
+- main:
+  - text: Exercices Tapez chaque réponse avec trois décimales au plus ; Montrez-moi donne la réponse et les étapes.
+  - group "Exercice 1":
+    - text: 1. Tapez le produit ki. 1
+    - spinbutton "1": 0,00
+    - text: i
+    - spinbutton "i": 0,00
+    - text: j
+    - spinbutton "j": 0,00
+    - text: k
+    - spinbutton "k": 0,00
+    - button "Vérifier"
+    - button "Montrez-moi"
+    - button "D'autres nombres pour celui-ci"
+  - group "Exercice 2":
+    - text: "2. Q = 1 + 3i − j − k et Q′ = −2i − 2j − 3k : tapez Q·Q′. 1"
+    - spinbutton "1": 0,00
+    - text: i
+    - spinbutton "i": 0,00
+    - text: j
+    - spinbutton "j": 0,00
+    - text: k
+    - spinbutton "k": 0,00
+    - button "Vérifier"
+    - button "Montrez-moi"
+    - button "D'autres nombres pour celui-ci"
+  - group "Exercice 3":
+    - text: 3. Tapez le quaternion unitaire Q de la rotation de 120° autour de N = (+1,000 ; +0,000 ; +0,000). 1
+    - spinbutton "1": 0,00
+    - text: i
+    - spinbutton "i": 0,00
+    - text: j
+    - spinbutton "j": 0,00
+    - text: k
+    - spinbutton "k": 0,00
+    - button "Vérifier"
+    - button "Montrez-moi"
+    - button "D'autres nombres pour celui-ci"
+  - group "Exercice 4":
+    - text: "4. R1 tourne de 180° autour de (+1,000 ; +0,000 ; +0,000), puis R2 de 120° autour de (+0,000 ; +0,000 ; +1,000) : tapez le quaternion de R1 puis R2. 1"
+    - spinbutton "1": 0,00
+    - text: i
+    - spinbutton "i": 0,00
+    - text: j
+    - spinbutton "j": 0,00
+    - text: k
+    - spinbutton "k": 0,00
+    - button "Vérifier"
+    - button "Montrez-moi"
+    - button "D'autres nombres pour celui-ci"
+  - group "Exercice 5":
+    - text: "5. q0 tourne de 90° et q1 de 210°, autour du même N = (+0,000 ; +0,707 ; −0,707) : tapez slerp(q0, q1, 1/2). 1"
+    - spinbutton "1": 0,00
+    - text: i
+    - spinbutton "i": 0,00
+    - text: j
+    - spinbutton "j": 0,00
+    - text: k
+    - spinbutton "k": 0,00
+    - button "Vérifier"
+    - button "Montrez-moi"
+    - button "D'autres nombres pour celui-ci"
+  - group "Exercice 6":
+    - text: 6. Tapez un axe N et un angle 2Φ (en degrés) qui amènent l'avion sur son fantôme. Le fantôme a tourné autour de x, y, z ou d'une diagonale comme (1, 1, 0), d'un multiple de 15° ; faites glisser l'image pour le voir sous tous les angles.
+    - img "Vue 3D"
+    - text: "N : x"
+    - 'spinbutton "N : x"': 0,00
+    - text: "y"
+    - spinbutton "y": 0,00
+    - text: z
+    - spinbutton "z": 0,00
+    - text: 2Φ (°)
+    - spinbutton "2Φ (°)": "0"
+    - button "Vérifier"
+    - button "Montrez-moi"
+    - button "D'autres nombres pour celui-ci"
+  - group "Exercice 7":
+    - text: 7. R1 tourne de 60° autour de (+0,000 ; +1,000 ; +0,000), puis R2 de 90° autour de (+0,000 ; +0,000 ; +1,000). Quelle image montre R1 puis R2 ? (L'avion pâle est le départ commun.) A
+    - img "Vue 3D"
+    - text: B
+    - img "Vue 3D"
+    - text: C
+    - img "Vue 3D"
+    - radio "Image A"
+    - radio "Image B"
+    - radio "Image C"
+    - button "Vérifier"
+    - button "Montrez-moi"
+    - button "D'autres nombres pour celui-ci"
+  - group "Exercice 8":
+    - text: 8. Chaque image mène l'avion du fantôme pâle à l'avion plein ; les points marquent le nez à t = 0, 1/8, 2/8, …, 1. Quel chemin est celui du slerp ? A
+    - img "Vue 3D"
+    - text: B
+    - img "Vue 3D"
+    - text: C
+    - img "Vue 3D"
+    - radio "Image A"
+    - radio "Image B"
+    - radio "Image C"
+    - button "Vérifier"
+    - button "Montrez-moi"
+    - button "D'autres nombres pour celui-ci"
+  - group "Exercice 9":
+    - text: "9. R est la matrice de rotation ci-dessous : tapez son quaternion unitaire Q. [ −0,500 −0,866 0,000 ] [ 0,866 −0,500 0,000 ] [ 0,000 0,000 1,000 ] 1"
+    - spinbutton "1": 0,00
+    - text: i
+    - spinbutton "i": 0,00
+    - text: j
+    - spinbutton "j": 0,00
+    - text: k
+    - spinbutton "k": 0,00
+    - button "Vérifier"
+    - button "Montrez-moi"
+    - button "D'autres nombres pour celui-ci"
+  - group "Exercice 10":
+    - text: 10. L'avion tourne de −60° autour de l'axe fixe x, puis de 30° autour de l'axe fixe y, puis de 45° autour de l'axe fixe z. Tapez la même orientation comme trois rotations α, puis β, puis γ (en degrés) autour de son propre axe z, son nouvel axe y, son nouvel axe x.
+    - img "Vue 3D"
+    - text: α (°)
+    - spinbutton "α (°)": "0"
+    - text: β (°)
+    - spinbutton "β (°)": "0"
+    - text: γ (°)
+    - spinbutton "γ (°)": "0"
+    - button "Vérifier"
+    - button "Montrez-moi"
+    - button "D'autres nombres pour celui-ci"
+  - group "Exercice 11":
+    - text: 11. Cette matrice est-elle une rotation ? [ 1,500 0,000 0,000 ] [ 0,000 −0,707 −0,707 ] [ 0,000 0,707 −0,707 ]
+    - radio "Oui"
+    - radio "Non"
+    - button "Vérifier"
+    - button "Montrez-moi"
+    - button "D'autres nombres pour celui-ci"
+  - group "Exercice 12":
+    - text: "12. Combien de multiplications et d'additions faut-il pour tourner un vecteur par une matrice de rotation, comptées en exécutant le code ? (La leçon « Coût : mémoire et opérations » a les tableaux.) multiplications"
+    - spinbutton "multiplications": "0"
+    - text: additions
+    - spinbutton "additions": "0"
+    - button "Vérifier"
+    - button "Montrez-moi"
+    - button "D'autres nombres pour celui-ci"
 - status

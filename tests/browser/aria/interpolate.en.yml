@@ -1,88 +1,90 @@
-- heading "Quaternion Playground" [level=1]
-- text: Language
-- button "Language English": English
-- button "Help"
-- checkbox "Large text"
-- heading "Lessons" [level=2]
-- 'button "2D: unit complex numbers"'
-- button "Quaternion algebra"
-- button "Rotation by a quaternion"
-- 'button "Any quaternion: q, Φ, N and similarities"'
-- button "Composition Q2·Q1"
-- button "Interpolation" [pressed]
-- button "Representations, gimbal lock"
-- button "The 3-sphere of unit quaternions"
-- 'button "Cost: memory and operations"'
-- 'button "Stability: drift in f32"'
-- button "Exercises"
-- heading "Interpolation" [level=2]
-- text: From a start to an end orientation as t goes from 0 to 1. Slerp turns at constant speed along a great arc; nlerp and lerp follow the same arc at a varying speed; the Euler-angle and matrix lerps take other paths.
-- button "Two orientations" [pressed]
-- button "Keyframes (squad)"
-- button "Play"
-- button "<"
-- button ">"
-- checkbox "Loop" [checked]
-- slider "t": "0"
-- spinbutton "t": "0.000"
-- text: t
-- slider "Speed": "0.0500000007450581"
-- spinbutton "Speed": "0.25"
-- text: Speed Presets
-- button "Presets Choose…": Choose…
-- text: Start q0
-- 'slider "Axis direction: drag the point on the ball"': "50"
-- text: Axis N x
-- spinbutton "Axis N x": "1.00"
-- text: "y"
-- spinbutton "Axis N y": "0.00"
-- text: z
-- spinbutton "Axis N z": "0.00"
-- slider "Angle": "-60"
-- spinbutton "Angle": −60°
-- text: Angle End q1
-- 'slider "Axis direction: drag the point on the ball"': "50"
-- text: Axis N x
-- spinbutton "Axis N x": "0.30"
-- text: "y"
-- spinbutton "Axis N y": "1.00"
-- text: z
-- spinbutton "Axis N z": "0.60"
-- slider "Angle": "140"
-- spinbutton "Angle": 140°
-- text: Angle
-- checkbox "Long path (use −q1)"
-- text: q0·q1 = +0.179
-- checkbox "Predict, then reveal"
-- checkbox "slerp" [checked]
-- checkbox "nlerp" [checked]
-- checkbox "lerp (not normalised)" [checked]
-- checkbox "Euler-angle lerp (ZYX)" [checked]
-- checkbox "matrix lerp" [checked]
-- checkbox "Overlay in one view"
-- text: "slerp: det = 1.000, ‖RᵀR − I‖ = 0.000 nlerp: det = 1.000, ‖RᵀR − I‖ = 0.000 lerp (not normalised): det = 1.000, ‖RᵀR − I‖ = 0.000 Euler-angle lerp (ZYX): det = 1.000, ‖RᵀR − I‖ = 0.000 matrix lerp: det = 1.000, ‖RᵀR − I‖ = 0.000 Angle travelled from q0 against t"
-- img "Angle travelled from q0 against t"
-- text: Angular speed (° per unit of t) against t
-- img "Angular speed (° per unit of t) against t"
-- text: "Above the top of the plot: matrix lerp, up to 629° per unit of t."
-- button "Reset (R)"
-- button "Lesson defaults"
-- heading "Share" [level=3]
-- text: "The link holds the whole state: lesson, rotations, t, camera, language."
-- button "Copy link"
-- button "Copy embed code"
-- button "Save PNG"
-- button "Record WebM (4 s)"
-- text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
-- 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
-- text: slerp
-- img "3D viewport"
-- text: nlerp
-- img "3D viewport"
-- text: lerp (not normalised)
-- img "3D viewport"
-- text: Euler-angle lerp (ZYX)
-- img "3D viewport"
-- text: matrix lerp
-- img "3D viewport"
+- region "Controls":
+  - heading "Quaternion Playground" [level=1]
+  - text: Language
+  - button "Language English": English
+  - button "Help"
+  - checkbox "Large text"
+  - heading "Lessons" [level=2]
+  - 'button "2D: unit complex numbers"'
+  - button "Quaternion algebra"
+  - button "Rotation by a quaternion"
+  - 'button "Any quaternion: q, Φ, N and similarities"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation" [pressed]
+  - button "Representations, gimbal lock"
+  - button "The 3-sphere of unit quaternions"
+  - 'button "Cost: memory and operations"'
+  - 'button "Stability: drift in f32"'
+  - button "Exercises"
+  - heading "Interpolation" [level=2]
+  - text: From a start to an end orientation as t goes from 0 to 1. Slerp turns at constant speed along a great arc; nlerp and lerp follow the same arc at a varying speed; the Euler-angle and matrix lerps take other paths.
+  - button "Two orientations" [pressed]
+  - button "Keyframes (squad)"
+  - button "Play"
+  - button "<"
+  - button ">"
+  - checkbox "Loop" [checked]
+  - slider "t": "0"
+  - spinbutton "t": "0.000"
+  - text: t
+  - slider "Speed": "0.0500000007450581"
+  - spinbutton "Speed": "0.25"
+  - text: Speed Presets
+  - button "Presets Choose…": Choose…
+  - text: Start q0
+  - 'slider "Axis direction: drag the point on the ball"': "50"
+  - text: Axis N x
+  - spinbutton "Axis N x": "1.00"
+  - text: "y"
+  - spinbutton "Axis N y": "0.00"
+  - text: z
+  - spinbutton "Axis N z": "0.00"
+  - slider "Angle": "-60"
+  - spinbutton "Angle": −60°
+  - text: Angle End q1
+  - 'slider "Axis direction: drag the point on the ball"': "50"
+  - text: Axis N x
+  - spinbutton "Axis N x": "0.30"
+  - text: "y"
+  - spinbutton "Axis N y": "1.00"
+  - text: z
+  - spinbutton "Axis N z": "0.60"
+  - slider "Angle": "140"
+  - spinbutton "Angle": 140°
+  - text: Angle
+  - checkbox "Long path (use −q1)"
+  - text: q0·q1 = +0.179
+  - checkbox "Predict, then reveal"
+  - checkbox "slerp" [checked]
+  - checkbox "nlerp" [checked]
+  - checkbox "lerp (not normalised)" [checked]
+  - checkbox "Euler-angle lerp (ZYX)" [checked]
+  - checkbox "matrix lerp" [checked]
+  - checkbox "Overlay in one view"
+  - text: "slerp: det = 1.000, ‖RᵀR − I‖ = 0.000 nlerp: det = 1.000, ‖RᵀR − I‖ = 0.000 lerp (not normalised): det = 1.000, ‖RᵀR − I‖ = 0.000 Euler-angle lerp (ZYX): det = 1.000, ‖RᵀR − I‖ = 0.000 matrix lerp: det = 1.000, ‖RᵀR − I‖ = 0.000 Angle travelled from q0 against t"
+  - img "Angle travelled from q0 against t"
+  - text: Angular speed (° per unit of t) against t
+  - img "Angular speed (° per unit of t) against t"
+  - text: "Above the top of the plot: matrix lerp, up to 629° per unit of t."
+  - button "Reset (R)"
+  - button "Lesson defaults"
+  - heading "Share" [level=3]
+  - text: "The link holds the whole state: lesson, rotations, t, camera, language."
+  - button "Copy link"
+  - button "Copy embed code"
+  - button "Save PNG"
+  - button "Record WebM (4 s)"
+  - text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
+  - 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
+- main:
+  - text: slerp
+  - img "3D viewport"
+  - text: nlerp
+  - img "3D viewport"
+  - text: lerp (not normalised)
+  - img "3D viewport"
+  - text: Euler-angle lerp (ZYX)
+  - img "3D viewport"
+  - text: matrix lerp
+  - img "3D viewport"
 - status

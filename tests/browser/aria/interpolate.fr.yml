@@ -1,88 +1,90 @@
-- heading "Quaternion Playground" [level=1]
-- text: Langue
-- button "Langue Français": Français
-- button "Aide"
-- checkbox "Grand texte"
-- heading "Leçons" [level=2]
-- 'button "2D : nombres complexes unitaires"'
-- button "Algèbre des quaternions"
-- button "Rotation par un quaternion"
-- 'button "Tout quaternion : q, Φ, N et similitudes"'
-- button "Composition Q2·Q1"
-- button "Interpolation" [pressed]
-- button "Représentations, blocage de cardan"
-- button "La 3-sphère des quaternions unitaires"
-- 'button "Coût : mémoire et opérations"'
-- 'button "Stabilité : dérive en f32"'
-- button "Exercices"
-- heading "Interpolation" [level=2]
-- text: D'une orientation de départ à une orientation d'arrivée quand t va de 0 à 1. Le slerp tourne à vitesse constante le long d'un grand arc ; nlerp et lerp suivent le même arc à vitesse variable ; les lerps des angles d'Euler et des matrices prennent d'autres chemins.
-- button "Deux orientations" [pressed]
-- button "Images clés (squad)"
-- button "Lecture"
-- button "<"
-- button ">"
-- checkbox "Boucle" [checked]
-- slider "t": "0"
-- spinbutton "t": 0,000
-- text: t
-- slider "Vitesse": "0.0500000007450581"
-- spinbutton "Vitesse": 0,25
-- text: Vitesse Préréglages
-- button "Préréglages Choisir…": Choisir…
-- text: Départ q0
-- 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
-- text: Axe N x
-- spinbutton "Axe N x": 1,00
-- text: "y"
-- spinbutton "Axe N y": 0,00
-- text: z
-- spinbutton "Axe N z": 0,00
-- slider "Angle": "-60"
-- spinbutton "Angle": −60°
-- text: Angle Arrivée q1
-- 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
-- text: Axe N x
-- spinbutton "Axe N x": 0,30
-- text: "y"
-- spinbutton "Axe N y": 1,00
-- text: z
-- spinbutton "Axe N z": 0,60
-- slider "Angle": "140"
-- spinbutton "Angle": 140°
-- text: Angle
-- checkbox "Chemin long (utiliser −q1)"
-- text: q0·q1 = +0,179
-- checkbox "Prédire, puis révéler"
-- checkbox "slerp" [checked]
-- checkbox "nlerp" [checked]
-- checkbox "lerp (non normalisé)" [checked]
-- checkbox "lerp des angles d'Euler (ZYX)" [checked]
-- checkbox "lerp des matrices" [checked]
-- checkbox "Superposer dans une seule vue"
-- text: "slerp : det = 1,000, ‖RᵀR − I‖ = 0,000 nlerp : det = 1,000, ‖RᵀR − I‖ = 0,000 lerp (non normalisé) : det = 1,000, ‖RᵀR − I‖ = 0,000 lerp des angles d'Euler (ZYX) : det = 1,000, ‖RᵀR − I‖ = 0,000 lerp des matrices : det = 1,000, ‖RᵀR − I‖ = 0,000 Angle parcouru depuis q0 en fonction de t"
-- img "Angle parcouru depuis q0 en fonction de t"
-- text: Vitesse angulaire (° par unité de t) en fonction de t
-- img "Vitesse angulaire (° par unité de t) en fonction de t"
-- text: "Au-dessus du graphique : lerp des matrices, jusqu'à 629° par unité de t."
-- button "Réinitialiser (R)"
-- button "Valeurs par défaut de la leçon"
-- heading "Partager" [level=3]
-- text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
-- button "Copier le lien"
-- button "Copier le code d'intégration"
-- button "Image PNG"
-- button "Vidéo WebM (4 s)"
-- text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
-- 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
-- text: slerp
-- img "Vue 3D"
-- text: nlerp
-- img "Vue 3D"
-- text: lerp (non normalisé)
-- img "Vue 3D"
-- text: lerp des angles d'Euler (ZYX)
-- img "Vue 3D"
-- text: lerp des matrices
-- img "Vue 3D"
+- region "Commandes":
+  - heading "Quaternion Playground" [level=1]
+  - text: Langue
+  - button "Langue Français": Français
+  - button "Aide"
+  - checkbox "Grand texte"
+  - heading "Leçons" [level=2]
+  - 'button "2D : nombres complexes unitaires"'
+  - button "Algèbre des quaternions"
+  - button "Rotation par un quaternion"
+  - 'button "Tout quaternion : q, Φ, N et similitudes"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation" [pressed]
+  - button "Représentations, blocage de cardan"
+  - button "La 3-sphère des quaternions unitaires"
+  - 'button "Coût : mémoire et opérations"'
+  - 'button "Stabilité : dérive en f32"'
+  - button "Exercices"
+  - heading "Interpolation" [level=2]
+  - text: D'une orientation de départ à une orientation d'arrivée quand t va de 0 à 1. Le slerp tourne à vitesse constante le long d'un grand arc ; nlerp et lerp suivent le même arc à vitesse variable ; les lerps des angles d'Euler et des matrices prennent d'autres chemins.
+  - button "Deux orientations" [pressed]
+  - button "Images clés (squad)"
+  - button "Lecture"
+  - button "<"
+  - button ">"
+  - checkbox "Boucle" [checked]
+  - slider "t": "0"
+  - spinbutton "t": 0,000
+  - text: t
+  - slider "Vitesse": "0.0500000007450581"
+  - spinbutton "Vitesse": 0,25
+  - text: Vitesse Préréglages
+  - button "Préréglages Choisir…": Choisir…
+  - text: Départ q0
+  - 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
+  - text: Axe N x
+  - spinbutton "Axe N x": 1,00
+  - text: "y"
+  - spinbutton "Axe N y": 0,00
+  - text: z
+  - spinbutton "Axe N z": 0,00
+  - slider "Angle": "-60"
+  - spinbutton "Angle": −60°
+  - text: Angle Arrivée q1
+  - 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
+  - text: Axe N x
+  - spinbutton "Axe N x": 0,30
+  - text: "y"
+  - spinbutton "Axe N y": 1,00
+  - text: z
+  - spinbutton "Axe N z": 0,60
+  - slider "Angle": "140"
+  - spinbutton "Angle": 140°
+  - text: Angle
+  - checkbox "Chemin long (utiliser −q1)"
+  - text: q0·q1 = +0,179
+  - checkbox "Prédire, puis révéler"
+  - checkbox "slerp" [checked]
+  - checkbox "nlerp" [checked]
+  - checkbox "lerp (non normalisé)" [checked]
+  - checkbox "lerp des angles d'Euler (ZYX)" [checked]
+  - checkbox "lerp des matrices" [checked]
+  - checkbox "Superposer dans une seule vue"
+  - text: "slerp : det = 1,000, ‖RᵀR − I‖ = 0,000 nlerp : det = 1,000, ‖RᵀR − I‖ = 0,000 lerp (non normalisé) : det = 1,000, ‖RᵀR − I‖ = 0,000 lerp des angles d'Euler (ZYX) : det = 1,000, ‖RᵀR − I‖ = 0,000 lerp des matrices : det = 1,000, ‖RᵀR − I‖ = 0,000 Angle parcouru depuis q0 en fonction de t"
+  - img "Angle parcouru depuis q0 en fonction de t"
+  - text: Vitesse angulaire (° par unité de t) en fonction de t
+  - img "Vitesse angulaire (° par unité de t) en fonction de t"
+  - text: "Au-dessus du graphique : lerp des matrices, jusqu'à 629° par unité de t."
+  - button "Réinitialiser (R)"
+  - button "Valeurs par défaut de la leçon"
+  - heading "Partager" [level=3]
+  - text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
+  - button "Copier le lien"
+  - button "Copier le code d'intégration"
+  - button "Image PNG"
+  - button "Vidéo WebM (4 s)"
+  - text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
+  - 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
+- main:
+  - text: slerp
+  - img "Vue 3D"
+  - text: nlerp
+  - img "Vue 3D"
+  - text: lerp (non normalisé)
+  - img "Vue 3D"
+  - text: lerp des angles d'Euler (ZYX)
+  - img "Vue 3D"
+  - text: lerp des matrices
+  - img "Vue 3D"
 - status

@@ -1,49 +1,51 @@
-- heading "Quaternion Playground" [level=1]
-- text: Language
-- button "Language English": English
-- button "Help"
-- checkbox "Large text"
-- heading "Lessons" [level=2]
-- 'button "2D: unit complex numbers"'
-- button "Quaternion algebra"
-- button "Rotation by a quaternion"
-- 'button "Any quaternion: q, Φ, N and similarities" [pressed]'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Representations, gimbal lock"
-- button "The 3-sphere of unit quaternions"
-- 'button "Cost: memory and operations"'
-- 'button "Stability: drift in f32"'
-- button "Exercises"
-- 'heading "Any quaternion: q, Φ, N and similarities" [level=2]'
-- text: Any quaternion Q = a + V of norm q has an angle Φ with a/q = cos Φ and ‖V‖/q = sin Φ, and then Q = q(cos Φ + sin Φ N). Type any Q, unit or not. Q = a + V = a + xi + yj + zk a
-- spinbutton "a": "0.50"
-- text: i
-- spinbutton "i": "0.00"
-- text: j
-- spinbutton "j": "0.00"
-- text: k
-- spinbutton "k": "0.50"
-- text: "q = ‖Q‖ = 0.7071 Φ = 45.00°: cos Φ = a/q = +0.7071, sin Φ = ‖V‖/q = 0.7071 N = V/‖V‖ = V/(q sin Φ) = (+0.000, +0.000, +1.000) The slide writes N = V/q = (+0.000, +0.000, +0.707): its length is sin Φ = 0.7071, so it is a unit vector only when Φ = 90°. The unit axis is V/‖V‖ = V/(q sin Φ). q(cos Φ + sin Φ N) = (+0.5000, +0.0000, +0.0000, +0.5000) The vector U x"
-- spinbutton "x": "1.30"
-- text: "y"
-- spinbutton "y": "0.00"
-- text: z
-- spinbutton "z": "0.60"
-- 'radio "U′ = Q(0+U)Q*: a similarity, turning by 2Φ about N and scaling by q²" [checked]'
-- 'radio "U′ = Q(0+U)Q⁻¹: the rotation by 2Φ about N alone"'
-- text: Q(0+U)Q* = (+0.000, +0.650, +0.300), ‖·‖ = 0.7159 = q²‖U‖ = 0.5000 × 1.4318 Q(0+U)Q⁻¹ = (+0.000, +1.300, +0.600), ‖·‖ = ‖U‖ = 1.4318
-- button "Legend" [expanded]
-- text: "World axes: x red, y green, z blue Yellow arrow: the rotation axis N White: U; cyan: U′ and the arc U turns along; magenta: the scaling by q²; faint aeroplane: the rotation alone."
-- button "Reset (R)"
-- button "Lesson defaults"
-- heading "Share" [level=3]
-- text: "The link holds the whole state: lesson, rotations, t, camera, language."
-- button "Copy link"
-- button "Copy embed code"
-- button "Save PNG"
-- button "Record WebM (4 s)"
-- text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
-- 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
-- img "3D viewport"
+- region "Controls":
+  - heading "Quaternion Playground" [level=1]
+  - text: Language
+  - button "Language English": English
+  - button "Help"
+  - checkbox "Large text"
+  - heading "Lessons" [level=2]
+  - 'button "2D: unit complex numbers"'
+  - button "Quaternion algebra"
+  - button "Rotation by a quaternion"
+  - 'button "Any quaternion: q, Φ, N and similarities" [pressed]'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Representations, gimbal lock"
+  - button "The 3-sphere of unit quaternions"
+  - 'button "Cost: memory and operations"'
+  - 'button "Stability: drift in f32"'
+  - button "Exercises"
+  - 'heading "Any quaternion: q, Φ, N and similarities" [level=2]'
+  - text: Any quaternion Q = a + V of norm q has an angle Φ with a/q = cos Φ and ‖V‖/q = sin Φ, and then Q = q(cos Φ + sin Φ N). Type any Q, unit or not. Q = a + V = a + xi + yj + zk a
+  - spinbutton "a": "0.50"
+  - text: i
+  - spinbutton "i": "0.00"
+  - text: j
+  - spinbutton "j": "0.00"
+  - text: k
+  - spinbutton "k": "0.50"
+  - text: "q = ‖Q‖ = 0.7071 Φ = 45.00°: cos Φ = a/q = +0.7071, sin Φ = ‖V‖/q = 0.7071 N = V/‖V‖ = V/(q sin Φ) = (+0.000, +0.000, +1.000) The slide writes N = V/q = (+0.000, +0.000, +0.707): its length is sin Φ = 0.7071, so it is a unit vector only when Φ = 90°. The unit axis is V/‖V‖ = V/(q sin Φ). q(cos Φ + sin Φ N) = (+0.5000, +0.0000, +0.0000, +0.5000) The vector U x"
+  - spinbutton "x": "1.30"
+  - text: "y"
+  - spinbutton "y": "0.00"
+  - text: z
+  - spinbutton "z": "0.60"
+  - 'radio "U′ = Q(0+U)Q*: a similarity, turning by 2Φ about N and scaling by q²" [checked]'
+  - 'radio "U′ = Q(0+U)Q⁻¹: the rotation by 2Φ about N alone"'
+  - text: Q(0+U)Q* = (+0.000, +0.650, +0.300), ‖·‖ = 0.7159 = q²‖U‖ = 0.5000 × 1.4318 Q(0+U)Q⁻¹ = (+0.000, +1.300, +0.600), ‖·‖ = ‖U‖ = 1.4318
+  - button "Legend" [expanded]
+  - text: "World axes: x red, y green, z blue Yellow arrow: the rotation axis N White: U; cyan: U′ and the arc U turns along; magenta: the scaling by q²; faint aeroplane: the rotation alone."
+  - button "Reset (R)"
+  - button "Lesson defaults"
+  - heading "Share" [level=3]
+  - text: "The link holds the whole state: lesson, rotations, t, camera, language."
+  - button "Copy link"
+  - button "Copy embed code"
+  - button "Save PNG"
+  - button "Record WebM (4 s)"
+  - text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
+  - 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
+- main:
+  - img "3D viewport"
 - status

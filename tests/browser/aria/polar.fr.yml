@@ -1,49 +1,51 @@
-- heading "Quaternion Playground" [level=1]
-- text: Langue
-- button "Langue Français": Français
-- button "Aide"
-- checkbox "Grand texte"
-- heading "Leçons" [level=2]
-- 'button "2D : nombres complexes unitaires"'
-- button "Algèbre des quaternions"
-- button "Rotation par un quaternion"
-- 'button "Tout quaternion : q, Φ, N et similitudes" [pressed]'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Représentations, blocage de cardan"
-- button "La 3-sphère des quaternions unitaires"
-- 'button "Coût : mémoire et opérations"'
-- 'button "Stabilité : dérive en f32"'
-- button "Exercices"
-- 'heading "Tout quaternion : q, Φ, N et similitudes" [level=2]'
-- text: Tout quaternion Q = a + V de norme q a un angle Φ tel que a/q = cos Φ et ‖V‖/q = sin Φ, et alors Q = q(cos Φ + sin Φ N). Tapez n'importe quel Q, unitaire ou non. Q = a + V = a + xi + yj + zk a
-- spinbutton "a": 0,50
-- text: i
-- spinbutton "i": 0,00
-- text: j
-- spinbutton "j": 0,00
-- text: k
-- spinbutton "k": 0,50
-- text: "q = ‖Q‖ = 0,7071 Φ = 45,00° : cos Φ = a/q = +0,7071 ; sin Φ = ‖V‖/q = 0,7071 N = V/‖V‖ = V/(q sin Φ) = (+0,000 ; +0,000 ; +1,000) La diapositive écrit N = V/q = (+0,000 ; +0,000 ; +0,707) : sa longueur est sin Φ = 0,7071, il n'est donc unitaire que si Φ = 90°. L'axe unitaire est V/‖V‖ = V/(q sin Φ). q(cos Φ + sin Φ N) = (+0,5000 ; +0,0000 ; +0,0000 ; +0,5000) Le vecteur U x"
-- spinbutton "x": 1,30
-- text: "y"
-- spinbutton "y": 0,00
-- text: z
-- spinbutton "z": 0,60
-- 'radio "U′ = Q(0+U)Q* : une similitude, qui tourne de 2Φ autour de N et multiplie les longueurs par q²" [checked]'
-- 'radio "U′ = Q(0+U)Q⁻¹ : la rotation de 2Φ autour de N seule"'
-- text: Q(0+U)Q* = (+0,000 ; +0,650 ; +0,300), ‖·‖ = 0,7159 = q²‖U‖ = 0,5000 × 1,4318 Q(0+U)Q⁻¹ = (+0,000 ; +1,300 ; +0,600), ‖·‖ = ‖U‖ = 1,4318
-- button "Légende" [expanded]
-- text: "Axes du monde : x rouge, y vert, z bleu Flèche jaune : l'axe de rotation N Blanc : U ; cyan : U′ et l'arc que parcourt U ; magenta : la mise à l'échelle par q² ; avion pâle : la rotation seule."
-- button "Réinitialiser (R)"
-- button "Valeurs par défaut de la leçon"
-- heading "Partager" [level=3]
-- text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
-- button "Copier le lien"
-- button "Copier le code d'intégration"
-- button "Image PNG"
-- button "Vidéo WebM (4 s)"
-- text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
-- 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
-- img "Vue 3D"
+- region "Commandes":
+  - heading "Quaternion Playground" [level=1]
+  - text: Langue
+  - button "Langue Français": Français
+  - button "Aide"
+  - checkbox "Grand texte"
+  - heading "Leçons" [level=2]
+  - 'button "2D : nombres complexes unitaires"'
+  - button "Algèbre des quaternions"
+  - button "Rotation par un quaternion"
+  - 'button "Tout quaternion : q, Φ, N et similitudes" [pressed]'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Représentations, blocage de cardan"
+  - button "La 3-sphère des quaternions unitaires"
+  - 'button "Coût : mémoire et opérations"'
+  - 'button "Stabilité : dérive en f32"'
+  - button "Exercices"
+  - 'heading "Tout quaternion : q, Φ, N et similitudes" [level=2]'
+  - text: Tout quaternion Q = a + V de norme q a un angle Φ tel que a/q = cos Φ et ‖V‖/q = sin Φ, et alors Q = q(cos Φ + sin Φ N). Tapez n'importe quel Q, unitaire ou non. Q = a + V = a + xi + yj + zk a
+  - spinbutton "a": 0,50
+  - text: i
+  - spinbutton "i": 0,00
+  - text: j
+  - spinbutton "j": 0,00
+  - text: k
+  - spinbutton "k": 0,50
+  - text: "q = ‖Q‖ = 0,7071 Φ = 45,00° : cos Φ = a/q = +0,7071 ; sin Φ = ‖V‖/q = 0,7071 N = V/‖V‖ = V/(q sin Φ) = (+0,000 ; +0,000 ; +1,000) La diapositive écrit N = V/q = (+0,000 ; +0,000 ; +0,707) : sa longueur est sin Φ = 0,7071, il n'est donc unitaire que si Φ = 90°. L'axe unitaire est V/‖V‖ = V/(q sin Φ). q(cos Φ + sin Φ N) = (+0,5000 ; +0,0000 ; +0,0000 ; +0,5000) Le vecteur U x"
+  - spinbutton "x": 1,30
+  - text: "y"
+  - spinbutton "y": 0,00
+  - text: z
+  - spinbutton "z": 0,60
+  - 'radio "U′ = Q(0+U)Q* : une similitude, qui tourne de 2Φ autour de N et multiplie les longueurs par q²" [checked]'
+  - 'radio "U′ = Q(0+U)Q⁻¹ : la rotation de 2Φ autour de N seule"'
+  - text: Q(0+U)Q* = (+0,000 ; +0,650 ; +0,300), ‖·‖ = 0,7159 = q²‖U‖ = 0,5000 × 1,4318 Q(0+U)Q⁻¹ = (+0,000 ; +1,300 ; +0,600), ‖·‖ = ‖U‖ = 1,4318
+  - button "Légende" [expanded]
+  - text: "Axes du monde : x rouge, y vert, z bleu Flèche jaune : l'axe de rotation N Blanc : U ; cyan : U′ et l'arc que parcourt U ; magenta : la mise à l'échelle par q² ; avion pâle : la rotation seule."
+  - button "Réinitialiser (R)"
+  - button "Valeurs par défaut de la leçon"
+  - heading "Partager" [level=3]
+  - text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
+  - button "Copier le lien"
+  - button "Copier le code d'intégration"
+  - button "Image PNG"
+  - button "Vidéo WebM (4 s)"
+  - text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
+  - 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
+- main:
+  - img "Vue 3D"
 - status

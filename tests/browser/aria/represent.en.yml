@@ -1,124 +1,126 @@
-- heading "Quaternion Playground" [level=1]
-- text: Language
-- button "Language English": English
-- button "Help"
-- checkbox "Large text"
-- heading "Lessons" [level=2]
-- 'button "2D: unit complex numbers"'
-- button "Quaternion algebra"
-- button "Rotation by a quaternion"
-- 'button "Any quaternion: q, Φ, N and similarities"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Representations, gimbal lock" [pressed]
-- button "The 3-sphere of unit quaternions"
-- 'button "Cost: memory and operations"'
-- 'button "Stability: drift in f32"'
-- button "Exercises"
-- heading "Representations, gimbal lock" [level=2]
-- text: "One rotation, written in every representation of the lecture's memory table. Edit any of them: the others and the aeroplane follow."
-- radio "degrees" [checked]
-- radio "radians"
-- text: Quaternion Q = cos Φ + sin Φ N
-- checkbox "order x, y, z, w (scalar last)"
-- text: w x y z
-- textbox "w":
-  - /placeholder: ""
-  - text: "0.951549"
-- textbox "x":
-  - /placeholder: ""
-  - text: "0.038135"
-- textbox "y":
-  - /placeholder: ""
-  - text: "0.189308"
-- textbox "z":
-  - /placeholder: ""
-  - text: "0.239298"
-- text: Rotation matrix (9 numbers) row 1
-- textbox "row 1":
-  - /placeholder: ""
-  - text: "0.813798"
-- textbox "row 1":
-  - /placeholder: ""
-  - text: −0.44097
-- textbox "row 1":
-  - /placeholder: ""
-  - text: "0.378522"
-- text: row 2
-- textbox "row 2":
-  - /placeholder: ""
-  - text: "0.469846"
-- textbox "row 2":
-  - /placeholder: ""
-  - text: "0.882564"
-- textbox "row 2":
-  - /placeholder: ""
-  - text: "0.018028"
-- text: row 3
-- textbox "row 3":
-  - /placeholder: ""
-  - text: −0.34202
-- textbox "row 3":
-  - /placeholder: ""
-  - text: "0.163176"
-- textbox "row 3":
-  - /placeholder: ""
-  - text: "0.925417"
-- text: Axis and angle (4 numbers) x y z
-- textbox "x":
-  - /placeholder: ""
-  - text: "0.124015"
-- textbox "y":
-  - /placeholder: ""
-  - text: "0.615638"
-- textbox "z":
-  - /placeholder: ""
-  - text: "0.778209"
-- text: Angle
-- textbox "Angle":
-  - /placeholder: ""
-  - text: "35.817101"
-- text: ° Rotation vector angle·N (3 numbers) x y z
-- textbox "x":
-  - /placeholder: ""
-  - text: "4.441873"
-- textbox "y":
-  - /placeholder: ""
-  - text: "22.050371"
-- textbox "z":
-  - /placeholder: ""
-  - text: "27.873207"
-- text: Euler angles (3 numbers) Convention
-- button "Convention ZYX": ZYX
-- text: "intrinsic: about the moving (body) axes 1st, about Z (moving axis)"
-- textbox "1st, about Z (moving axis)":
-  - /placeholder: ""
-  - text: "30"
-- text: 2nd, about Y (moving axis)
-- textbox "2nd, about Y (moving axis)":
-  - /placeholder: ""
-  - text: "20"
-- text: 3rd, about X (moving axis)
-- textbox "3rd, about X (moving axis)":
-  - /placeholder: ""
-  - text: "10"
-- text: "The three rings are the gimbals of this convention, coloured in the order they turn (1st orange, 2nd pink, 3rd teal): the first carries the second, which carries the third."
-- button "Show gimbal lock"
-- text: Copy as code Library
-- button "Library glam (Rust)": glam (Rust)
-- button "Copy code"
-- textbox "Copy as code":
-  - /placeholder: ""
-  - text: // scalar lastlet q = glam::Quat::from_xyzw(0.038134576, 0.189307857, 0.239298338, 0.951548525);
-- button "Reset (R)"
-- button "Lesson defaults"
-- heading "Share" [level=3]
-- text: "The link holds the whole state: lesson, rotations, t, camera, language."
-- button "Copy link"
-- button "Copy embed code"
-- button "Save PNG"
-- button "Record WebM (4 s)"
-- text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
-- 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
-- img "3D viewport"
+- region "Controls":
+  - heading "Quaternion Playground" [level=1]
+  - text: Language
+  - button "Language English": English
+  - button "Help"
+  - checkbox "Large text"
+  - heading "Lessons" [level=2]
+  - 'button "2D: unit complex numbers"'
+  - button "Quaternion algebra"
+  - button "Rotation by a quaternion"
+  - 'button "Any quaternion: q, Φ, N and similarities"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Representations, gimbal lock" [pressed]
+  - button "The 3-sphere of unit quaternions"
+  - 'button "Cost: memory and operations"'
+  - 'button "Stability: drift in f32"'
+  - button "Exercises"
+  - heading "Representations, gimbal lock" [level=2]
+  - text: "One rotation, written in every representation of the lecture's memory table. Edit any of them: the others and the aeroplane follow."
+  - radio "degrees" [checked]
+  - radio "radians"
+  - text: Quaternion Q = cos Φ + sin Φ N
+  - checkbox "order x, y, z, w (scalar last)"
+  - text: w x y z
+  - textbox "w":
+    - /placeholder: ""
+    - text: "0.951549"
+  - textbox "x":
+    - /placeholder: ""
+    - text: "0.038135"
+  - textbox "y":
+    - /placeholder: ""
+    - text: "0.189308"
+  - textbox "z":
+    - /placeholder: ""
+    - text: "0.239298"
+  - text: Rotation matrix (9 numbers) row 1
+  - textbox "row 1":
+    - /placeholder: ""
+    - text: "0.813798"
+  - textbox "row 1":
+    - /placeholder: ""
+    - text: −0.44097
+  - textbox "row 1":
+    - /placeholder: ""
+    - text: "0.378522"
+  - text: row 2
+  - textbox "row 2":
+    - /placeholder: ""
+    - text: "0.469846"
+  - textbox "row 2":
+    - /placeholder: ""
+    - text: "0.882564"
+  - textbox "row 2":
+    - /placeholder: ""
+    - text: "0.018028"
+  - text: row 3
+  - textbox "row 3":
+    - /placeholder: ""
+    - text: −0.34202
+  - textbox "row 3":
+    - /placeholder: ""
+    - text: "0.163176"
+  - textbox "row 3":
+    - /placeholder: ""
+    - text: "0.925417"
+  - text: Axis and angle (4 numbers) x y z
+  - textbox "x":
+    - /placeholder: ""
+    - text: "0.124015"
+  - textbox "y":
+    - /placeholder: ""
+    - text: "0.615638"
+  - textbox "z":
+    - /placeholder: ""
+    - text: "0.778209"
+  - text: Angle
+  - textbox "Angle":
+    - /placeholder: ""
+    - text: "35.817101"
+  - text: ° Rotation vector angle·N (3 numbers) x y z
+  - textbox "x":
+    - /placeholder: ""
+    - text: "4.441873"
+  - textbox "y":
+    - /placeholder: ""
+    - text: "22.050371"
+  - textbox "z":
+    - /placeholder: ""
+    - text: "27.873207"
+  - text: Euler angles (3 numbers) Convention
+  - button "Convention ZYX": ZYX
+  - text: "intrinsic: about the moving (body) axes 1st, about Z (moving axis)"
+  - textbox "1st, about Z (moving axis)":
+    - /placeholder: ""
+    - text: "30"
+  - text: 2nd, about Y (moving axis)
+  - textbox "2nd, about Y (moving axis)":
+    - /placeholder: ""
+    - text: "20"
+  - text: 3rd, about X (moving axis)
+  - textbox "3rd, about X (moving axis)":
+    - /placeholder: ""
+    - text: "10"
+  - text: "The three rings are the gimbals of this convention, coloured in the order they turn (1st orange, 2nd pink, 3rd teal): the first carries the second, which carries the third."
+  - button "Show gimbal lock"
+  - text: Copy as code Library
+  - button "Library glam (Rust)": glam (Rust)
+  - button "Copy code"
+  - textbox "Copy as code":
+    - /placeholder: ""
+    - text: // scalar lastlet q = glam::Quat::from_xyzw(0.038134576, 0.189307857, 0.239298338, 0.951548525);
+  - button "Reset (R)"
+  - button "Lesson defaults"
+  - heading "Share" [level=3]
+  - text: "The link holds the whole state: lesson, rotations, t, camera, language."
+  - button "Copy link"
+  - button "Copy embed code"
+  - button "Save PNG"
+  - button "Record WebM (4 s)"
+  - text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
+  - 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
+- main:
+  - img "3D viewport"
 - status

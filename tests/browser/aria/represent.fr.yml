@@ -1,124 +1,126 @@
-- heading "Quaternion Playground" [level=1]
-- text: Langue
-- button "Langue Français": Français
-- button "Aide"
-- checkbox "Grand texte"
-- heading "Leçons" [level=2]
-- 'button "2D : nombres complexes unitaires"'
-- button "Algèbre des quaternions"
-- button "Rotation par un quaternion"
-- 'button "Tout quaternion : q, Φ, N et similitudes"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Représentations, blocage de cardan" [pressed]
-- button "La 3-sphère des quaternions unitaires"
-- 'button "Coût : mémoire et opérations"'
-- 'button "Stabilité : dérive en f32"'
-- button "Exercices"
-- heading "Représentations, blocage de cardan" [level=2]
-- text: "Une rotation, écrite dans chaque représentation du tableau de coût mémoire du cours. Modifiez-en une : les autres et l'avion suivent."
-- radio "degrés" [checked]
-- radio "radians"
-- text: Quaternion Q = cos Φ + sin Φ N
-- checkbox "x, y, z, w (scalaire en dernier)"
-- text: w x y z
-- textbox "w":
-  - /placeholder: ""
-  - text: 0,951549
-- textbox "x":
-  - /placeholder: ""
-  - text: 0,038135
-- textbox "y":
-  - /placeholder: ""
-  - text: 0,189308
-- textbox "z":
-  - /placeholder: ""
-  - text: 0,239298
-- text: Matrice de rotation (9 nombres) ligne 1
-- textbox "ligne 1":
-  - /placeholder: ""
-  - text: 0,813798
-- textbox "ligne 1":
-  - /placeholder: ""
-  - text: −0,44097
-- textbox "ligne 1":
-  - /placeholder: ""
-  - text: 0,378522
-- text: ligne 2
-- textbox "ligne 2":
-  - /placeholder: ""
-  - text: 0,469846
-- textbox "ligne 2":
-  - /placeholder: ""
-  - text: 0,882564
-- textbox "ligne 2":
-  - /placeholder: ""
-  - text: 0,018028
-- text: ligne 3
-- textbox "ligne 3":
-  - /placeholder: ""
-  - text: −0,34202
-- textbox "ligne 3":
-  - /placeholder: ""
-  - text: 0,163176
-- textbox "ligne 3":
-  - /placeholder: ""
-  - text: 0,925417
-- text: Axe et angle (4 nombres) x y z
-- textbox "x":
-  - /placeholder: ""
-  - text: 0,124015
-- textbox "y":
-  - /placeholder: ""
-  - text: 0,615638
-- textbox "z":
-  - /placeholder: ""
-  - text: 0,778209
-- text: Angle
-- textbox "Angle":
-  - /placeholder: ""
-  - text: 35,817101
-- text: ° Vecteur de rotation angle·N (3 nombres) x y z
-- textbox "x":
-  - /placeholder: ""
-  - text: 4,441873
-- textbox "y":
-  - /placeholder: ""
-  - text: 22,050371
-- textbox "z":
-  - /placeholder: ""
-  - text: 27,873207
-- text: Angles d'Euler (3 nombres) Convention
-- button "Convention ZYX": ZYX
-- text: "intrinsèque : autour des axes mobiles (de l'objet) 1re, autour de Z (axe mobile)"
-- textbox "1re, autour de Z (axe mobile)":
-  - /placeholder: ""
-  - text: "30"
-- text: 2e, autour de Y (axe mobile)
-- textbox "2e, autour de Y (axe mobile)":
-  - /placeholder: ""
-  - text: "20"
-- text: 3e, autour de X (axe mobile)
-- textbox "3e, autour de X (axe mobile)":
-  - /placeholder: ""
-  - text: "10"
-- text: "Les trois anneaux sont les cardans de cette convention, colorés dans l'ordre où ils tournent (1er orange, 2e rose, 3e turquoise) : le premier porte le deuxième, qui porte le troisième."
-- button "Montrer le blocage"
-- text: Copier en code Bibliothèque
-- button "Bibliothèque glam (Rust)": glam (Rust)
-- button "Copier le code"
-- textbox "Copier en code":
-  - /placeholder: ""
-  - text: // partie scalaire en dernierlet q = glam::Quat::from_xyzw(0.038134576, 0.189307857, 0.239298338, 0.951548525);
-- button "Réinitialiser (R)"
-- button "Valeurs par défaut de la leçon"
-- heading "Partager" [level=3]
-- text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
-- button "Copier le lien"
-- button "Copier le code d'intégration"
-- button "Image PNG"
-- button "Vidéo WebM (4 s)"
-- text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
-- 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
-- img "Vue 3D"
+- region "Commandes":
+  - heading "Quaternion Playground" [level=1]
+  - text: Langue
+  - button "Langue Français": Français
+  - button "Aide"
+  - checkbox "Grand texte"
+  - heading "Leçons" [level=2]
+  - 'button "2D : nombres complexes unitaires"'
+  - button "Algèbre des quaternions"
+  - button "Rotation par un quaternion"
+  - 'button "Tout quaternion : q, Φ, N et similitudes"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Représentations, blocage de cardan" [pressed]
+  - button "La 3-sphère des quaternions unitaires"
+  - 'button "Coût : mémoire et opérations"'
+  - 'button "Stabilité : dérive en f32"'
+  - button "Exercices"
+  - heading "Représentations, blocage de cardan" [level=2]
+  - text: "Une rotation, écrite dans chaque représentation du tableau de coût mémoire du cours. Modifiez-en une : les autres et l'avion suivent."
+  - radio "degrés" [checked]
+  - radio "radians"
+  - text: Quaternion Q = cos Φ + sin Φ N
+  - checkbox "x, y, z, w (scalaire en dernier)"
+  - text: w x y z
+  - textbox "w":
+    - /placeholder: ""
+    - text: 0,951549
+  - textbox "x":
+    - /placeholder: ""
+    - text: 0,038135
+  - textbox "y":
+    - /placeholder: ""
+    - text: 0,189308
+  - textbox "z":
+    - /placeholder: ""
+    - text: 0,239298
+  - text: Matrice de rotation (9 nombres) ligne 1
+  - textbox "ligne 1":
+    - /placeholder: ""
+    - text: 0,813798
+  - textbox "ligne 1":
+    - /placeholder: ""
+    - text: −0,44097
+  - textbox "ligne 1":
+    - /placeholder: ""
+    - text: 0,378522
+  - text: ligne 2
+  - textbox "ligne 2":
+    - /placeholder: ""
+    - text: 0,469846
+  - textbox "ligne 2":
+    - /placeholder: ""
+    - text: 0,882564
+  - textbox "ligne 2":
+    - /placeholder: ""
+    - text: 0,018028
+  - text: ligne 3
+  - textbox "ligne 3":
+    - /placeholder: ""
+    - text: −0,34202
+  - textbox "ligne 3":
+    - /placeholder: ""
+    - text: 0,163176
+  - textbox "ligne 3":
+    - /placeholder: ""
+    - text: 0,925417
+  - text: Axe et angle (4 nombres) x y z
+  - textbox "x":
+    - /placeholder: ""
+    - text: 0,124015
+  - textbox "y":
+    - /placeholder: ""
+    - text: 0,615638
+  - textbox "z":
+    - /placeholder: ""
+    - text: 0,778209
+  - text: Angle
+  - textbox "Angle":
+    - /placeholder: ""
+    - text: 35,817101
+  - text: ° Vecteur de rotation angle·N (3 nombres) x y z
+  - textbox "x":
+    - /placeholder: ""
+    - text: 4,441873
+  - textbox "y":
+    - /placeholder: ""
+    - text: 22,050371
+  - textbox "z":
+    - /placeholder: ""
+    - text: 27,873207
+  - text: Angles d'Euler (3 nombres) Convention
+  - button "Convention ZYX": ZYX
+  - text: "intrinsèque : autour des axes mobiles (de l'objet) 1re, autour de Z (axe mobile)"
+  - textbox "1re, autour de Z (axe mobile)":
+    - /placeholder: ""
+    - text: "30"
+  - text: 2e, autour de Y (axe mobile)
+  - textbox "2e, autour de Y (axe mobile)":
+    - /placeholder: ""
+    - text: "20"
+  - text: 3e, autour de X (axe mobile)
+  - textbox "3e, autour de X (axe mobile)":
+    - /placeholder: ""
+    - text: "10"
+  - text: "Les trois anneaux sont les cardans de cette convention, colorés dans l'ordre où ils tournent (1er orange, 2e rose, 3e turquoise) : le premier porte le deuxième, qui porte le troisième."
+  - button "Montrer le blocage"
+  - text: Copier en code Bibliothèque
+  - button "Bibliothèque glam (Rust)": glam (Rust)
+  - button "Copier le code"
+  - textbox "Copier en code":
+    - /placeholder: ""
+    - text: // partie scalaire en dernierlet q = glam::Quat::from_xyzw(0.038134576, 0.189307857, 0.239298338, 0.951548525);
+  - button "Réinitialiser (R)"
+  - button "Valeurs par défaut de la leçon"
+  - heading "Partager" [level=3]
+  - text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
+  - button "Copier le lien"
+  - button "Copier le code d'intégration"
+  - button "Image PNG"
+  - button "Vidéo WebM (4 s)"
+  - text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
+  - 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
+- main:
+  - img "Vue 3D"
 - status

@@ -1,50 +1,52 @@
-- heading "Quaternion Playground" [level=1]
-- text: Language
-- button "Language English": English
-- button "Help"
-- checkbox "Large text"
-- heading "Lessons" [level=2]
-- 'button "2D: unit complex numbers"'
-- button "Quaternion algebra"
-- button "Rotation by a quaternion" [pressed]
-- 'button "Any quaternion: q, Φ, N and similarities"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Representations, gimbal lock"
-- button "The 3-sphere of unit quaternions"
-- 'button "Cost: memory and operations"'
-- 'button "Stability: drift in f32"'
-- button "Exercises"
-- heading "Rotation by a quaternion" [level=2]
-- text: The unit quaternion cos Φ + sin Φ N turns space by the angle 2Φ about the axis N.
-- 'slider "Axis direction: drag the point on the ball"': "50"
-- text: Axis N x
-- spinbutton "Axis N x": "1.00"
-- text: "y"
-- spinbutton "Axis N y": "1.00"
-- text: z
-- spinbutton "Axis N z": "1.00"
-- slider "Rotation angle 2Φ": "40"
-- spinbutton "Rotation angle 2Φ": 40°
-- text: Rotation angle 2Φ Half angle Φ = 20.0°
-- checkbox "Show −Q (the same rotation)"
-- button "Play"
-- slider "Speed": "45"
-- spinbutton "Speed": 45°/s
-- text: Speed
-- checkbox "Predict, then reveal"
-- text: U = (+0.00, +1.30, +0.50), U′ = Q(0+U)Q* = (−0.157, +0.951, +1.006) Quaternion Q = cos Φ + sin Φ N w x y z +0.9397 +0.1975 +0.1975 +0.1975
-- button "Legend" [expanded]
-- text: "World axes: x red, y green, z blue Yellow arrow: the rotation axis N Aeroplane: nose orange, left wing red, right wing green, fin up White arrow: U; cyan: its image U′ and the arc it sweeps"
-- button "Reset (R)"
-- button "Lesson defaults"
-- heading "Share" [level=3]
-- text: "The link holds the whole state: lesson, rotations, t, camera, language."
-- button "Copy link"
-- button "Copy embed code"
-- button "Save PNG"
-- button "Record WebM (4 s)"
-- text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
-- 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
-- img "3D viewport"
+- region "Controls":
+  - heading "Quaternion Playground" [level=1]
+  - text: Language
+  - button "Language English": English
+  - button "Help"
+  - checkbox "Large text"
+  - heading "Lessons" [level=2]
+  - 'button "2D: unit complex numbers"'
+  - button "Quaternion algebra"
+  - button "Rotation by a quaternion" [pressed]
+  - 'button "Any quaternion: q, Φ, N and similarities"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Representations, gimbal lock"
+  - button "The 3-sphere of unit quaternions"
+  - 'button "Cost: memory and operations"'
+  - 'button "Stability: drift in f32"'
+  - button "Exercises"
+  - heading "Rotation by a quaternion" [level=2]
+  - text: The unit quaternion cos Φ + sin Φ N turns space by the angle 2Φ about the axis N.
+  - 'slider "Axis direction: drag the point on the ball"': "50"
+  - text: Axis N x
+  - spinbutton "Axis N x": "1.00"
+  - text: "y"
+  - spinbutton "Axis N y": "1.00"
+  - text: z
+  - spinbutton "Axis N z": "1.00"
+  - slider "Rotation angle 2Φ": "40"
+  - spinbutton "Rotation angle 2Φ": 40°
+  - text: Rotation angle 2Φ Half angle Φ = 20.0°
+  - checkbox "Show −Q (the same rotation)"
+  - button "Play"
+  - slider "Speed": "45"
+  - spinbutton "Speed": 45°/s
+  - text: Speed
+  - checkbox "Predict, then reveal"
+  - text: U = (+0.00, +1.30, +0.50), U′ = Q(0+U)Q* = (−0.157, +0.951, +1.006) Quaternion Q = cos Φ + sin Φ N w x y z +0.9397 +0.1975 +0.1975 +0.1975
+  - button "Legend" [expanded]
+  - text: "World axes: x red, y green, z blue Yellow arrow: the rotation axis N Aeroplane: nose orange, left wing red, right wing green, fin up White arrow: U; cyan: its image U′ and the arc it sweeps"
+  - button "Reset (R)"
+  - button "Lesson defaults"
+  - heading "Share" [level=3]
+  - text: "The link holds the whole state: lesson, rotations, t, camera, language."
+  - button "Copy link"
+  - button "Copy embed code"
+  - button "Save PNG"
+  - button "Record WebM (4 s)"
+  - text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
+  - 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
+- main:
+  - img "3D viewport"
 - status

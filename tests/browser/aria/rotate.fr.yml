@@ -1,50 +1,52 @@
-- heading "Quaternion Playground" [level=1]
-- text: Langue
-- button "Langue Français": Français
-- button "Aide"
-- checkbox "Grand texte"
-- heading "Leçons" [level=2]
-- 'button "2D : nombres complexes unitaires"'
-- button "Algèbre des quaternions"
-- button "Rotation par un quaternion" [pressed]
-- 'button "Tout quaternion : q, Φ, N et similitudes"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Représentations, blocage de cardan"
-- button "La 3-sphère des quaternions unitaires"
-- 'button "Coût : mémoire et opérations"'
-- 'button "Stabilité : dérive en f32"'
-- button "Exercices"
-- heading "Rotation par un quaternion" [level=2]
-- text: Le quaternion unitaire cos Φ + sin Φ N tourne l'espace de l'angle 2Φ autour de l'axe N.
-- 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
-- text: Axe N x
-- spinbutton "Axe N x": 1,00
-- text: "y"
-- spinbutton "Axe N y": 1,00
-- text: z
-- spinbutton "Axe N z": 1,00
-- slider "Angle de rotation 2Φ": "40"
-- spinbutton "Angle de rotation 2Φ": 40°
-- text: Angle de rotation 2Φ Demi-angle Φ = 20,0°
-- checkbox "Afficher −Q (la même rotation)"
-- button "Lecture"
-- slider "Vitesse": "45"
-- spinbutton "Vitesse": 45°/s
-- text: Vitesse
-- checkbox "Prédire, puis révéler"
-- text: U = (+0,00 ; +1,30 ; +0,50), U′ = Q(0+U)Q* = (−0,157 ; +0,951 ; +1,006) Quaternion Q = cos Φ + sin Φ N w x y z +0,9397 +0,1975 +0,1975 +0,1975
-- button "Légende" [expanded]
-- text: "Axes du monde : x rouge, y vert, z bleu Flèche jaune : l'axe de rotation N Avion : nez orange, aile gauche rouge, aile droite verte, dérive en haut Flèche blanche : U ; cyan : son image U′ et l'arc parcouru"
-- button "Réinitialiser (R)"
-- button "Valeurs par défaut de la leçon"
-- heading "Partager" [level=3]
-- text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
-- button "Copier le lien"
-- button "Copier le code d'intégration"
-- button "Image PNG"
-- button "Vidéo WebM (4 s)"
-- text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
-- 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
-- img "Vue 3D"
+- region "Commandes":
+  - heading "Quaternion Playground" [level=1]
+  - text: Langue
+  - button "Langue Français": Français
+  - button "Aide"
+  - checkbox "Grand texte"
+  - heading "Leçons" [level=2]
+  - 'button "2D : nombres complexes unitaires"'
+  - button "Algèbre des quaternions"
+  - button "Rotation par un quaternion" [pressed]
+  - 'button "Tout quaternion : q, Φ, N et similitudes"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Représentations, blocage de cardan"
+  - button "La 3-sphère des quaternions unitaires"
+  - 'button "Coût : mémoire et opérations"'
+  - 'button "Stabilité : dérive en f32"'
+  - button "Exercices"
+  - heading "Rotation par un quaternion" [level=2]
+  - text: Le quaternion unitaire cos Φ + sin Φ N tourne l'espace de l'angle 2Φ autour de l'axe N.
+  - 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
+  - text: Axe N x
+  - spinbutton "Axe N x": 1,00
+  - text: "y"
+  - spinbutton "Axe N y": 1,00
+  - text: z
+  - spinbutton "Axe N z": 1,00
+  - slider "Angle de rotation 2Φ": "40"
+  - spinbutton "Angle de rotation 2Φ": 40°
+  - text: Angle de rotation 2Φ Demi-angle Φ = 20,0°
+  - checkbox "Afficher −Q (la même rotation)"
+  - button "Lecture"
+  - slider "Vitesse": "45"
+  - spinbutton "Vitesse": 45°/s
+  - text: Vitesse
+  - checkbox "Prédire, puis révéler"
+  - text: U = (+0,00 ; +1,30 ; +0,50), U′ = Q(0+U)Q* = (−0,157 ; +0,951 ; +1,006) Quaternion Q = cos Φ + sin Φ N w x y z +0,9397 +0,1975 +0,1975 +0,1975
+  - button "Légende" [expanded]
+  - text: "Axes du monde : x rouge, y vert, z bleu Flèche jaune : l'axe de rotation N Avion : nez orange, aile gauche rouge, aile droite verte, dérive en haut Flèche blanche : U ; cyan : son image U′ et l'arc parcouru"
+  - button "Réinitialiser (R)"
+  - button "Valeurs par défaut de la leçon"
+  - heading "Partager" [level=3]
+  - text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
+  - button "Copier le lien"
+  - button "Copier le code d'intégration"
+  - button "Image PNG"
+  - button "Vidéo WebM (4 s)"
+  - text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
+  - 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
+- main:
+  - img "Vue 3D"
 - status

@@ -1,64 +1,66 @@
-- heading "Quaternion Playground" [level=1]
-- text: Language
-- button "Language English": English
-- button "Help"
-- checkbox "Large text"
-- heading "Lessons" [level=2]
-- 'button "2D: unit complex numbers"'
-- button "Quaternion algebra"
-- button "Rotation by a quaternion"
-- 'button "Any quaternion: q, Φ, N and similarities"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Representations, gimbal lock"
-- button "The 3-sphere of unit quaternions" [pressed]
-- 'button "Cost: memory and operations"'
-- 'button "Stability: drift in f32"'
-- button "Exercises"
-- heading "The 3-sphere of unit quaternions" [level=2]
-- text: "Unit quaternions form a sphere in 4D. Stereographic projection draws it in 3D and keeps circles circles: q and −q (the same rotation) are two points, slerp runs along a great circle."
-- 'radio "Project from −k: 1 and −1 are both visible" [checked]'
-- 'radio "Project from −1: the identity at the origin, half-turns on the unit sphere"'
-- text: Start q0
-- 'slider "Axis direction: drag the point on the ball"': "50"
-- text: Axis N x
-- spinbutton "Axis N x": "1.00"
-- text: "y"
-- spinbutton "Axis N y": "0.00"
-- text: z
-- spinbutton "Axis N z": "0.00"
-- slider "Angle": "60"
-- spinbutton "Angle": 60°
-- text: Angle End q1
-- 'slider "Axis direction: drag the point on the ball"': "50"
-- text: Axis N x
-- spinbutton "Axis N x": "0.00"
-- text: "y"
-- spinbutton "Axis N y": "1.00"
-- text: z
-- spinbutton "Axis N z": "1.00"
-- slider "Angle": "150"
-- spinbutton "Angle": 150°
-- text: Angle
-- button "Play"
-- button "<"
-- button ">"
-- checkbox "Loop" [checked]
-- slider "t": "0"
-- spinbutton "t": "0.000"
-- text: t
-- slider "Speed": "0.0500000007450581"
-- spinbutton "Speed": "0.25"
-- text: "Speed q(t) = (+0.8660, +0.5000, +0.0000, +0.0000) -q(t) = (−0.8660, −0.5000, +0.0000, +0.0000) White: 1 (the identity); grey: −1; pink and teal: q0 and q1; orange: q(t); violet: −q(t). Cyan: the slerp arc from q0 to q1 (slerp's colour in the interpolation lesson); dim: the rest of its great circle. Yellow: the rotations about q0's axis, cos(θ/2) + sin(θ/2) N, a circle through 1 and −1: a full turn (θ = 360°) reaches −1, two turns come back to 1. A point too close to the pole goes off to infinity and is not drawn. Grey sphere: from −k, the quaternions with no k part; from −1, the half-turns (w = 0)."
-- button "Reset (R)"
-- button "Lesson defaults"
-- heading "Share" [level=3]
-- text: "The link holds the whole state: lesson, rotations, t, camera, language."
-- button "Copy link"
-- button "Copy embed code"
-- button "Save PNG"
-- button "Record WebM (4 s)"
-- text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
-- 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
-- img "3D viewport"
+- region "Controls":
+  - heading "Quaternion Playground" [level=1]
+  - text: Language
+  - button "Language English": English
+  - button "Help"
+  - checkbox "Large text"
+  - heading "Lessons" [level=2]
+  - 'button "2D: unit complex numbers"'
+  - button "Quaternion algebra"
+  - button "Rotation by a quaternion"
+  - 'button "Any quaternion: q, Φ, N and similarities"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Representations, gimbal lock"
+  - button "The 3-sphere of unit quaternions" [pressed]
+  - 'button "Cost: memory and operations"'
+  - 'button "Stability: drift in f32"'
+  - button "Exercises"
+  - heading "The 3-sphere of unit quaternions" [level=2]
+  - text: "Unit quaternions form a sphere in 4D. Stereographic projection draws it in 3D and keeps circles circles: q and −q (the same rotation) are two points, slerp runs along a great circle."
+  - 'radio "Project from −k: 1 and −1 are both visible" [checked]'
+  - 'radio "Project from −1: the identity at the origin, half-turns on the unit sphere"'
+  - text: Start q0
+  - 'slider "Axis direction: drag the point on the ball"': "50"
+  - text: Axis N x
+  - spinbutton "Axis N x": "1.00"
+  - text: "y"
+  - spinbutton "Axis N y": "0.00"
+  - text: z
+  - spinbutton "Axis N z": "0.00"
+  - slider "Angle": "60"
+  - spinbutton "Angle": 60°
+  - text: Angle End q1
+  - 'slider "Axis direction: drag the point on the ball"': "50"
+  - text: Axis N x
+  - spinbutton "Axis N x": "0.00"
+  - text: "y"
+  - spinbutton "Axis N y": "1.00"
+  - text: z
+  - spinbutton "Axis N z": "1.00"
+  - slider "Angle": "150"
+  - spinbutton "Angle": 150°
+  - text: Angle
+  - button "Play"
+  - button "<"
+  - button ">"
+  - checkbox "Loop" [checked]
+  - slider "t": "0"
+  - spinbutton "t": "0.000"
+  - text: t
+  - slider "Speed": "0.0500000007450581"
+  - spinbutton "Speed": "0.25"
+  - text: "Speed q(t) = (+0.8660, +0.5000, +0.0000, +0.0000) -q(t) = (−0.8660, −0.5000, +0.0000, +0.0000) White: 1 (the identity); grey: −1; pink and teal: q0 and q1; orange: q(t); violet: −q(t). Cyan: the slerp arc from q0 to q1 (slerp's colour in the interpolation lesson); dim: the rest of its great circle. Yellow: the rotations about q0's axis, cos(θ/2) + sin(θ/2) N, a circle through 1 and −1: a full turn (θ = 360°) reaches −1, two turns come back to 1. A point too close to the pole goes off to infinity and is not drawn. Grey sphere: from −k, the quaternions with no k part; from −1, the half-turns (w = 0)."
+  - button "Reset (R)"
+  - button "Lesson defaults"
+  - heading "Share" [level=3]
+  - text: "The link holds the whole state: lesson, rotations, t, camera, language."
+  - button "Copy link"
+  - button "Copy embed code"
+  - button "Save PNG"
+  - button "Record WebM (4 s)"
+  - text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
+  - 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
+- main:
+  - img "3D viewport"
 - status

@@ -1,64 +1,66 @@
-- heading "Quaternion Playground" [level=1]
-- text: Langue
-- button "Langue Français": Français
-- button "Aide"
-- checkbox "Grand texte"
-- heading "Leçons" [level=2]
-- 'button "2D : nombres complexes unitaires"'
-- button "Algèbre des quaternions"
-- button "Rotation par un quaternion"
-- 'button "Tout quaternion : q, Φ, N et similitudes"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Représentations, blocage de cardan"
-- button "La 3-sphère des quaternions unitaires" [pressed]
-- 'button "Coût : mémoire et opérations"'
-- 'button "Stabilité : dérive en f32"'
-- button "Exercices"
-- heading "La 3-sphère des quaternions unitaires" [level=2]
-- text: "Les quaternions unitaires forment une sphère en 4D. La projection stéréographique la dessine en 3D et garde les cercles : q et −q (la même rotation) sont deux points, le slerp suit un grand cercle."
-- 'radio "Projeter depuis −k : 1 et −1 sont visibles" [checked]'
-- 'radio "Projeter depuis −1 : l''identité à l''origine, les demi-tours sur la sphère unité"'
-- text: Départ q0
-- 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
-- text: Axe N x
-- spinbutton "Axe N x": 1,00
-- text: "y"
-- spinbutton "Axe N y": 0,00
-- text: z
-- spinbutton "Axe N z": 0,00
-- slider "Angle": "60"
-- spinbutton "Angle": 60°
-- text: Angle Arrivée q1
-- 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
-- text: Axe N x
-- spinbutton "Axe N x": 0,00
-- text: "y"
-- spinbutton "Axe N y": 1,00
-- text: z
-- spinbutton "Axe N z": 1,00
-- slider "Angle": "150"
-- spinbutton "Angle": 150°
-- text: Angle
-- button "Lecture"
-- button "<"
-- button ">"
-- checkbox "Boucle" [checked]
-- slider "t": "0"
-- spinbutton "t": 0,000
-- text: t
-- slider "Vitesse": "0.0500000007450581"
-- spinbutton "Vitesse": 0,25
-- text: "Vitesse q(t) = (+0,8660 ; +0,5000 ; +0,0000 ; +0,0000) -q(t) = (−0,8660 ; −0,5000 ; +0,0000 ; +0,0000) Blanc : 1 (l'identité) ; gris : −1 ; rose et turquoise : q0 et q1 ; orange : q(t) ; violet : −q(t). Cyan : l'arc du slerp de q0 à q1 (la couleur du slerp dans la leçon d'interpolation) ; terne : le reste de son grand cercle. Jaune : les rotations autour de l'axe de q0, cos(θ/2) + sin(θ/2) N, un cercle par 1 et −1 : un tour (θ = 360°) atteint −1, deux tours reviennent à 1. Un point trop proche du pôle part à l'infini et n'est pas dessiné. Sphère grise : depuis −k, les quaternions sans partie k ; depuis −1, les demi-tours (w = 0)."
-- button "Réinitialiser (R)"
-- button "Valeurs par défaut de la leçon"
-- heading "Partager" [level=3]
-- text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
-- button "Copier le lien"
-- button "Copier le code d'intégration"
-- button "Image PNG"
-- button "Vidéo WebM (4 s)"
-- text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
-- 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
-- img "Vue 3D"
+- region "Commandes":
+  - heading "Quaternion Playground" [level=1]
+  - text: Langue
+  - button "Langue Français": Français
+  - button "Aide"
+  - checkbox "Grand texte"
+  - heading "Leçons" [level=2]
+  - 'button "2D : nombres complexes unitaires"'
+  - button "Algèbre des quaternions"
+  - button "Rotation par un quaternion"
+  - 'button "Tout quaternion : q, Φ, N et similitudes"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Représentations, blocage de cardan"
+  - button "La 3-sphère des quaternions unitaires" [pressed]
+  - 'button "Coût : mémoire et opérations"'
+  - 'button "Stabilité : dérive en f32"'
+  - button "Exercices"
+  - heading "La 3-sphère des quaternions unitaires" [level=2]
+  - text: "Les quaternions unitaires forment une sphère en 4D. La projection stéréographique la dessine en 3D et garde les cercles : q et −q (la même rotation) sont deux points, le slerp suit un grand cercle."
+  - 'radio "Projeter depuis −k : 1 et −1 sont visibles" [checked]'
+  - 'radio "Projeter depuis −1 : l''identité à l''origine, les demi-tours sur la sphère unité"'
+  - text: Départ q0
+  - 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
+  - text: Axe N x
+  - spinbutton "Axe N x": 1,00
+  - text: "y"
+  - spinbutton "Axe N y": 0,00
+  - text: z
+  - spinbutton "Axe N z": 0,00
+  - slider "Angle": "60"
+  - spinbutton "Angle": 60°
+  - text: Angle Arrivée q1
+  - 'slider "Direction de l''axe : faire glisser le point sur la boule"': "50"
+  - text: Axe N x
+  - spinbutton "Axe N x": 0,00
+  - text: "y"
+  - spinbutton "Axe N y": 1,00
+  - text: z
+  - spinbutton "Axe N z": 1,00
+  - slider "Angle": "150"
+  - spinbutton "Angle": 150°
+  - text: Angle
+  - button "Lecture"
+  - button "<"
+  - button ">"
+  - checkbox "Boucle" [checked]
+  - slider "t": "0"
+  - spinbutton "t": 0,000
+  - text: t
+  - slider "Vitesse": "0.0500000007450581"
+  - spinbutton "Vitesse": 0,25
+  - text: "Vitesse q(t) = (+0,8660 ; +0,5000 ; +0,0000 ; +0,0000) -q(t) = (−0,8660 ; −0,5000 ; +0,0000 ; +0,0000) Blanc : 1 (l'identité) ; gris : −1 ; rose et turquoise : q0 et q1 ; orange : q(t) ; violet : −q(t). Cyan : l'arc du slerp de q0 à q1 (la couleur du slerp dans la leçon d'interpolation) ; terne : le reste de son grand cercle. Jaune : les rotations autour de l'axe de q0, cos(θ/2) + sin(θ/2) N, un cercle par 1 et −1 : un tour (θ = 360°) atteint −1, deux tours reviennent à 1. Un point trop proche du pôle part à l'infini et n'est pas dessiné. Sphère grise : depuis −k, les quaternions sans partie k ; depuis −1, les demi-tours (w = 0)."
+  - button "Réinitialiser (R)"
+  - button "Valeurs par défaut de la leçon"
+  - heading "Partager" [level=3]
+  - text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
+  - button "Copier le lien"
+  - button "Copier le code d'intégration"
+  - button "Image PNG"
+  - button "Vidéo WebM (4 s)"
+  - text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
+  - 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
+- main:
+  - img "Vue 3D"
 - status

@@ -1,44 +1,46 @@
-- heading "Quaternion Playground" [level=1]
-- text: Language
-- button "Language English": English
-- button "Help"
-- checkbox "Large text"
-- heading "Lessons" [level=2]
-- 'button "2D: unit complex numbers"'
-- button "Quaternion algebra"
-- button "Rotation by a quaternion"
-- 'button "Any quaternion: q, Φ, N and similarities"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Representations, gimbal lock"
-- button "The 3-sphere of unit quaternions"
-- 'button "Cost: memory and operations"'
-- 'button "Stability: drift in f32" [pressed]'
-- button "Exercises"
-- 'heading "Stability: drift in f32" [level=2]'
-- text: Compose N small random rotations in single precision (f32), by matrices and by quaternions, and compare with an exact (f64) reference.
-- slider "compositions N": "20000"
-- spinbutton "compositions N": "20000"
-- text: compositions N
-- slider "largest step": "3.1"
-- spinbutton "largest step": 3.0°
-- text: largest step seed
-- spinbutton "seed": "2008"
-- 'checkbox "Repair: re-orthonormalise / renormalise at every step"'
-- text: "After N = 20000 ‖RᵀR − I‖ 1.64 × 10⁻⁵ |‖q‖ − 1| 8.70 × 10⁻⁷ angle error, matrix (°) 5.00 × 10⁻⁵ angle error, quaternion (°) 3.60 × 10⁻⁴ The quaternion's single constraint (|q| = 1) drifts less than the matrix's six and one cheap renormalisation repairs it; the matrix needs Gram-Schmidt or a polar step. But the orientation itself is not more accurate with quaternions in f32: the lecture's claim holds for staying a rotation, not for the angle."
-- button "Reset (R)"
-- button "Lesson defaults"
-- heading "Share" [level=3]
-- text: "The link holds the whole state: lesson, rotations, t, camera, language."
-- button "Copy link"
-- button "Copy embed code"
-- button "Save PNG"
-- button "Record WebM (4 s)"
-- text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
-- 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
-- text: "Constraint error against N, log scales (red: matrix ‖RᵀR − I‖, blue: quaternion |‖q‖ − 1|, light: repaired every step)"
-- 'img "Constraint error against N, log scales (red: matrix ‖RᵀR − I‖, blue: quaternion |‖q‖ − 1|, light: repaired every step)"'
-- text: Angle error against N, in degrees, log scales
-- img "Angle error against N, in degrees, log scales"
-- text: "Repair: re-orthonormalise the matrix (one polar step) or renormalise the quaternion after every composition. The lecture says quaternions are numerically more stable. For staying a rotation they are (upper plot). For the angle this run says otherwise: after N = 20000 compositions the quaternion's angle error is 7.21 times the matrix's."
+- region "Controls":
+  - heading "Quaternion Playground" [level=1]
+  - text: Language
+  - button "Language English": English
+  - button "Help"
+  - checkbox "Large text"
+  - heading "Lessons" [level=2]
+  - 'button "2D: unit complex numbers"'
+  - button "Quaternion algebra"
+  - button "Rotation by a quaternion"
+  - 'button "Any quaternion: q, Φ, N and similarities"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Representations, gimbal lock"
+  - button "The 3-sphere of unit quaternions"
+  - 'button "Cost: memory and operations"'
+  - 'button "Stability: drift in f32" [pressed]'
+  - button "Exercises"
+  - 'heading "Stability: drift in f32" [level=2]'
+  - text: Compose N small random rotations in single precision (f32), by matrices and by quaternions, and compare with an exact (f64) reference.
+  - slider "compositions N": "20000"
+  - spinbutton "compositions N": "20000"
+  - text: compositions N
+  - slider "largest step": "3.1"
+  - spinbutton "largest step": 3.0°
+  - text: largest step seed
+  - spinbutton "seed": "2008"
+  - 'checkbox "Repair: re-orthonormalise / renormalise at every step"'
+  - text: "After N = 20000 ‖RᵀR − I‖ 1.64 × 10⁻⁵ |‖q‖ − 1| 8.70 × 10⁻⁷ angle error, matrix (°) 5.00 × 10⁻⁵ angle error, quaternion (°) 3.60 × 10⁻⁴ The quaternion's single constraint (|q| = 1) drifts less than the matrix's six and one cheap renormalisation repairs it; the matrix needs Gram-Schmidt or a polar step. But the orientation itself is not more accurate with quaternions in f32: the lecture's claim holds for staying a rotation, not for the angle."
+  - button "Reset (R)"
+  - button "Lesson defaults"
+  - heading "Share" [level=3]
+  - text: "The link holds the whole state: lesson, rotations, t, camera, language."
+  - button "Copy link"
+  - button "Copy embed code"
+  - button "Save PNG"
+  - button "Record WebM (4 s)"
+  - text: "Graphics backend: WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Antialiasing (MSAA): 1× Quality: reduced — software rendering"
+  - 'checkbox "Reduced quality: no antialiasing, 3D views at half resolution with coarser shapes (faster without a GPU)" [checked]'
+- main:
+  - text: "Constraint error against N, log scales (red: matrix ‖RᵀR − I‖, blue: quaternion |‖q‖ − 1|, light: repaired every step)"
+  - 'img "Constraint error against N, log scales (red: matrix ‖RᵀR − I‖, blue: quaternion |‖q‖ − 1|, light: repaired every step)"'
+  - text: Angle error against N, in degrees, log scales
+  - img "Angle error against N, in degrees, log scales"
+  - text: "Repair: re-orthonormalise the matrix (one polar step) or renormalise the quaternion after every composition. The lecture says quaternions are numerically more stable. For staying a rotation they are (upper plot). For the angle this run says otherwise: after N = 20000 compositions the quaternion's angle error is 7.21 times the matrix's."
 - status

@@ -1,44 +1,46 @@
-- heading "Quaternion Playground" [level=1]
-- text: Langue
-- button "Langue Français": Français
-- button "Aide"
-- checkbox "Grand texte"
-- heading "Leçons" [level=2]
-- 'button "2D : nombres complexes unitaires"'
-- button "Algèbre des quaternions"
-- button "Rotation par un quaternion"
-- 'button "Tout quaternion : q, Φ, N et similitudes"'
-- button "Composition Q2·Q1"
-- button "Interpolation"
-- button "Représentations, blocage de cardan"
-- button "La 3-sphère des quaternions unitaires"
-- 'button "Coût : mémoire et opérations"'
-- 'button "Stabilité : dérive en f32" [pressed]'
-- button "Exercices"
-- 'heading "Stabilité : dérive en f32" [level=2]'
-- text: Composez N petites rotations aléatoires en simple précision (f32), par matrices et par quaternions, et comparez à une référence exacte (f64).
-- slider "compositions N": "20000"
-- spinbutton "compositions N": 20 000
-- text: compositions N
-- slider "plus grand pas": "3.1"
-- spinbutton "plus grand pas": 3,0°
-- text: plus grand pas graine
-- spinbutton "graine": 2 008
-- 'checkbox "Réparer : réorthonormaliser / renormaliser à chaque pas"'
-- text: "Après N = 20 000 ‖RᵀR − I‖ 1,64 × 10⁻⁵ |‖q‖ − 1| 8,70 × 10⁻⁷ erreur d'angle, matrice (°) 5,00 × 10⁻⁵ erreur d'angle, quaternion (°) 3,60 × 10⁻⁴ La contrainte unique du quaternion (|q| = 1) dérive moins que les six de la matrice et une renormalisation bon marché la répare ; la matrice demande Gram-Schmidt ou un pas polaire. Mais l'orientation elle-même n'est pas plus exacte avec les quaternions en f32 : l'affirmation du cours vaut pour rester une rotation, pas pour l'angle."
-- button "Réinitialiser (R)"
-- button "Valeurs par défaut de la leçon"
-- heading "Partager" [level=3]
-- text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
-- button "Copier le lien"
-- button "Copier le code d'intégration"
-- button "Image PNG"
-- button "Vidéo WebM (4 s)"
-- text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
-- 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
-- text: "Erreur de contrainte en fonction de N, échelles logarithmiques (rouge : matrice ‖RᵀR − I‖, bleu : quaternion |‖q‖ − 1|, clair : réparé à chaque pas)"
-- 'img "Erreur de contrainte en fonction de N, échelles logarithmiques (rouge : matrice ‖RᵀR − I‖, bleu : quaternion |‖q‖ − 1|, clair : réparé à chaque pas)"'
-- text: Erreur d'angle en fonction de N, en degrés, échelles logarithmiques
-- img "Erreur d'angle en fonction de N, en degrés, échelles logarithmiques"
-- text: "Réparation : réorthonormaliser la matrice (un pas polaire) ou renormaliser le quaternion après chaque composition. Le cours dit les quaternions plus stables numériquement. Pour rester une rotation, ils le sont (graphique du haut). Pour l'angle, ce calcul dit le contraire : après N = 20 000 compositions, l'erreur d'angle du quaternion vaut 7,21 fois celle de la matrice."
+- region "Commandes":
+  - heading "Quaternion Playground" [level=1]
+  - text: Langue
+  - button "Langue Français": Français
+  - button "Aide"
+  - checkbox "Grand texte"
+  - heading "Leçons" [level=2]
+  - 'button "2D : nombres complexes unitaires"'
+  - button "Algèbre des quaternions"
+  - button "Rotation par un quaternion"
+  - 'button "Tout quaternion : q, Φ, N et similitudes"'
+  - button "Composition Q2·Q1"
+  - button "Interpolation"
+  - button "Représentations, blocage de cardan"
+  - button "La 3-sphère des quaternions unitaires"
+  - 'button "Coût : mémoire et opérations"'
+  - 'button "Stabilité : dérive en f32" [pressed]'
+  - button "Exercices"
+  - 'heading "Stabilité : dérive en f32" [level=2]'
+  - text: Composez N petites rotations aléatoires en simple précision (f32), par matrices et par quaternions, et comparez à une référence exacte (f64).
+  - slider "compositions N": "20000"
+  - spinbutton "compositions N": 20 000
+  - text: compositions N
+  - slider "plus grand pas": "3.1"
+  - spinbutton "plus grand pas": 3,0°
+  - text: plus grand pas graine
+  - spinbutton "graine": 2 008
+  - 'checkbox "Réparer : réorthonormaliser / renormaliser à chaque pas"'
+  - text: "Après N = 20 000 ‖RᵀR − I‖ 1,64 × 10⁻⁵ |‖q‖ − 1| 8,70 × 10⁻⁷ erreur d'angle, matrice (°) 5,00 × 10⁻⁵ erreur d'angle, quaternion (°) 3,60 × 10⁻⁴ La contrainte unique du quaternion (|q| = 1) dérive moins que les six de la matrice et une renormalisation bon marché la répare ; la matrice demande Gram-Schmidt ou un pas polaire. Mais l'orientation elle-même n'est pas plus exacte avec les quaternions en f32 : l'affirmation du cours vaut pour rester une rotation, pas pour l'angle."
+  - button "Réinitialiser (R)"
+  - button "Valeurs par défaut de la leçon"
+  - heading "Partager" [level=3]
+  - text: "Le lien contient tout l'état : leçon, rotations, t, caméra, langue."
+  - button "Copier le lien"
+  - button "Copier le code d'intégration"
+  - button "Image PNG"
+  - button "Vidéo WebM (4 s)"
+  - text: "Moteur graphique : WebGL2 ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device (Subzero) (0x0000C0DE)), SwiftShader driver) Anticrénelage (MSAA) : 1× Qualité : réduite — rendu logiciel"
+  - 'checkbox "Qualité réduite : sans anticrénelage, vues 3D à demi-résolution aux formes simplifiées (plus rapide sans GPU)" [checked]'
+- main:
+  - text: "Erreur de contrainte en fonction de N, échelles logarithmiques (rouge : matrice ‖RᵀR − I‖, bleu : quaternion |‖q‖ − 1|, clair : réparé à chaque pas)"
+  - 'img "Erreur de contrainte en fonction de N, échelles logarithmiques (rouge : matrice ‖RᵀR − I‖, bleu : quaternion |‖q‖ − 1|, clair : réparé à chaque pas)"'
+  - text: Erreur d'angle en fonction de N, en degrés, échelles logarithmiques
+  - img "Erreur d'angle en fonction de N, en degrés, échelles logarithmiques"
+  - text: "Réparation : réorthonormaliser la matrice (un pas polaire) ou renormaliser le quaternion après chaque composition. Le cours dit les quaternions plus stables numériquement. Pour rester une rotation, ils le sont (graphique du haut). Pour l'angle, ce calcul dit le contraire : après N = 20 000 compositions, l'erreur d'angle du quaternion vaut 7,21 fois celle de la matrice."
 - status
