@@ -1,7 +1,7 @@
 // The page in Firefox and in WebKitGTK (Safari's engine), on WebGL2: every lesson's link
 // draws, Space plays, a typed number reaches the link, a real wheel notch (xdotool) zooms as
 // far as Chromium's, Escape and Page Down in an embed reach a reveal.js deck on another
-// origin, the canvas is as sharp as the screen at devicePixelRatio 1 and 2, and the offline
+// origin, the accessibility tree (French, named controls, the view in words), the canvas is as sharp as the screen at devicePixelRatio 1 and 2, and the offline
 // file opens from file://; and a short run of the page's monkey (monkey.mjs).
 //
 //   QP_URL=http://127.0.0.1:8080/ QP_DIST=dist xvfb-run -a node tests/browser/other-engines.mjs [firefox,webkit]
@@ -172,6 +172,19 @@ async function suite(engineName) {
       await settle(tab);
       const { hash } = await tab.run(STATE);
       assert(hash !== s.hash && /0\.25/.test(hash), `link ${hash}`);
+    });
+    await check(`${engineName}: the accessibility tree speaks French for a French link, names the controls and tells the view`, async () => {
+      const s = await open(tab, `${BASE}#v=1&l=rotate&lang=fr&n=0,0,1&a=90`);
+      await settle(tab);
+      const names = Object.keys((await tab.run(STATE)).widgets);
+      const seen = await tab.run(`return {
+        lang: document.documentElement.lang,
+        title: document.title,
+        told: [...document.querySelectorAll("#qp-a11y [role=img]")].map((el) => (el.getAttribute("aria-description") || "").replace(/\u00a0/g, " ")),
+      };`);
+      assert(s.lesson === "rotate" && seen.lang === "fr" && /Quaternion Playground/.test(seen.title), JSON.stringify(seen));
+      for (const name of ["Axe N x", "Angle de rotation 2Φ", "Lecture", "Copier le lien"]) assert(names.includes(name), `no "${name}" among ${names.join(", ")}`);
+      assert(seen.told.some((t) => t.startsWith("L'avion a tourné de 90,0° autour de N = (+0,000 ; +0,000 ; +1,000)")), `the pictures say ${seen.told.join(" | ")}`);
     });
     await check(`${engineName}: in a phone-sized window, a keyboard that covers the page without resizing it (as on iOS) leaves the focused field in the part seen, taking typing`, async () => {
       await tab.resize(400, 860);

@@ -329,20 +329,29 @@ async function panicScreen() {
   }
 }
 
-if (!process.env.QP_ONLY) {
-  await suite("webgl2", "WebGL2");
-  await suite("webgpu", "WebGPU");
-  await noBackend();
+// The suites in order; QP_ONLY=<name>[,<name>…] runs only those (cargo xtask test runs two
+// halves side by side, each in its own browsers).
+const SUITES = {
+  webgl2: () => suite("webgl2", "WebGL2"),
+  webgpu: () => suite("webgpu", "WebGPU"),
+  "no-gpu": noBackend,
+  panic: panicScreen,
+  share: () => shareSuite(URL_BASE, check),
+  mobile: () => mobileSuite(URL_BASE, check),
+  reveal: () => revealSuite(URL_BASE, check),
+  print: () => printSuite(URL_BASE, check),
+  host: () => hostSuite(URL_BASE, check),
+  embeds: () => embedsSuite(URL_BASE, check),
+  soak: () => soakSuite(URL_BASE, check),
+  monkey: () => monkeySuite(URL_BASE, check),
+  a11y: () => a11ySuite(URL_BASE, check),
+};
+const only = process.env.QP_ONLY ? process.env.QP_ONLY.split(",") : Object.keys(SUITES);
+const unknown = only.filter((name) => !SUITES[name]);
+if (unknown.length > 0) {
+  console.log(`not ok - QP_ONLY names no suite: ${unknown.join(", ")} (the suites: ${Object.keys(SUITES).join(", ")})`);
+  process.exit(1);
 }
-if (!process.env.QP_ONLY || process.env.QP_ONLY === "panic") await panicScreen();
-if (!process.env.QP_ONLY || process.env.QP_ONLY === "share") await shareSuite(URL_BASE, check);
-if (!process.env.QP_ONLY || process.env.QP_ONLY === "mobile") await mobileSuite(URL_BASE, check);
-if (!process.env.QP_ONLY || process.env.QP_ONLY === "reveal") await revealSuite(URL_BASE, check);
-if (!process.env.QP_ONLY || process.env.QP_ONLY === "print") await printSuite(URL_BASE, check);
-if (!process.env.QP_ONLY || process.env.QP_ONLY === "host") await hostSuite(URL_BASE, check);
-if (!process.env.QP_ONLY || process.env.QP_ONLY === "embeds") await embedsSuite(URL_BASE, check);
-if (!process.env.QP_ONLY || process.env.QP_ONLY === "soak") await soakSuite(URL_BASE, check);
-if (!process.env.QP_ONLY || process.env.QP_ONLY === "monkey") await monkeySuite(URL_BASE, check);
-if (!process.env.QP_ONLY || process.env.QP_ONLY === "a11y") await a11ySuite(URL_BASE, check);
+for (const name of only) await SUITES[name]();
 console.log(summary());
 process.exit(counts.failed === 0 ? 0 : 1);

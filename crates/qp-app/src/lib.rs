@@ -9,6 +9,7 @@ pub mod command;
 pub mod gizmo;
 pub mod i18n;
 pub mod layout;
+pub mod lesson;
 pub mod lessons;
 pub mod link;
 pub mod num;
@@ -25,10 +26,11 @@ pub mod viewport;
 pub use share::Export;
 pub use style::setup_context;
 
+use command::Command;
 use egui::accesskit::Role;
 use i18n::{Lang, Strings};
 pub use layout::Layout;
-use lessons::{Command, Lesson, LessonContext};
+use lesson::{Lesson, LessonContext};
 use share::{ScreenshotSlot, crop};
 use shortcuts::shortcuts;
 
@@ -699,9 +701,9 @@ impl PlaygroundApp {
         // A locked embed shows what was prepared: only Space (play, pause) still acts.
         let locked = self.embed && self.embed_options.locked;
         if locked {
-            keys = lessons::Shortcuts {
+            keys = shortcuts::Shortcuts {
                 toggle_play: keys.toggle_play,
-                ..lessons::Shortcuts::default()
+                ..shortcuts::Shortcuts::default()
             };
         }
         viewport::set_locked(ui.ctx(), locked);
@@ -878,7 +880,15 @@ impl PlaygroundApp {
     /// Opens the lesson a lesson asked for: here, or from an embed in a new tab of the full
     /// page (the embed keeps what its slide shows).
     fn open_requested_lesson(&mut self, ctx: &egui::Context) {
-        let Some(id) = lessons::take_open_lesson(ctx) else {
+        let Some(title) = lesson::take_open_lesson(ctx) else {
+            return;
+        };
+        let Some(id) = self
+            .lessons
+            .iter()
+            .find(|l| l.title(self.lang.strings()) == title)
+            .map(|l| l.id())
+        else {
             return;
         };
         if self.embed {

@@ -1,6 +1,18 @@
 //! Keyboard shortcuts: which keys were pressed this frame, as the lessons' commands count them.
 
-use crate::lessons::Shortcuts;
+/// Keyboard shortcuts pressed this frame, as counts: on a slow device one frame can hold
+/// two presses (play, then pause), and each one must count.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Shortcuts {
+    /// Space: play / pause.
+    pub toggle_play: usize,
+    /// Right arrow: step forward.
+    pub step_forward: usize,
+    /// Left arrow: step back.
+    pub step_back: usize,
+    /// R: reset.
+    pub reset: usize,
+}
 
 /// Presses of `key` this frame, counting key-repeat events only if `with_repeats`.
 fn presses(input: &egui::InputState, key: egui::Key, with_repeats: bool) -> usize {

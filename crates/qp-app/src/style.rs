@@ -229,17 +229,7 @@ pub fn view_font(ctx: &egui::Context, size: f32) -> egui::FontId {
 /// The WCAG contrast ratio of two colours, from 1 (none) to 21 (black on white).
 #[must_use]
 pub fn contrast(a: egui::Color32, b: egui::Color32) -> f32 {
-    let luminance = |c: egui::Color32| {
-        let lin = |u: u8| {
-            let s = f32::from(u) / 255.0;
-            if s <= 0.040_45 {
-                s / 12.92
-            } else {
-                ((s + 0.055) / 1.055).powf(2.4)
-            }
-        };
-        0.2126 * lin(c.r()) + 0.7152 * lin(c.g()) + 0.0722 * lin(c.b())
-    };
+    let luminance = |c: egui::Color32| qp_render::colour::relative_luminance(c.r(), c.g(), c.b());
     let (la, lb) = (luminance(a), luminance(b));
     (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
 }

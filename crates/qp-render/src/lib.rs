@@ -6,6 +6,7 @@
 //! render pass hosts the viewport (egui's, in the app). The renderer
 //! knows nothing about lessons: they only describe scenes.
 
+pub mod colour;
 pub mod math;
 pub mod mesh;
 mod renderer;

@@ -8,6 +8,8 @@
 use bytemuck::{Pod, Zeroable};
 use qp_core::Vec3;
 
+use crate::colour::srgb_hex;
+
 /// One mesh vertex: position and normal in body space, linear RGBA colour.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
@@ -27,20 +29,6 @@ pub struct Mesh {
     pub vertices: Vec<Vertex>,
     /// Indices into `vertices`, three per triangle, counter-clockwise seen from outside.
     pub indices: Vec<u32>,
-}
-
-/// Converts an sRGB hex colour such as `0xE8553B` to linear RGBA.
-#[must_use]
-pub fn srgb_hex(hex: u32) -> [f32; 4] {
-    let channel = |shift: u32| {
-        let c = ((hex >> shift) & 0xFF) as f32 / 255.0;
-        if c <= 0.040_45 {
-            c / 12.92
-        } else {
-            ((c + 0.055) / 1.055).powf(2.4)
-        }
-    };
-    [channel(16), channel(8), channel(0), 1.0]
 }
 
 impl Mesh {

@@ -498,9 +498,9 @@ impl ViewportRenderer {
             }
         });
         let clear = [
-            linear_to_srgb(bg[0]),
-            linear_to_srgb(bg[1]),
-            linear_to_srgb(bg[2]),
+            crate::colour::srgb_from_linear(bg[0]),
+            crate::colour::srgb_from_linear(bg[1]),
+            crate::colour::srgb_from_linear(bg[2]),
             bg[3],
         ];
         self.pending.retain(|v| v.id != id);
@@ -678,7 +678,7 @@ impl ViewportRenderer {
         // Blending happens before an sRGB target encodes, so it wants linear values.
         let encode = |c: f32| {
             if self.target_is_srgb {
-                f64::from(srgb_to_linear(c))
+                f64::from(crate::colour::linear_from_srgb(c))
             } else {
                 f64::from(c)
             }
@@ -903,22 +903,6 @@ fn shelves(sizes: &[[u32; 2]], max_side: u32) -> Packing {
     Packing {
         size: [width, (y + shelf_height).max(1)],
         rects,
-    }
-}
-
-fn srgb_to_linear(c: f32) -> f32 {
-    if c <= 0.040_45 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-
-fn linear_to_srgb(c: f32) -> f32 {
-    if c <= 0.003_130_8 {
-        c * 12.92
-    } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
     }
 }
 

@@ -240,7 +240,7 @@ impl Default for Scene {
     fn default() -> Self {
         Self {
             camera: OrbitCamera::default(),
-            background: crate::mesh::srgb_hex(BACKGROUND),
+            background: crate::colour::srgb_hex(BACKGROUND),
             items: Vec::new(),
             labels: Vec::new(),
         }
@@ -262,7 +262,7 @@ impl Scene {
 
     /// Adds the three axes of a body frame (columns of `world_from_body`'s linear part): x red, y green, z blue, thinner and lighter than the world axes.
     pub fn add_body_axes(&mut self, world_from_body: &Mat4, length: f32) {
-        let colours = [0xFF9A9D, 0x9BE3A6, 0x9DBBFF].map(crate::mesh::srgb_hex);
+        let colours = [0xFF9A9D, 0x9BE3A6, 0x9DBBFF].map(crate::colour::srgb_hex);
         for (i, tint) in colours.into_iter().enumerate() {
             let dir = world_from_body.linear_col(i);
             let len = dir.length();
@@ -281,7 +281,7 @@ impl Scene {
 
     /// Adds the three world axes as arrows, x red, y green, z blue, each named at its tip.
     pub fn add_world_axes(&mut self, length: f32) {
-        let colours = WORLD_AXIS_COLOURS.map(crate::mesh::srgb_hex);
+        let colours = WORLD_AXIS_COLOURS.map(crate::colour::srgb_hex);
         for (i, (tint, text)) in colours.into_iter().zip(["x", "y", "z"]).enumerate() {
             let dir = [Vec3::X, Vec3::Y, Vec3::Z][i];
             self.items

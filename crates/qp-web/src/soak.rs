@@ -8,7 +8,7 @@
 //! which the browser suite and `cargo xtask soak` read.
 
 use qp_app::PlaygroundApp;
-use qp_app::lessons::Command;
+use qp_app::command::Command;
 use wasm_bindgen::JsCast as _;
 
 /// The largest |‖q‖ − 1| allowed of a rotation drawn (f32), as in the native soak.

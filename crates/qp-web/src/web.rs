@@ -1,7 +1,7 @@
 //! Browser glue: start eframe on the page's canvas and report frames, backend and panics to the page.
 
 use qp_app::PlaygroundApp;
-use qp_app::lessons::Command;
+use qp_app::command::Command;
 
 use crate::bench::Bench;
 use crate::marks::mark;

@@ -5,6 +5,9 @@
 //! Debian packages, npm packages from the lock file) and skips that quickly when present.
 
 mod bench;
+// Read only by its test, which keeps the crates free of module cycles.
+#[cfg(test)]
+mod modules;
 mod serve;
 mod setup;
 mod test;

@@ -107,6 +107,59 @@ fn linted(cmd: &mut Command) -> &mut Command {
     )
 }
 
+/// Chromium's suites (`tests/browser/run.mjs`) in two halves of about the same time, run side by side.
+const CHROMIUM_HALVES: [&str; 2] = [
+    "webgl2,webgpu,no-gpu,panic,share,reveal,print",
+    "mobile,host,embeds,soak,monkey,a11y",
+];
+
+/// What the other engines' checks gave: named checks, and the suite's own counts.
+struct Engines {
+    checks: Vec<(&'static str, bool)>,
+    passed: u64,
+    failed: u64,
+}
+
+/// `WebKitGTK`'s fresh loads, then the Firefox and `WebKitGTK` suite (`other-engines.mjs`), under Xvfb.
+fn other_engines(port: u16, url: &str, dist: &std::path::Path, shots: &std::path::Path) -> Engines {
+    let mut checks = Vec::new();
+    // WebKit (every iPhone's engine): fresh loads of the lessons, none on the crash screen.
+    // JavaScriptCore's own fault (docs/testing.md, about 1 load in 100 after the loader's
+    // restart) may take one of them; a hang ends after 30 s, not 60.
+    let (ok, _) = run_capture(
+        crate::webkit_loads_command(port, "30")
+            .env("QP_LOADS_ALLOWED", "1")
+            .env("QP_LOAD_TIMEOUT_MS", "30000"),
+    );
+    checks.push((
+        "WebKitGTK: 30 fresh loads, at most one on the crash screen",
+        ok,
+    ));
+    // Firefox and WebKit: every lesson draws, Space, typing, sharpness, the offline file.
+    let (ok, out) = run_capture(
+        Command::new("xvfb-run")
+            .args(["-a", "node", "other-engines.mjs"])
+            .env("QP_URL", url)
+            .env("QP_DIST", dist)
+            .env("QP_SHOTS", shots)
+            .current_dir(root().join("tests/browser")),
+    );
+    let (passed, failed) = if let Some((p, f)) = summary_counts(&out) {
+        if !ok && f == 0 {
+            checks.push(("Firefox and WebKit (exit status)", false));
+        }
+        (p, f)
+    } else {
+        checks.push(("Firefox and WebKit (did not report)", false));
+        (0, 0)
+    };
+    Engines {
+        checks,
+        passed,
+        failed,
+    }
+}
+
 /// The whole test command.
 pub fn run() -> Result<(), String> {
     setup::ensure_test_tools()?;
@@ -170,46 +223,45 @@ pub fn run() -> Result<(), String> {
             let server = crate::serve::spawn(&dist, 0)?;
             let shots = root().join("target/qp-browser-shots");
             let _ = std::fs::remove_dir_all(&shots);
-            // WebKit (every iPhone's engine): fresh loads of the lessons, none on the crash screen.
-            // JavaScriptCore's own fault (docs/testing.md, about 1 load in 100 after the
-            // loader's restart) may take one of them; a hang ends after 30 s, not 60.
-            let (ok_webkit, _) = run_capture(
-                crate::webkit_loads_command(server.port, "30")
-                    .env("QP_LOADS_ALLOWED", "1")
-                    .env("QP_LOAD_TIMEOUT_MS", "30000"),
-            );
-            tally.check(
-                "WebKitGTK: 30 fresh loads, at most one on the crash screen",
-                ok_webkit,
-            );
-            // Firefox and WebKit: every lesson draws, Space, typing, sharpness, the offline file.
-            let (ok_engines, out_engines) = run_capture(
-                Command::new("xvfb-run")
-                    .args(["-a", "node", "other-engines.mjs"])
-                    .env("QP_URL", format!("http://127.0.0.1:{}/", server.port))
-                    .env("QP_DIST", &dist)
-                    .env("QP_SHOTS", &shots)
-                    .current_dir(root().join("tests/browser")),
-            );
-            match summary_counts(&out_engines) {
-                Some((p, f)) => {
-                    tally.passed += p;
-                    tally.failed += f;
-                    if !ok_engines && f == 0 {
-                        tally.check("Firefox and WebKit (exit status)", false);
+            let url = format!("http://127.0.0.1:{}/", server.port);
+            // The browser suites wait on the page more than they compute: the other engines
+            // and the two halves of Chromium's suite run side by side, each in its own browsers.
+            let (engines, halves) = std::thread::scope(|s| {
+                let engines = s.spawn(|| other_engines(server.port, &url, &dist, &shots));
+                let halves: Vec<_> = CHROMIUM_HALVES
+                    .iter()
+                    .map(|suites| {
+                        let (url, dist, shots) = (&url, &dist, &shots);
+                        s.spawn(move || {
+                            run_capture(
+                                Command::new("node")
+                                    .arg("run.mjs")
+                                    .envs(setup::chromium().map(|c| ("QP_CHROMIUM", c)))
+                                    .env("QP_ONLY", suites)
+                                    .env("QP_URL", url)
+                                    .env("QP_DIST", dist)
+                                    .env("QP_SHOTS", shots)
+                                    .current_dir(root().join("tests/browser")),
+                            )
+                        })
+                    })
+                    .collect();
+                let halves: Vec<_> = halves
+                    .into_iter()
+                    .map(|h| h.join().unwrap_or((false, String::new())))
+                    .collect();
+                (engines.join(), halves)
+            });
+            match engines {
+                Ok(engines) => {
+                    for (name, ok) in engines.checks {
+                        tally.check(name, ok);
                     }
+                    tally.passed += engines.passed;
+                    tally.failed += engines.failed;
                 }
-                None => tally.check("Firefox and WebKit (did not report)", false),
+                Err(_) => tally.check("Firefox and WebKit (panicked)", false),
             }
-            let (ok, out) = run_capture(
-                Command::new("node")
-                    .arg("run.mjs")
-                    .envs(setup::chromium().map(|c| ("QP_CHROMIUM", c)))
-                    .env("QP_URL", format!("http://127.0.0.1:{}/", server.port))
-                    .env("QP_DIST", &dist)
-                    .env("QP_SHOTS", &shots)
-                    .current_dir(root().join("tests/browser")),
-            );
             // The native renderer against the browser's screenshots of the same links.
             let (ok_match, out_match) = run_capture(
                 // `--workspace`, as above: `-p qp-tests` would unify features differently
@@ -231,15 +283,17 @@ pub fn run() -> Result<(), String> {
             if !ok_match && f == 0 {
                 tally.check("native render vs browser (build or crash)", false);
             }
-            match summary_counts(&out) {
-                Some((p, f)) => {
-                    tally.passed += p;
-                    tally.failed += f;
-                    if !ok && f == 0 {
-                        tally.check("browser suite (exit status)", false);
+            for (suites, (ok, out)) in CHROMIUM_HALVES.iter().zip(&halves) {
+                match summary_counts(out) {
+                    Some((p, f)) => {
+                        tally.passed += p;
+                        tally.failed += f;
+                        if !ok && f == 0 {
+                            tally.check(&format!("Chromium: {suites} (exit status)"), false);
+                        }
                     }
+                    None => tally.check(&format!("Chromium: {suites} (did not report)"), false),
                 }
-                None => tally.check("browser suite (did not report)", false),
             }
         }
         Err(e) => {

@@ -64,10 +64,73 @@ fn clipped_texts(
     out
 }
 
+/// Pairs of controls on screen in the same container whose rectangles overlap (neither
+/// holding the other): a control drawn over another cannot be read or pressed. Controls of
+/// different containers are left out: a scroll area's content runs on under its neighbours,
+/// clipped, and accessibility bounds are not clipped.
+/// Also returns how many pairs it compared, so that the test can tell it compared some.
+fn overlapping_controls(
+    h: &Harness<'static, PlaygroundApp>,
+    window: egui::Vec2,
+) -> (Vec<String>, usize) {
+    use egui::Role;
+    const CONTROLS: [Role; 9] = [
+        Role::Button,
+        Role::CheckBox,
+        Role::RadioButton,
+        Role::Slider,
+        Role::SpinButton,
+        Role::TextInput,
+        Role::ComboBox,
+        Role::Link,
+        Role::Tab,
+    ];
+    let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, window);
+    let shown: Vec<(String, egui::Rect, String)> = h
+        .query_all(egui_kittest::kittest::by())
+        .filter_map(|node| {
+            let n = node.accesskit_node();
+            if !CONTROLS.contains(&n.role()) {
+                return None;
+            }
+            let b = n.bounding_box()?;
+            #[expect(clippy::cast_possible_truncation, reason = "screen coordinates")]
+            let rect = egui::Rect::from_min_max(
+                egui::pos2(b.x0 as f32, b.y0 as f32),
+                egui::pos2(b.x1 as f32, b.y1 as f32),
+            );
+            // Scrolled out of view, a control is clipped, not overlapping.
+            screen.contains_rect(rect).then(|| {
+                (
+                    format!("{:?} {:?}", n.role(), n.label().unwrap_or_default()),
+                    rect,
+                    format!("{:?}", n.parent_id()),
+                )
+            })
+        })
+        .collect();
+    let mut out = Vec::new();
+    let mut compared = 0;
+    for (i, (a_name, a, a_in)) in shown.iter().enumerate() {
+        for (b_name, b, _) in shown[i + 1..].iter().filter(|(_, _, b_in)| b_in == a_in) {
+            compared += 1;
+            let both = a.intersect(*b);
+            let nested = a.contains_rect(*b) || b.contains_rect(*a);
+            // More than a pixel's sliver: egui's frames may touch.
+            if !nested && both.width() > 1.0 && both.height() > 1.0 {
+                out.push(format!("{a_name} overlaps {b_name} ({a:?}, {b:?})"));
+            }
+        }
+    }
+    (out, compared)
+}
+
 #[test]
-fn no_text_is_cut_at_the_edge_of_its_panel_and_no_embed_is_blank_in_any_lesson_or_language() {
+fn no_text_is_cut_at_the_edge_of_its_panel_no_controls_overlap_and_no_embed_is_blank_in_any_lesson_or_language()
+ {
     let ids = PlaygroundApp::new(Lang::En, GpuInfo::default()).lesson_ids();
     let mut found = Vec::new();
+    let mut pairs = 0;
     let screens = super::devices::SCREENS
         .map(|(_, size, touch)| (size, false, touch))
         .into_iter()
@@ -87,7 +150,13 @@ fn no_text_is_cut_at_the_edge_of_its_panel_and_no_embed_is_blank_in_any_lesson_o
                 assert!(app.select_lesson(id));
                 let mut h = qp_tests::app_harness(app, size, rs);
                 h.run_steps(3);
-                for text in clipped_texts(&h, egui::vec2(size.0, size.1), embed) {
+                let window = egui::vec2(size.0, size.1);
+                let (overlapping, compared) = overlapping_controls(&h, window);
+                pairs += compared;
+                for text in clipped_texts(&h, window, embed)
+                    .into_iter()
+                    .chain(overlapping)
+                {
                     found.push(format!(
                         "{id} {} {}×{}: {text}",
                         lang.code(),
@@ -115,9 +184,11 @@ fn no_text_is_cut_at_the_edge_of_its_panel_and_no_embed_is_blank_in_any_lesson_o
             }
         }
     }
+    // Controls side by side in one container (a row of fields, a list of lessons) were compared.
+    assert!(pairs > 1000, "only {pairs} pairs of controls compared");
     assert!(
         found.is_empty(),
-        "{} cut texts or blank embeds:\n{}",
+        "{} cut texts, overlapping controls or blank embeds:\n{}",
         found.len(),
         found.join("\n")
     );

@@ -3,7 +3,7 @@
 
 use qp_core::{Quat, UNIT_TABLE, Unit, Vec3};
 
-use super::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::num;

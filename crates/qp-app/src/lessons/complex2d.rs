@@ -3,7 +3,7 @@
 
 use qp_core::{Complex, Vec2};
 
-use super::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::num;

@@ -4,7 +4,8 @@ use qp_core::{Quat, Vec3};
 use qp_render::{OrbitCamera, Scene};
 
 use super::common::{self, AxisAngleInput, format_quat};
-use super::{Command, Lesson, LessonContext};
+use crate::command::Command;
+use crate::lesson::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::timeline::Timeline;
@@ -477,8 +478,8 @@ impl Lesson for CompositionLesson {
             self.views = [true; 2];
         }
         let [c1, c2] = &mut self.cameras;
-        super::visit_camera(v, "c", c1);
-        super::visit_camera(v, "c2", c2);
+        crate::lesson::visit_camera(v, "c", c1);
+        crate::lesson::visit_camera(v, "c2", c2);
         // Links from before the cameras were linked carry c2: they keep their two viewpoints.
         if self.cameras[1] != OrbitCamera::default() {
             self.unlinked = true;

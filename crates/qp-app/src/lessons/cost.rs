@@ -6,7 +6,7 @@ use std::hint::black_box;
 use qp_core::cost::{self, CostGroup, CostRow, Representation, Standing};
 use qp_core::{Mat3, Quat, Vec3};
 
-use super::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 

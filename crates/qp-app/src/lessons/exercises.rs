@@ -6,7 +6,7 @@ use qp_core::{EulerSequence, Mat3, Quat, Vec3};
 use qp_render::{DrawItem, OrbitCamera, Scene};
 
 use super::common;
-use super::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::{num, viewport};
@@ -428,10 +428,8 @@ impl ExercisesLesson {
             Verdict::Wrong(Some(m)) => {
                 ui.colored_label(bad, Self::verdict_text(s, verdict));
                 let title = lesson_of(s, kind, m);
-                if ui.link(s.ex_see.replace("{lesson}", title)).clicked()
-                    && let Some(id) = super::id_of_title(s, title)
-                {
-                    super::open_lesson(ui.ctx(), id);
+                if ui.link(s.ex_see.replace("{lesson}", title)).clicked() {
+                    crate::lesson::open_lesson(ui.ctx(), title);
                 }
             }
             Verdict::Wrong(None) => {
@@ -791,7 +789,7 @@ impl Lesson for ExercisesLesson {
         v.growing_flags("ck", &mut self.checked);
         v.growing_flags("sm", &mut self.shown);
         for (key, camera) in CAMERA_KEYS.into_iter().zip(&mut self.cameras) {
-            super::visit_camera(v, key, camera);
+            crate::lesson::visit_camera(v, key, camera);
         }
     }
 }

@@ -6,7 +6,7 @@ use qp_core::{EulerSequence, Mat3, Quat, Squad, Vec3};
 use qp_render::{DrawItem, OrbitCamera, Scene};
 
 use super::common::{self, AxisAngleInput};
-use super::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::plot::{self, Series};
@@ -612,7 +612,7 @@ impl Lesson for InterpolationLesson {
         v.flag("kf", &mut self.keyframe_mode);
         common::visit_turns(v, "k", &mut self.keys, 3..=crate::link::MAX_TURNS);
         self.timeline.visit_link(v);
-        super::visit_camera(v, "c", &mut self.camera);
+        crate::lesson::visit_camera(v, "c", &mut self.camera);
         self.predict.visit(v);
     }
 }

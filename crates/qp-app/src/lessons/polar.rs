@@ -5,7 +5,7 @@ use qp_core::{Polar, Quat, Vec3};
 use qp_render::{OrbitCamera, Scene};
 
 use super::common;
-use super::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::num;
@@ -265,7 +265,7 @@ impl Lesson for PolarLesson {
         v.floats("q", &mut self.q, -10.0..=10.0);
         v.floats("u", &mut self.u, -1.5..=1.5);
         v.flag("inv", &mut self.inverse);
-        super::visit_camera(v, "c", &mut self.camera);
+        crate::lesson::visit_camera(v, "c", &mut self.camera);
     }
 }
 

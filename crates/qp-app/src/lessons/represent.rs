@@ -11,7 +11,8 @@ use qp_core::{AxisAngle, Mat3, Quat, RotationError, RotationVector, Vec3};
 use qp_render::{OrbitCamera, Scene};
 
 use super::common;
-use super::{Command, Lesson, LessonContext};
+use crate::command::Command;
+use crate::lesson::{Lesson, LessonContext};
 use crate::i18n::{EN, FR, Strings};
 use crate::link::Visitor;
 use crate::snippets::{self, Library};
@@ -730,7 +731,7 @@ impl Lesson for RepresentLesson {
         v.flag("deg", &mut self.degrees);
         v.flag("xyzw", &mut self.xyzw);
         self.timeline.visit_link(v);
-        super::visit_camera(v, "c", &mut self.camera);
+        crate::lesson::visit_camera(v, "c", &mut self.camera);
         let s = if self.decimal_comma { &FR } else { &EN };
         let before = self.other_euler(s).unwrap_or_default();
         let mut other = before;

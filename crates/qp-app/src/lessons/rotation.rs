@@ -4,7 +4,7 @@ use qp_core::{Quat, Vec3};
 use qp_render::{OrbitCamera, Scene};
 
 use super::common;
-use super::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::timeline::Timeline;
@@ -295,7 +295,7 @@ impl Lesson for RotationLesson {
         v.flag("p", &mut self.timeline.playing);
         v.float("sp", &mut self.timeline.speed, 5.0..=360.0);
         self.timeline.t = self.timeline.t.clamp(0.0, self.timeline.end);
-        super::visit_camera(v, "c", &mut self.camera);
+        crate::lesson::visit_camera(v, "c", &mut self.camera);
         self.predict.visit(v);
         // A reader or randomiser changed the entry: fields, axis and link agree again.
         if entry.map(f32::to_bits) != self.axis_entry.map(f32::to_bits)

@@ -9,7 +9,7 @@ use qp_core::{Path, Quat, Vec3, interp};
 use qp_render::{DrawItem, OrbitCamera, Scene};
 
 use super::common::{self, AxisAngleInput, format_quat};
-use super::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::style::palette;
@@ -218,7 +218,7 @@ impl Lesson for Sphere3Lesson {
         common::visit_turn(v, "b", &mut self.end);
         v.flag("pk", &mut self.from_minus_k);
         self.timeline.visit_link(v);
-        super::visit_camera(v, "c", &mut self.camera);
+        crate::lesson::visit_camera(v, "c", &mut self.camera);
     }
 }
 

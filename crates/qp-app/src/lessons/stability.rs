@@ -4,7 +4,7 @@
 
 use qp_core::stability::{StabilityConfig, StabilityStep, compose_random_rotations};
 
-use super::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::plot::{self, Series};

@@ -220,7 +220,7 @@ fn garbled_links_never_panic_and_leave_a_valid_state() {
 
 #[test]
 fn reset_returns_to_the_opened_link_and_the_defaults_stay_reachable() {
-    use qp_app::lessons::Command;
+    use qp_app::command::Command;
     let opened = "v=1&l=compose&lang=fr&r=0,0,1,90;1,0,0,45&t=1.5";
     for embed in [true, false] {
         let mut a = app();
