@@ -329,8 +329,7 @@ async function panicScreen() {
   }
 }
 
-// The suites in order; QP_ONLY=<name>[,<name>…] runs only those (cargo xtask test runs two
-// halves side by side, each in its own browsers).
+// The suites in order; QP_ONLY=<name>[,<name>…] runs only those, while working on them.
 const SUITES = {
   webgl2: () => suite("webgl2", "WebGL2"),
   webgpu: () => suite("webgpu", "WebGPU"),

@@ -107,12 +107,6 @@ fn linted(cmd: &mut Command) -> &mut Command {
     )
 }
 
-/// Chromium's suites (`tests/browser/run.mjs`) in two halves of about the same time, run side by side.
-const CHROMIUM_HALVES: [&str; 2] = [
-    "webgl2,webgpu,no-gpu,panic,share,reveal,print",
-    "mobile,host,embeds,soak,monkey,a11y",
-];
-
 /// What the other engines' checks gave: named checks, and the suite's own counts.
 struct Engines {
     checks: Vec<(&'static str, bool)>,
@@ -224,44 +218,23 @@ pub fn run() -> Result<(), String> {
             let shots = root().join("target/qp-browser-shots");
             let _ = std::fs::remove_dir_all(&shots);
             let url = format!("http://127.0.0.1:{}/", server.port);
-            // The browser suites wait on the page more than they compute: the other engines
-            // and the two halves of Chromium's suite run side by side, each in its own browsers.
-            let (engines, halves) = std::thread::scope(|s| {
-                let engines = s.spawn(|| other_engines(server.port, &url, &dist, &shots));
-                let halves: Vec<_> = CHROMIUM_HALVES
-                    .iter()
-                    .map(|suites| {
-                        let (url, dist, shots) = (&url, &dist, &shots);
-                        s.spawn(move || {
-                            run_capture(
-                                Command::new("node")
-                                    .arg("run.mjs")
-                                    .envs(setup::chromium().map(|c| ("QP_CHROMIUM", c)))
-                                    .env("QP_ONLY", suites)
-                                    .env("QP_URL", url)
-                                    .env("QP_DIST", dist)
-                                    .env("QP_SHOTS", shots)
-                                    .current_dir(root().join("tests/browser")),
-                            )
-                        })
-                    })
-                    .collect();
-                let halves: Vec<_> = halves
-                    .into_iter()
-                    .map(|h| h.join().unwrap_or((false, String::new())))
-                    .collect();
-                (engines.join(), halves)
-            });
-            match engines {
-                Ok(engines) => {
-                    for (name, ok) in engines.checks {
-                        tally.check(name, ok);
-                    }
-                    tally.passed += engines.passed;
-                    tally.failed += engines.failed;
-                }
-                Err(_) => tally.check("Firefox and WebKit (panicked)", false),
+            // One suite at a time: side by side they saturate both cores, gain little, and
+            // the checks of frame pacing fail under the load.
+            let engines = other_engines(server.port, &url, &dist, &shots);
+            let chromium = run_capture(
+                Command::new("node")
+                    .arg("run.mjs")
+                    .envs(setup::chromium().map(|c| ("QP_CHROMIUM", c)))
+                    .env("QP_URL", &url)
+                    .env("QP_DIST", &dist)
+                    .env("QP_SHOTS", &shots)
+                    .current_dir(root().join("tests/browser")),
+            );
+            for (name, ok) in engines.checks {
+                tally.check(name, ok);
             }
+            tally.passed += engines.passed;
+            tally.failed += engines.failed;
             // The native renderer against the browser's screenshots of the same links.
             let (ok_match, out_match) = run_capture(
                 // `--workspace`, as above: `-p qp-tests` would unify features differently
@@ -283,17 +256,16 @@ pub fn run() -> Result<(), String> {
             if !ok_match && f == 0 {
                 tally.check("native render vs browser (build or crash)", false);
             }
-            for (suites, (ok, out)) in CHROMIUM_HALVES.iter().zip(&halves) {
-                match summary_counts(out) {
-                    Some((p, f)) => {
-                        tally.passed += p;
-                        tally.failed += f;
-                        if !ok && f == 0 {
-                            tally.check(&format!("Chromium: {suites} (exit status)"), false);
-                        }
+            let (ok, out) = chromium;
+            match summary_counts(&out) {
+                Some((p, f)) => {
+                    tally.passed += p;
+                    tally.failed += f;
+                    if !ok && f == 0 {
+                        tally.check("browser suite (exit status)", false);
                     }
-                    None => tally.check(&format!("Chromium: {suites} (did not report)"), false),
                 }
+                None => tally.check("browser suite (did not report)", false),
             }
         }
         Err(e) => {
