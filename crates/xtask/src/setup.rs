@@ -114,15 +114,12 @@ fn ensure_wasm_bindgen() -> Result<(), String> {
         "wasm-bindgen {want} is needed (found {}); building it from crates.io (a few minutes, once)",
         have.as_deref().unwrap_or("none")
     );
-    // Not --locked: its lock pins a crate the registry snapshot here lacks.
+    // Not --locked: its lock pins a crate the registry snapshot here lacks. At opt-level 1
+    // it builds faster and binds our wasm as fast, byte for byte the same (BENCHMARKS.md).
     run(
-        Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())).args([
-            "install",
-            "wasm-bindgen-cli",
-            "--version",
-            &want,
-            "--force",
-        ]),
+        Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+            .args(["install", "wasm-bindgen-cli", "--version", &want, "--force"])
+            .env("CARGO_PROFILE_RELEASE_OPT_LEVEL", "1"),
     )
 }
 
