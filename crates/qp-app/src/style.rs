@@ -59,6 +59,41 @@ pub mod palette {
     /// "Holds", "fewer operations": a check that passed.
     pub const HOLDS: Color32 = hex(0x5AC86E);
 
+    /// z1 and its arc (the 2D lesson).
+    pub const Z1: Color32 = hex(0x50A0FF);
+    /// z2 and its arc (the 2D lesson).
+    pub const Z2: Color32 = hex(0xFFA03C);
+    /// The 2D plane's axes.
+    pub const PLANE_AXES: Color32 = Color32::from_gray(70);
+    /// The unit circle of the 2D plane.
+    pub const UNIT_CIRCLE: Color32 = Color32::from_gray(120);
+    /// The letter F before any turn (the 2D lesson's reference).
+    pub const UNTURNED: Color32 = Color32::from_gray(110);
+    /// A hint written inside a 2D view.
+    pub const VIEW_HINT: Color32 = Color32::from_gray(190);
+    /// The cross-product term V×V′ of a product (the algebra lesson).
+    pub const CROSS_TERM: Color32 = hex(0xFFA03C);
+    /// A measured time's bar (the cost lesson).
+    pub const TIMING_BAR: Color32 = hex(0x50A0FF);
+    /// The matrix's error curve (the stability lesson).
+    pub const MATRIX_CURVE: Color32 = hex(0xF05050);
+    /// The quaternion's error curve (the stability lesson).
+    pub const QUAT_CURVE: Color32 = hex(0x50A0FF);
+    /// The matrix's error curve when repaired at every step.
+    pub const MATRIX_REPAIRED: Color32 = hex(0xFFAAAA);
+    /// The quaternion's error curve when renormalised at every step.
+    pub const QUAT_REPAIRED: Color32 = hex(0xAAD2FF);
+    /// The piecewise path through the keyframes (the interpolation lesson's spline).
+    pub const PIECEWISE_PATH: Color32 = Color32::from_gray(170);
+    /// The whole great circle through q0 and q1 (3-sphere).
+    pub const GREAT_CIRCLE: Color32 = hex(0x5A6E96);
+    /// The quaternion 1 (3-sphere).
+    pub const PLUS_ONE: Color32 = Color32::WHITE;
+    /// The quaternion −1 (3-sphere).
+    pub const MINUS_ONE: Color32 = Color32::from_gray(150);
+    /// A caption's text over its dark band in a 3D view.
+    pub const CAPTION: Color32 = Color32::WHITE;
+
     /// Slerp, its path and its arc on the 3-sphere.
     pub const SLERP: Color32 = Color32::from_rgb(0x00, 0xD5, 0xFF);
     /// Normalised lerp.
@@ -359,6 +394,42 @@ mod tests {
         assert_eq!(
             ctx.style_of(egui::Theme::Dark).visuals.text_color(),
             before.text_color()
+        );
+    }
+
+    /// ARCHITECTURE.md: colours are set once, here. A lesson that writes its own colour
+    /// gives it no meaning the others share.
+    #[test]
+    fn lessons_take_every_colour_from_the_palette() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/lessons");
+        let mut found = Vec::new();
+        for entry in std::fs::read_dir(&dir).expect("src/lessons") {
+            let path = entry.expect("entry").path();
+            let text = std::fs::read_to_string(&path).expect("source");
+            let code = text.split("#[cfg(test)]").next().unwrap_or_default();
+            for (n, line) in code.lines().enumerate() {
+                let literal = [
+                    "Color32::from_",
+                    "Color32::WHITE",
+                    "Color32::BLACK",
+                    "Color32::YELLOW",
+                    "Color32::RED",
+                    "Color32::GREEN",
+                    "Color32::BLUE",
+                    "Color32::GRAY",
+                    "Rgba::from_",
+                ]
+                .iter()
+                .any(|c| line.contains(c));
+                if literal {
+                    found.push(format!("{}:{}: {}", path.display(), n + 1, line.trim()));
+                }
+            }
+        }
+        assert!(
+            found.is_empty(),
+            "colours outside style::palette:\n{}",
+            found.join("\n")
         );
     }
 }

@@ -238,7 +238,7 @@ impl AlgebraLesson {
             s.cross_note
         ))
         .monospace()
-        .color(egui::Color32::from_rgb(255, 160, 60));
+        .color(crate::style::palette::CROSS_TERM);
         ui.label(cross);
         let p = q * q2;
         let p_vs = q.mul_scalar_vector_form(q2);

@@ -191,10 +191,10 @@ impl Lesson for ComplexLesson {
                 self.theta2 = angle;
             }
         }
-        let grid = egui::Color32::from_gray(70);
+        let grid = crate::style::palette::PLANE_AXES;
         painter.line_segment([to_screen([-1.3, 0.0]), to_screen([1.3, 0.0])], (1.0, grid));
         painter.line_segment([to_screen([0.0, -1.3]), to_screen([0.0, 1.3])], (1.0, grid));
-        painter.circle_stroke(center, scale, (1.5, egui::Color32::from_gray(120)));
+        painter.circle_stroke(center, scale, (1.5, crate::style::palette::UNIT_CIRCLE));
         // Axis names inside the axes' ends (beside them they left the picture when exported),
         // in the weak text colour (the grid's grey is too faint to read).
         painter.text(
@@ -246,12 +246,12 @@ impl Lesson for ComplexLesson {
         };
         shape(
             Complex::from_angle(0.0),
-            egui::Color32::from_gray(110),
+            crate::style::palette::UNTURNED,
             false,
         );
         let (z1, z2, p) = (self.z1(), self.z2(), self.product());
-        let c1 = egui::Color32::from_rgb(80, 160, 255);
-        let c2 = egui::Color32::from_rgb(255, 160, 60);
+        let c1 = crate::style::palette::Z1;
+        let c2 = crate::style::palette::Z2;
         let cp = crate::style::palette::COMPOSED;
         shape(z1, c1, false);
         shape(p, cp, true);
@@ -287,13 +287,13 @@ impl Lesson for ComplexLesson {
         let hint = painter.layout(
             s.complex_canvas_hint.to_owned(),
             crate::style::view_font(painter.ctx(), 14.0),
-            egui::Color32::from_gray(190),
+            crate::style::palette::VIEW_HINT,
             rect.width() - 24.0,
         );
         painter.galley(
             rect.left_top() + egui::vec2(12.0, 10.0),
             hint,
-            egui::Color32::from_gray(190),
+            crate::style::palette::VIEW_HINT,
         );
     }
 

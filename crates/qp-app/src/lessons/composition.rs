@@ -455,7 +455,7 @@ impl Lesson for CompositionLesson {
                 let view = ui
                     .allocate_ui_with_layout(half, egui::Layout::top_down(egui::Align::Min), |ui| {
                         viewport::View::new(cx.s, k as u64, half)
-                            .caption(&caption, egui::Color32::WHITE, band)
+                            .caption(&caption, crate::style::palette::CAPTION, band)
                             .show(ui, &mut self.cameras[camera], scene)
                     })
                     .inner;

@@ -354,7 +354,7 @@ fn timings_ui(timings: &[Timing], rows: &[CostRow], ui: &mut egui::Ui, s: &'stat
                 let (rect, _) =
                     ui.allocate_exact_size(egui::vec2(w.max(1.0), 14.0), egui::Sense::hover());
                 ui.painter()
-                    .rect_filled(rect, 2.0, egui::Color32::from_rgb(80, 160, 255));
+                    .rect_filled(rect, 2.0, crate::style::palette::TIMING_BAR);
                 ui.monospace(format!("{} ns", crate::num::fixed(s, t.ns, 2)));
             });
         }

@@ -379,7 +379,7 @@ impl InterpolationLesson {
         scene.add_polyline(
             &piecewise,
             0.01,
-            common::rgba(egui::Color32::from_gray(170)),
+            common::rgba(crate::style::palette::PIECEWISE_PATH),
         );
         let now = spline.eval(f64::from(t) * last);
         let m = common::world_from_body(now.cast());

@@ -112,7 +112,7 @@ impl Sphere3Lesson {
             let h = i as f32 / 400.0 * std::f32::consts::TAU;
             Quat::new(h.cos(), h.sin() * n[0], h.sin() * n[1], h.sin() * n[2])
         });
-        self.add_curve(&mut scene, family, 0.012, crate::style::palette::AXIS_N);
+        self.add_curve(&mut scene, family, 0.012, palette::AXIS_N);
         // The whole great circle through q0 and q1 (dim), and the slerp arc (bright).
         let (a, b) = (q0.cast::<f64>(), q1.cast::<f64>());
         let b = if a.dot(b) < 0.0 { -b } else { b };
@@ -133,7 +133,7 @@ impl Sphere3Lesson {
                 &mut scene,
                 whole,
                 0.008,
-                egui::Color32::from_rgb(90, 110, 150),
+                palette::GREAT_CIRCLE,
             );
         }
         let arc =
@@ -141,8 +141,8 @@ impl Sphere3Lesson {
         self.add_curve(&mut scene, arc, 0.022, palette::SLERP);
         let q = self.current();
         for (point, color, r) in [
-            (one, egui::Color32::WHITE, 0.07),
-            (-one, egui::Color32::from_gray(150), 0.07),
+            (one, palette::PLUS_ONE, 0.07),
+            (-one, palette::MINUS_ONE, 0.07),
             (q0, palette::Q0, 0.08),
             (q1, palette::Q1, 0.08),
             (q, palette::Q_NOW, 0.11),

@@ -165,10 +165,10 @@ impl Lesson for StabilityLesson {
             .show(ui, |ui| {
                 let x1 = (run.len().max(10) as f32).log10();
                 let h = (ui.available_height() / 2.0 - 40.0).max(120.0);
-                let red = egui::Color32::from_rgb(240, 80, 80);
-                let blue = egui::Color32::from_rgb(80, 160, 255);
-                let light_red = egui::Color32::from_rgb(255, 170, 170);
-                let light_blue = egui::Color32::from_rgb(170, 210, 255);
+                let red = crate::style::palette::MATRIX_CURVE;
+                let blue = crate::style::palette::QUAT_CURVE;
+                let light_red = crate::style::palette::MATRIX_REPAIRED;
+                let light_blue = crate::style::palette::QUAT_REPAIRED;
                 let mut constraint = vec![
                     series(run, s.stab_curve_matrix, red, |s| s.matrix_orthogonality),
                     series(run, s.stab_curve_quat, blue, |s| s.quat_norm_error),
