@@ -2,10 +2,8 @@
 // another (the playground server's port), each scrolled into view in turn. Chromium keeps 16
 // WebGL contexts a process and drops the oldest beyond; frames out of view give theirs back
 // (web/loader.js, park) and start again when scrolled back.
-import http from "node:http";
-import fs from "node:fs";
 import path from "node:path";
-import { launch, watch, assert } from "./lib.mjs";
+import { launch, watch, assert, serve } from "./lib.mjs";
 
 
 const LINKS = [
@@ -63,34 +61,13 @@ async function states(page) {
   return out;
 }
 
-const TYPES = { ".html": "text/html; charset=utf-8", ".js": "text/javascript", ".wasm": "application/wasm", ".css": "text/css", ".svg": "image/svg+xml", ".png": "image/png" };
-
-/**
- * A course site on its own port (a real server: Chromium does not let a page that Playwright
- * made up load frames of another loopback origin): the long page, and dist/ beside it, so
- * that half the frames are of the page's origin and half of the playground server's.
- */
-function serveCourse(dist, other) {
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url, "http://x");
-    if (url.pathname === "/course.html") {
-      res.writeHead(200, { "Content-Type": TYPES[".html"] });
-      return res.end(longPage("/", other));
-    }
-    const file = path.join(dist, path.normalize(url.pathname === "/" ? "/index.html" : url.pathname));
-    if (!file.startsWith(dist) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
-      res.writeHead(404);
-      return res.end();
-    }
-    res.writeHead(200, { "Content-Type": TYPES[path.extname(file)] || "application/octet-stream" });
-    fs.createReadStream(file).pipe(res);
-  });
-  return new Promise((resolve) => server.listen(0, "127.0.0.1", () => resolve([server, `http://127.0.0.1:${server.address().port}/`])));
-}
-
 export async function embedsSuite(URL_BASE, check) {
   const dist = path.resolve(process.env.QP_DIST || "../../dist");
-  const [server, course] = await serveCourse(dist, URL_BASE);
+  // A course site on its own port (Chromium does not let a page that Playwright made up
+  // load frames of another loopback origin): the long page, and dist/ beside it, so that
+  // half the frames are of the page's origin and half of the playground server's.
+  const [server, origin] = await serve({ pages: { "/course.html": () => longPage("/", URL_BASE) }, dirs: { "/": dist } });
+  const course = `${origin}/`;
   const browser = await launch("webgl2");
   try {
     const page = await browser.context.newPage();

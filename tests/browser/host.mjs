@@ -1,8 +1,7 @@
 // A hostile host: a page on another origin floods an embedded playground with malformed,
 // oversized, deeply nested, wrong-typed and rapid messages, while a second frame, sandboxed
 // (`allow-scripts` alone: an opaque origin), must still start, draw and answer.
-import http from "node:http";
-import { launch, watch, assert } from "./lib.mjs";
+import { launch, watch, assert, serve } from "./lib.mjs";
 
 
 const MAIN = "v=1&l=rotate&p=1";
@@ -24,15 +23,6 @@ window.addEventListener("message", (e) => {
   if (e.data.type === "qp:done" || e.data.type === "qp:state") window.replies[from].push(e.data);
 });
 </script></body></html>`;
-}
-
-/** Serves the host page on localhost (another origin than the playground's 127.0.0.1). */
-function serveHost(play) {
-  const server = http.createServer((req, res) => {
-    res.writeHead(200, { "Content-Type": "text/html; charset=utf-8" });
-    res.end(hostPage(play));
-  });
-  return new Promise((resolve) => server.listen(0, "127.0.0.1", () => resolve([server, `http://localhost:${server.address().port}/host.html`])));
 }
 
 /** In the host page: `seconds` of messages at `perSecond`, every 40th a well-formed request with an id. */
@@ -126,7 +116,9 @@ function frameIntervals(ms) {
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)] || 0;
 
 export async function hostSuite(URL_BASE, check) {
-  const [server, hostUrl] = await serveHost(URL_BASE);
+  // On localhost: another origin than the playground's 127.0.0.1.
+  const [server, hostOrigin] = await serve({ pages: { "/host.html": () => hostPage(URL_BASE) }, host: "localhost" });
+  const hostUrl = `${hostOrigin}/host.html`;
   const browser = await launch("webgl2");
   try {
     const page = await browser.context.newPage();

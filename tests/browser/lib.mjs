@@ -2,6 +2,7 @@
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
 import fs from "node:fs";
+import http from "node:http";
 import os from "node:os";
 import path from "node:path";
 
@@ -55,6 +56,42 @@ export async function launch(backend, viewport = { width: 1280, height: 800 }, d
       fs.rmSync(userDataDir, { recursive: true, force: true });
     },
   };
+}
+
+const TYPES = { ".html": "text/html; charset=utf-8", ".js": "text/javascript", ".mjs": "text/javascript", ".wasm": "application/wasm", ".css": "text/css", ".svg": "image/svg+xml", ".png": "image/png" };
+
+/**
+ * The suites' one static server, on 127.0.0.1 with a port the OS chooses: `pages` maps a
+ * path to a function giving the HTML it answers, `dirs` a path prefix to a directory whose
+ * files it serves (nothing outside it; the prefix alone gives its index.html). Resolves to
+ * the server and its origin, named by `host` ("localhost" is another origin than the
+ * playground's 127.0.0.1 on the same machine).
+ */
+export function serve({ pages = {}, dirs = {}, host = "127.0.0.1" }) {
+  const roots = Object.entries(dirs).map(([prefix, dir]) => [prefix, path.resolve(dir)]);
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, "http://x");
+    // Browsers ask every origin for one; a 404 would be a console error the suites count.
+    if (url.pathname === "/favicon.ico") {
+      res.writeHead(204);
+      return res.end();
+    }
+    const page = pages[url.pathname];
+    if (page) {
+      res.writeHead(200, { "Content-Type": TYPES[".html"] });
+      return res.end(page());
+    }
+    for (const [prefix, dir] of roots) {
+      if (!url.pathname.startsWith(prefix)) continue;
+      const file = path.join(dir, path.normalize("/" + (url.pathname.slice(prefix.length) || "index.html")));
+      if (!file.startsWith(dir) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) continue;
+      res.writeHead(200, { "Content-Type": TYPES[path.extname(file)] || "application/octet-stream" });
+      return fs.createReadStream(file).pipe(res);
+    }
+    res.writeHead(404);
+    res.end();
+  });
+  return new Promise((resolve) => server.listen(0, "127.0.0.1", () => resolve([server, `http://${host}:${server.address().port}`])));
 }
 
 /** Throws `message` unless `cond`. */

@@ -1,11 +1,9 @@
 // A real slide framework on another origin: a reveal.js deck (from npm) served by a small
 // Node server on its own port embeds three share links, the first loaded at once, the other
 // two lazily (reveal.js's data-src, which it also unloads when their slide is left).
-import http from "node:http";
-import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { launch, settles, watch, assert } from "./lib.mjs";
+import { launch, settles, watch, assert, serve } from "./lib.mjs";
 import { checkPrinted } from "./print.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -38,24 +36,9 @@ Reveal.initialize({ hash: false, transition: "none", preloadIframes: location.se
 </script></body></html>`;
 }
 
-/** Serves the deck and reveal.js's files on 127.0.0.1:0; resolves to the server and its origin. */
+/** Serves the deck and reveal.js's files on localhost; resolves to the server and its origin. */
 export function serveDeck(play) {
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url, "http://x");
-    if (url.pathname === "/deck.html") {
-      res.writeHead(200, { "Content-Type": "text/html; charset=utf-8" });
-      return res.end(deck(play));
-    }
-    const file = url.pathname.startsWith("/reveal/") && path.join(REVEAL, path.normalize(url.pathname.slice(8)));
-    if (!file || !file.startsWith(REVEAL) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) {
-      res.writeHead(404);
-      return res.end();
-    }
-    const type = file.endsWith(".css") ? "text/css" : file.endsWith(".mjs") || file.endsWith(".js") ? "text/javascript" : "application/octet-stream";
-    res.writeHead(200, { "Content-Type": type });
-    fs.createReadStream(file).pipe(res);
-  });
-  return new Promise((resolve) => server.listen(0, "127.0.0.1", () => resolve([server, `http://localhost:${server.address().port}`])));
+  return serve({ pages: { "/deck.html": () => deck(play) }, dirs: { "/reveal/": REVEAL }, host: "localhost" });
 }
 
 export async function revealSuite(URL_BASE, check) {
