@@ -80,6 +80,48 @@ pub fn slerp<S: Scalar>(q0: Quat<S>, q1: Quat<S>, t: S, path: Path) -> Quat<S> {
     q0 * w0 + q1 * w1
 }
 
+/// The great circle of the 3-sphere through two unit quaternions: the unit quaternions of
+/// the plane (through 0) that holds both. Slerp runs along an arc of it; the whole circle
+/// passes through both −a and −b, the same rotations again.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GreatCircle<S> {
+    /// Where the circle starts (angle 0).
+    pub start: Quat<S>,
+    /// The unit quaternion a quarter turn on along the circle (orthogonal to `start`).
+    pub quarter: Quat<S>,
+}
+
+impl<S: Scalar> GreatCircle<S> {
+    /// The circle from unit `a` towards unit `b`, or `None` when `b` is ±`a` to within
+    /// `min_gap` (the distance of `b` from the line of `a`): then no one circle holds both.
+    #[must_use]
+    pub fn through(a: Quat<S>, b: Quat<S>, min_gap: S) -> Option<Self> {
+        let towards = b - a * a.dot(b);
+        let gap = towards.norm();
+        (gap > min_gap).then(|| Self {
+            start: a,
+            quarter: towards * (S::ONE / gap),
+        })
+    }
+
+    /// The point `angle` radians on from `start` along the circle: cos φ·start + sin φ·quarter.
+    #[must_use]
+    pub fn at(&self, angle: S) -> Quat<S> {
+        let (s, c) = angle.sin_cos();
+        self.start * c + self.quarter * s
+    }
+}
+
+/// The great circle of the rotations about the unit `axis` N, 1 at angle 0: cos h + sin h·N
+/// for the half-angle h. It passes through −1 at h = π (a full turn: the same rotation).
+#[must_use]
+pub fn rotations_about<S: Scalar>(axis: crate::Vec3<S>) -> GreatCircle<S> {
+    GreatCircle {
+        start: Quat::IDENTITY,
+        quarter: Quat::new(S::ZERO, axis.x, axis.y, axis.z),
+    }
+}
+
 /// Slerp weights (sin((1−t)Ω)/sin Ω, sin(tΩ)/sin Ω) for unit Q₀, Q₁ with Ω < π.
 ///
 /// Ω = acos(Q₀·Q₁), sin Ω = √((1 − cos Ω)(1 + cos Ω)) and sin((1−t)Ω) = sin Ω cos tΩ −

@@ -107,28 +107,15 @@ impl Sphere3Lesson {
         let q0 = self.start.quat;
         let q1 = self.end.quat;
         // The great circle of rotations about q0's axis, through 1 and −1 (θ from 0 to 4π).
-        let n = self.start.unit_axis();
-        let family = (0..=400).map(|i| {
-            let h = i as f32 / 400.0 * std::f32::consts::TAU;
-            Quat::new(h.cos(), h.sin() * n[0], h.sin() * n[1], h.sin() * n[2])
-        });
+        let about = interp::rotations_about(self.start.unit_axis());
+        let family = (0..=400).map(|i| about.at(i as f32 / 400.0 * std::f32::consts::TAU));
         self.add_curve(&mut scene, family, 0.012, palette::AXIS_N);
         // The whole great circle through q0 and q1 (dim), and the slerp arc (bright).
         let (a, b) = (q0.cast::<f64>(), q1.cast::<f64>());
         let b = if a.dot(b) < 0.0 { -b } else { b };
-        // The great circle's plane: a, and the part of b orthogonal to it.
-        let (aw, bw) = ([a.w, a.x, a.y, a.z], [b.w, b.x, b.y, b.z]);
-        let d = a.dot(b);
-        let perp: Vec<f64> = (0..4).map(|i| bw[i] - d * aw[i]).collect();
-        let len = perp.iter().map(|c| c * c).sum::<f64>().sqrt();
-        if len > 1e-6 {
-            let whole = (0..=400).map(|i| {
-                let phi = f64::from(i) / 400.0 * std::f64::consts::TAU;
-                let c: Vec<f64> = (0..4)
-                    .map(|k| aw[k] * phi.cos() + perp[k] / len * phi.sin())
-                    .collect();
-                Quat::new(c[0], c[1], c[2], c[3]).cast()
-            });
+        if let Some(circle) = interp::GreatCircle::through(a, b, 1e-6) {
+            let whole = (0..=400)
+                .map(|i| circle.at(f64::from(i) / 400.0 * std::f64::consts::TAU).cast());
             self.add_curve(
                 &mut scene,
                 whole,

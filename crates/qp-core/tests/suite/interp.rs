@@ -261,3 +261,50 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn a_great_circle_holds_both_ends_and_stays_on_the_sphere() {
+    use qp_core::interp::GreatCircle;
+    let a =
+        Quat::<f64>::from_axis_angle(Vec3::new(1.0, 2.0, 2.0).normalize().unwrap(), 0.7).unwrap();
+    let b = Quat::from_axis_angle(Vec3::new(-1.0, 0.5, 3.0).normalize().unwrap(), 2.1).unwrap();
+    let circle = GreatCircle::through(a, b, 1e-9).expect("a circle");
+    assert!(
+        circle.start.dot(circle.quarter).abs() < 1e-12,
+        "not orthogonal"
+    );
+    let omega = a.dot(b).acos();
+    assert!(
+        (circle.at(omega) - b).norm() < 1e-12,
+        "b is not at the angle Ω"
+    );
+    assert!(
+        (circle.at(std::f64::consts::PI) + a).norm() < 1e-12,
+        "−a is not half way round"
+    );
+    for i in 0..=64 {
+        let q = circle.at(f64::from(i) / 64.0 * std::f64::consts::TAU);
+        assert!((q.norm() - 1.0).abs() < 1e-12, "off the sphere at {i}");
+    }
+    // Slerp's arc is part of it.
+    let mid = qp_core::interp::slerp(a, b, 0.5, qp_core::Path::Shortest);
+    assert!((circle.at(omega / 2.0) - mid).norm() < 1e-12);
+}
+
+#[test]
+fn no_great_circle_through_a_quaternion_and_itself_or_its_opposite() {
+    use qp_core::interp::GreatCircle;
+    let a = Quat::<f64>::from_axis_angle(Vec3::Z, 1.0).unwrap();
+    assert!(GreatCircle::through(a, a, 1e-9).is_none());
+    assert!(GreatCircle::through(a, -a, 1e-9).is_none());
+}
+
+#[test]
+fn the_rotations_about_an_axis_are_cos_h_plus_sin_h_n() {
+    let n = Vec3::<f64>::new(0.0, 0.6, 0.8);
+    let circle = qp_core::interp::rotations_about(n);
+    for h in [0.0, 0.4, 1.0, std::f64::consts::PI, 5.5] {
+        let expected = Quat::from_axis_angle(n, 2.0 * h).unwrap();
+        assert!((circle.at(h) - expected).norm() < 1e-12, "h = {h}");
+    }
+}
