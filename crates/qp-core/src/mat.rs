@@ -174,6 +174,27 @@ impl<S: Scalar> Mat3<S> {
         Ok(())
     }
 
+    /// The lecture's route from a rotation matrix to its quaternion, step by step: w =
+    /// √(1 + tr R)/2, then (x, y, z) = (R₃₂ − R₂₃, R₁₃ − R₃₁, R₂₁ − R₁₂)/(4w). Returns
+    /// (w, (x, y, z)), or `None` when w is not above `min_w`: near a half-turn the division
+    /// loses the axis (then [`Mat3::to_quat`] takes another diagonal).
+    #[must_use]
+    pub fn quat_by_trace(&self, min_w: S) -> Option<(S, Vec3<S>)> {
+        let m = &self.m;
+        let w = (S::ONE + self.trace()).max(S::ZERO).sqrt() * S::HALF;
+        (w > min_w).then(|| {
+            let k = S::ONE / (S::from_f64(4.0) * w);
+            (
+                w,
+                Vec3::new(
+                    (m[2][1] - m[1][2]) * k,
+                    (m[0][2] - m[2][0]) * k,
+                    (m[1][0] - m[0][1]) * k,
+                ),
+            )
+        })
+    }
+
     /// The unit quaternion of a rotation matrix, in canonical form (w ≥ 0, see [`Quat::canonical`]).
     ///
     /// Shepperd's method: of 4w² = 1 + tr, 4x² = 1 + 2m₀₀ − tr, … it takes the square root

@@ -360,19 +360,18 @@ impl ExercisesLesson {
                 ),
             ],
             Kind::PickSlerpPath => vec![format!("{} → {}", s.ex_step_path, picture())],
-            Kind::FromMatrix => {
-                let m = &p.matrix.m;
-                let w = (1.0 + p.matrix.trace()).sqrt() / 2.0;
-                let v = [m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]].map(|x| x / (4.0 * w));
-                vec![
+            // Near a half-turn the lecture's division by 4w says nothing: the answer alone.
+            Kind::FromMatrix => match p.matrix.quat_by_trace(1e-3) {
+                Some((w, v)) => vec![
                     format!("w = √(1 + tr R)/2 = {}", num::fixed(s, w, 3)),
                     format!(
                         "(x, y, z) = (R₃₂ − R₂₃, R₁₃ − R₃₁, R₂₁ − R₁₂)/(4w) = {}",
-                        num::signed_tuple(s, v, 3)
+                        num::signed_tuple(s, [v.x, v.y, v.z], 3)
                     ),
                     format!("Q = {answer}"),
-                ]
-            }
+                ],
+                None => vec![format!("Q = {answer}")],
+            },
             Kind::Euler => {
                 let [alpha, beta, gamma, _] = p.answer();
                 vec![

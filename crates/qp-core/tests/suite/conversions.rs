@@ -102,3 +102,35 @@ fn memory_sizes_are_the_lectures() {
     assert_eq!(size_of::<RotationVector<f32>>(), 3 * size_of::<f32>());
     assert_eq!(size_of::<Complex<f32>>(), 2 * size_of::<f32>());
 }
+
+proptest! {
+    #![proptest_config(cases(64))]
+
+    /// The lecture's trace route gives Shepperd's quaternion wherever w is not small.
+    #[test]
+    fn the_trace_route_agrees_with_to_quat_away_from_half_turns(q in unit_quat()) {
+        let r = q.to_mat3();
+        let expected = r.to_quat();
+        match r.quat_by_trace(0.1) {
+            Some((w, v)) => {
+                prop_assert!(expected.w > 0.1 - 1e-12);
+                prop_assert!(qclose(Quat::from_scalar_vector(w, v), expected, 1e-12));
+            }
+            None => prop_assert!(expected.w <= 0.1 + 1e-12),
+        }
+    }
+}
+
+#[test]
+fn the_trace_route_refuses_a_half_turn() {
+    let half_turn = Quat::<f64>::from_axis_angle(Vec3::X, std::f64::consts::PI)
+        .unwrap()
+        .to_mat3();
+    assert!(half_turn.quat_by_trace(1e-3).is_none());
+    let quarter = Quat::<f64>::from_axis_angle(Vec3::Z, std::f64::consts::FRAC_PI_2).unwrap();
+    let (w, v) = quarter
+        .to_mat3()
+        .quat_by_trace(1e-3)
+        .expect("a quarter turn");
+    assert!((w - quarter.w).abs() < 1e-12 && (v.z - quarter.z).abs() < 1e-12 && v.x.abs() < 1e-12);
+}
