@@ -19,7 +19,8 @@ const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 // `?bare` is the same bundle showing one egui label and nothing of ours: eframe's, wgpu's
 // and the browser's floor for any page built like this one.
 const playground = {};
-for (const [backend, query, what, settle] of [
+// QP_RUNS=0 leaves the first frame out (the tree's cost alone, below).
+for (const [backend, query, what, settle] of runs === 0 ? [] : [
   ["webgl2", "", "the playground", true],
   ["webgl2", "?bare", "bare eframe page, one label", true],
   ["webgpu", "", "the playground", true],
@@ -63,7 +64,7 @@ for (const [backend, query, what, settle] of [
 }
 
 // The browser's own share: a bare WebGL2 page (tests/browser/baseline/) measured the same way.
-{
+if (runs > 0) {
   const times = [];
   const baseline = new URL("./baseline/index.html", import.meta.url).href;
   for (let i = 0; i < runs; i++) {
@@ -124,8 +125,13 @@ function framesByLesson(events) {
 }
 
 // `&noa11y`: the same run without the page's accessibility tree, the floor of its cost.
+// QP_TREE_ROUNDS=N alternates the two N times (with, without, with, …): one browser's
+// median moves by more than the tree costs, the median of N rounds' differences less.
 const tree = {};
-for (const [backend, floor] of process.env.QP_BENCH_MODE === "1" ? [["webgl2", false], ["webgl2", true]] : []) {
+const costs = {};
+const rounds = Number(process.env.QP_TREE_ROUNDS || 1);
+const pairs = Array.from({ length: rounds }, () => [["webgl2", false], ["webgl2", true]]).flat();
+for (const [backend, floor] of process.env.QP_BENCH_MODE === "1" ? pairs : []) {
   const which = floor ? "without the accessibility tree" : "with the accessibility tree";
   const browser = await launch(backend, { width: 640, height: 400 });
   const page = await browser.context.newPage();
@@ -170,6 +176,7 @@ for (const [backend, floor] of process.env.QP_BENCH_MODE === "1" ? [["webgl2", f
     const median = percentile(f.cpu, 0.5);
     if (floor && tree[r.lesson] !== undefined) {
       console.log(`  the accessibility tree's cost (${r.lesson}, same run): median frame CPU ${tree[r.lesson].toFixed(2)} ms with it, ${median.toFixed(2)} ms without: ${(tree[r.lesson] - median).toFixed(2)} ms`);
+      (costs[r.lesson] ||= []).push(tree[r.lesson] - median);
     } else if (!floor) {
       tree[r.lesson] = median;
     }
@@ -178,4 +185,9 @@ for (const [backend, floor] of process.env.QP_BENCH_MODE === "1" ? [["webgl2", f
     );
   }
   await browser.close();
+}
+if (rounds > 1) {
+  for (const [lesson, xs] of Object.entries(costs)) {
+    console.log(`the accessibility tree's cost (${lesson}), median of ${xs.length} rounds: ${median(xs).toFixed(2)} ms [${xs.map((x) => x.toFixed(2)).join(", ")}]`);
+  }
 }
