@@ -433,12 +433,7 @@ impl PlaygroundApp {
             return;
         };
         if self.embed {
-            let url = format!(
-                "{}#v={}&l={id}&lang={}",
-                self.page_url,
-                link::VERSION,
-                self.lang.code()
-            );
+            let url = format!("{}#{}", self.page_url, link::lesson_fragment(id, self.lang));
             ctx.open_url(egui::OpenUrl::new_tab(url));
         } else if self.select_lesson(id) {
             ctx.request_repaint();

@@ -418,6 +418,12 @@ pub struct EnvelopeRead {
     pub gpu: Option<Option<GpuApi>>,
 }
 
+/// The fragment (without `#`) that opens the lesson `id` at its defaults in `lang`.
+#[must_use]
+pub fn lesson_fragment(id: &str, lang: Lang) -> String {
+    format!("v={VERSION}&l={id}&lang={}", lang.code())
+}
+
 /// The whole fragment (without `#`): the envelope, then the lesson's fields that differ
 /// from its defaults (see [`encode_changes`]).
 #[must_use]
