@@ -415,8 +415,10 @@ export async function shareSuite(URL_BASE, check) {
       await page.setViewportSize({ width: 1280, height: 1000 });
       await page.goto(URL_BASE + "#v=1&l=rotate&a=90");
       await waitForFrames(page, 2);
-      // Pressed where the settled layout drew them (the resize to 1000 high moves them).
-      await quiet(page, 300, 15000);
+      // Pressed where the settled layout drew them (the resize to 1000 high moves them): quiet
+      // for longer than the accessibility tree's catch-up frame (up to 500 ms after the
+      // last), so that the boxes read from the tree are the settled ones.
+      await quiet(page, 700, 15000);
       // The buttons under "Share" at the foot of the rotation lesson's panel, found by label.
       let download = page.waitForEvent("download", { timeout: 15000 });
       await press(page, "Save PNG");
