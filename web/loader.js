@@ -211,6 +211,7 @@ async function main() {
   listenToHost();
   if (window.parent !== window) behaveInAFrame();
   if (window.parent !== window) window.parent.postMessage({ type: "qp:ready", link: handle.link() }, "*");
+  keepForOffline();
   // A panic inside an animation frame may not reach window.onerror in every browser: poll too.
   const watchdog = setInterval(() => {
     if (Number($("qp-canvas").dataset.frames || 0) > 0 && document.body.dataset.restartedAtStart === "1") {
@@ -224,6 +225,15 @@ async function main() {
       crashed("panic");
     }
   }, 1000);
+}
+
+// After one visit the page opens with no network: its service worker (web/sw.js) keeps the
+// page's files. Not for the single-file page, which has them all, nor from disk.
+function keepForOffline() {
+  if (inlineWasm || !("serviceWorker" in navigator) || !/^https?:$/.test(location.protocol)) return;
+  navigator.serviceWorker.register(new URL("../sw.js", import.meta.url)).catch((e) => {
+    console.warn("no offline copy:", e);
+  });
 }
 
 // Safari on iOS lays the page out behind its on-screen keyboard (it has no

@@ -47,6 +47,9 @@ export async function launch(backend, viewport = { width: 1280, height: 800 }, d
     args,
     viewport,
     deviceScaleFactor,
+    // Each suite sees the server's files: the page's service worker (web/sw.js) is the
+    // offline suite's, which allows it.
+    serviceWorkers: "block",
     ...device,
   });
   return {
@@ -58,16 +61,16 @@ export async function launch(backend, viewport = { width: 1280, height: 800 }, d
   };
 }
 
-const TYPES = { ".html": "text/html; charset=utf-8", ".js": "text/javascript", ".mjs": "text/javascript", ".wasm": "application/wasm", ".css": "text/css", ".svg": "image/svg+xml", ".png": "image/png" };
+const TYPES = { ".html": "text/html; charset=utf-8", ".js": "text/javascript", ".mjs": "text/javascript", ".wasm": "application/wasm", ".css": "text/css", ".svg": "image/svg+xml", ".png": "image/png", ".webmanifest": "application/manifest+json" };
 
 /**
  * The suites' one static server, on 127.0.0.1 with a port the OS chooses: `pages` maps a
  * path to a function giving the HTML it answers, `dirs` a path prefix to a directory whose
  * files it serves (nothing outside it; the prefix alone gives its index.html). Resolves to
  * the server and its origin, named by `host` ("localhost" is another origin than the
- * playground's 127.0.0.1 on the same machine).
+ * playground's 127.0.0.1 on the same machine); `headers` go with every answer.
  */
-export function serve({ pages = {}, dirs = {}, host = "127.0.0.1" }) {
+export function serve({ pages = {}, dirs = {}, host = "127.0.0.1", headers = {} }) {
   const roots = Object.entries(dirs).map(([prefix, dir]) => [prefix, path.resolve(dir)]);
   const server = http.createServer((req, res) => {
     const url = new URL(req.url, "http://x");
@@ -78,14 +81,14 @@ export function serve({ pages = {}, dirs = {}, host = "127.0.0.1" }) {
     }
     const page = pages[url.pathname];
     if (page) {
-      res.writeHead(200, { "Content-Type": TYPES[".html"] });
+      res.writeHead(200, { "Content-Type": url.pathname.endsWith(".js") ? TYPES[".js"] : TYPES[".html"], ...headers });
       return res.end(page());
     }
     for (const [prefix, dir] of roots) {
       if (!url.pathname.startsWith(prefix)) continue;
       const file = path.join(dir, path.normalize("/" + (url.pathname.slice(prefix.length) || "index.html")));
       if (!file.startsWith(dir) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) continue;
-      res.writeHead(200, { "Content-Type": TYPES[path.extname(file)] || "application/octet-stream" });
+      res.writeHead(200, { "Content-Type": TYPES[path.extname(file)] || "application/octet-stream", ...headers });
       return fs.createReadStream(file).pipe(res);
     }
     res.writeHead(404);

@@ -10,6 +10,7 @@ import { embedsSuite } from "./embeds.mjs";
 import { soakSuite } from "./soak.mjs";
 import { monkeySuite } from "./monkey.mjs";
 import { a11ySuite } from "./a11y.mjs";
+import { courseSuite, offlineSuite } from "./course.mjs";
 
 const URL_BASE = process.env.QP_URL || "http://127.0.0.1:8080/";
 const ORIGIN = new URL(URL_BASE).origin;
@@ -344,6 +345,8 @@ const SUITES = {
   soak: () => soakSuite(URL_BASE, check),
   monkey: () => monkeySuite(URL_BASE, check),
   a11y: () => a11ySuite(URL_BASE, check),
+  course: () => courseSuite(URL_BASE, check),
+  offline: () => offlineSuite(check),
 };
 const only = process.env.QP_ONLY ? process.env.QP_ONLY.split(",") : Object.keys(SUITES);
 const unknown = only.filter((name) => !SUITES[name]);

@@ -95,6 +95,26 @@ impl Form {
 }
 
 impl Kind {
+    /// The kind's name where a record outlives the page (a course's interaction ids): it
+    /// never changes, whatever the kinds' order or wording.
+    #[must_use]
+    pub fn id(self) -> &'static str {
+        match self {
+            Self::UnitProduct => "unit-product",
+            Self::Product => "product",
+            Self::AxisAngle => "axis-angle",
+            Self::Compose => "compose",
+            Self::Slerp => "slerp",
+            Self::ReachGhost => "reach-ghost",
+            Self::PickComposition => "pick-composition",
+            Self::PickSlerpPath => "pick-slerp-path",
+            Self::FromMatrix => "from-matrix",
+            Self::Euler => "euler",
+            Self::IsRotation => "is-rotation",
+            Self::Cost => "cost",
+        }
+    }
+
     /// Every kind, in link order.
     pub const ALL: [Self; 12] = [
         Self::UnitProduct,
@@ -777,6 +797,16 @@ impl Problem {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_kind_has_its_own_id() {
+        let ids: std::collections::BTreeSet<&str> = Kind::ALL.iter().map(|k| k.id()).collect();
+        assert_eq!(ids.len(), Kind::ALL.len());
+        assert!(
+            ids.iter()
+                .all(|id| id.chars().all(|c| c.is_ascii_lowercase() || c == '-'))
+        );
+    }
 
     fn negated(a: [f64; 4]) -> [f64; 4] {
         a.map(|v| -v)

@@ -435,9 +435,12 @@ impl Mirror {
                     };
                     write_node(&element, kind, root, false, &node, None);
                     if let Some(old) = self.nodes.remove(&id) {
-                        // The element changed kind: its children move to the new one.
-                        while let Some(child) = old.element.first_child() {
-                            let _ = element.append_child(&child);
+                        // The element changed kind: its children's elements move to the new
+                        // one; its own text (a label's) does not, the new one has its name.
+                        let mut child = old.element.first_element_child();
+                        while let Some(moving) = child {
+                            child = moving.next_element_sibling();
+                            let _ = element.append_child(&moving);
                         }
                         let _ = old.element.replace_with_with_node_1(&element);
                     }

@@ -408,6 +408,18 @@ impl eframe::App for WebApp {
             Some(qp_app::Export::Video { seconds }) => record_video(seconds),
             None => {}
         }
+        let checks = qp_app::course::take_checks(&self.ctx);
+        if !checks.is_empty() {
+            crate::course::report(&self.inner.link(), &checks);
+        }
+        if let Some(request) = qp_app::course::take_package_request(&self.ctx) {
+            let lang = self.inner.lang();
+            crate::course::make_package(
+                request.package(lang),
+                self.ctx.clone(),
+                lang.strings().ex_scorm_no_page,
+            );
+        }
         if self.inner.take_fullscreen_request() {
             toggle_fullscreen();
         }
@@ -680,7 +692,16 @@ impl WebHandle {
                     app.set_more_contrast(media_matches("(prefers-contrast: more)"));
                     app.set_export_supported(true);
                     app.set_page_url(&page_url());
-                    let fragment = current_fragment();
+                    // A package's page: the course's run-time, and the attempt it left off.
+                    let (connection, resume) = crate::course::connect();
+                    qp_app::course::set_connection(&cc.egui_ctx, connection);
+                    let mut fragment = current_fragment();
+                    if fragment.trim_start_matches('#').is_empty() {
+                        // A launch without a link: the attempt left off, else the package's set.
+                        fragment = resume
+                            .or_else(|| crate::course::page_meta("qp-start"))
+                            .unwrap_or_default();
+                    }
                     for note in app.apply_link(&fragment) {
                         log::warn!("share link: {note:?}");
                     }

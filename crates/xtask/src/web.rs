@@ -69,6 +69,7 @@ pub fn build_dist_with(
         .arg(&pkg))?;
     write_index(&root, &dist)?;
     copy_dir(&root.join("web"), &dist.join("web"))?;
+    write_service_worker(&root, &dist)?;
     write_offline_page(&root, &dist)?;
     eprintln!("dist/ written: {}", dist.display());
     Ok(dist)
@@ -173,6 +174,62 @@ fn splice(page: &str, from: &str, to: &str) -> Result<String, String> {
     }
 }
 
+/// The files the service worker keeps, relative to `dist/` (`./` is the page): what the page
+/// loads, and the home-screen icons.
+pub const OFFLINE_FILES: [&str; 11] = [
+    "./",
+    "web/loader.js",
+    "web/strings.js",
+    "web/style.css",
+    "web/favicon.svg",
+    "web/manifest.webmanifest",
+    "web/icon-192.png",
+    "web/icon-512.png",
+    "web/icon-maskable-512.png",
+    "pkg/qp_web.js",
+    "pkg/qp_web_bg.wasm",
+];
+
+/// The version of a set of files: FNV-1a (64 bits) over their names and bytes.
+fn version_of(files: &[(&str, Vec<u8>)]) -> String {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for (name, bytes) in files {
+        for &b in name.as_bytes().iter().chain([0u8].iter()).chain(bytes) {
+            hash ^= u64::from(b);
+            hash = hash.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    format!("{hash:016x}")
+}
+
+/// Writes `dist/sw.js` (at the site's root, so that it serves the whole site) from
+/// `web/sw.js`, with the version of this build's files: a new build is a new cache.
+fn write_service_worker(root: &Path, dist: &Path) -> Result<(), String> {
+    let mut files = Vec::new();
+    for name in OFFLINE_FILES {
+        let path = dist.join(if name == "./" { "index.html" } else { name });
+        let bytes = std::fs::read(&path)
+            .map_err(|e| format!("cannot read {} for the service worker: {e}", path.display()))?;
+        files.push((name, bytes));
+    }
+    let template = read_text(&root.join("web/sw.js"))?;
+    let list = OFFLINE_FILES.map(|f| format!("\"{f}\"")).join(", ");
+    let worker = splice(
+        &template,
+        "const VERSION = \"unbuilt\";",
+        &format!("const VERSION = \"{}\";", version_of(&files)),
+    )
+    .and_then(|w| splice(&w, "const FILES = [];", &format!("const FILES = [{list}];")))
+    .map_err(|_| {
+        "web/sw.js no longer declares `const VERSION = \"unbuilt\";` and `const FILES = [];`"
+            .to_owned()
+    })?;
+    // The template itself is not served: a second worker would be a second cache.
+    let _ = std::fs::remove_file(dist.join("web/sw.js"));
+    let out = dist.join("sw.js");
+    std::fs::write(&out, worker).map_err(|e| format!("cannot write {}: {e}", out.display()))
+}
+
 /// Writes one HTML file holding the page, its style, its scripts and its wasm: it works
 /// opened from `file://`, for classrooms without network and decks shipped as files.
 fn write_offline_page(root: &Path, dist: &Path) -> Result<(), String> {
@@ -206,6 +263,12 @@ fn write_offline_page(root: &Path, dist: &Path) -> Result<(), String> {
         &index,
         "<link rel=\"stylesheet\" href=\"web/style.css\">",
         &format!("<style>\n{style}</style>"),
+    )?;
+    // A file has no home screen to be added to, and no manifest to fetch.
+    page = splice(
+        &page,
+        "  <link rel=\"manifest\" href=\"web/manifest.webmanifest\">\n  <link rel=\"apple-touch-icon\" href=\"web/icon-192.png\">\n",
+        "",
     )?;
     page = splice(
         &page,
@@ -256,7 +319,20 @@ fn copy_dir(from: &Path, to: &Path) -> Result<(), String> {
 
 #[cfg(test)]
 mod tests {
-    use super::base64;
+    use super::{base64, version_of};
+
+    #[test]
+    fn a_changed_file_is_a_new_version() {
+        let a = version_of(&[("./", b"page".to_vec()), ("x.js", b"1".to_vec())]);
+        let b = version_of(&[("./", b"page".to_vec()), ("x.js", b"2".to_vec())]);
+        let moved = version_of(&[("./", b"pagex".to_vec()), (".js", b"1".to_vec())]);
+        assert_ne!(a, b);
+        assert_ne!(a, moved);
+        assert_eq!(
+            a,
+            version_of(&[("./", b"page".to_vec()), ("x.js", b"1".to_vec())])
+        );
+    }
 
     #[test]
     fn base64_matches_rfc_4648() {

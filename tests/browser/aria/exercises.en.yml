@@ -35,7 +35,13 @@
   - spinbutton "exercises": "12"
   - text: exercises
   - button "New numbers"
-  - text: "Copy link (under Share) gives these exercises with these numbers to every student; a student's Copy link sends back the answers and their checks. Other numbers for this one changes one exercise alone: choose each one's numbers, then copy the link."
+  - text: "Copy link (under Share) gives these exercises with these numbers to every student; a student's Copy link sends back the answers and their checks. Other numbers for this one changes one exercise alone: choose each one's numbers, then copy the link. For Moodle (SCORM)"
+  - radio "SCORM 1.2" [checked]
+  - radio "SCORM 2004"
+  - radio "Passed when every exercise is right" [checked]
+  - radio "Decided when every exercise is checked"
+  - button "Download for Moodle (SCORM)"
+  - text: "The package holds these exercises with these numbers, in this language, and the whole page: nothing is fetched from elsewhere. Each student's checks, answers and score go to the course's gradebook; a student who leaves finds the attempt again."
   - button "Reset (R)"
   - button "Lesson defaults"
   - heading "Share" [level=3]

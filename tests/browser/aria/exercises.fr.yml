@@ -35,7 +35,13 @@
   - spinbutton "exercices": "12"
   - text: exercices
   - button "Nouveaux nombres"
-  - text: "Copier le lien (sous Partager) donne ces exercices avec ces nombres à chaque élève ; le Copier le lien d'un élève renvoie ses réponses et leurs vérifications. D'autres nombres pour celui-ci change un seul exercice : choisissez les nombres de chacun, puis copiez le lien."
+  - text: "Copier le lien (sous Partager) donne ces exercices avec ces nombres à chaque élève ; le Copier le lien d'un élève renvoie ses réponses et leurs vérifications. D'autres nombres pour celui-ci change un seul exercice : choisissez les nombres de chacun, puis copiez le lien. Pour Moodle (SCORM)"
+  - radio "SCORM 1.2" [checked]
+  - radio "SCORM 2004"
+  - radio "Réussi quand chaque exercice est juste" [checked]
+  - radio "Décidé quand chaque exercice est vérifié"
+  - button "Télécharger pour Moodle (SCORM)"
+  - text: "Le paquet contient ces exercices avec ces nombres, dans cette langue, et toute la page : rien n'est chargé d'ailleurs. Les vérifications, réponses et le score de chaque élève vont au carnet de notes du cours ; un élève qui s'en va retrouve sa tentative."
   - button "Réinitialiser (R)"
   - button "Valeurs par défaut de la leçon"
   - heading "Partager" [level=3]

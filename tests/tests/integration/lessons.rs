@@ -222,8 +222,16 @@ fn all_texts(h: &Harness<'static, PlaygroundApp>) -> Vec<(egui::Role, String)> {
         .collect()
 }
 
+/// The text without the names of standards ("SCORM 1.2", "SCORM 2004"): their numbers are
+/// names, written alike in every language.
+fn standard_names_left_out(text: &str) -> String {
+    text.replace("SCORM 1.2", "SCORM")
+        .replace("SCORM 2004", "SCORM")
+}
+
 /// A French text that writes a number with a decimal point; code, links and tables of code are not prose.
 fn french_decimal_point(role: egui::Role, text: &str) -> bool {
+    let text = &standard_names_left_out(text);
     let code = role == egui::Role::MultilineTextInput
         || ["v=1", "http", "::", "from_", "<iframe", "LLVM"]
             .iter()
@@ -237,6 +245,7 @@ fn french_decimal_point(role: egui::Role, text: &str) -> bool {
 /// and whole numbers of four digits or more without their thin spaces. Code and links are
 /// not prose.
 fn typography_errors(lang: Lang, role: egui::Role, text: &str) -> Vec<String> {
+    let text = &standard_names_left_out(text);
     let code = role == egui::Role::MultilineTextInput
         || ["v=1", "http", "::", "from_", "<iframe", "LLVM", "//", "#"]
             .iter()
@@ -296,6 +305,7 @@ fn the_typography_checker_finds_what_it_should() {
     assert_eq!(fr("Q′ = -1 + 2i"), 1);
     assert_eq!(fr("1,64e-5 et 0,0e0"), 2);
     assert_eq!(fr("Après N = 20000"), 1);
+    assert_eq!(fr("SCORM 1.2 ou SCORM 2004, 2004 fois"), 1);
     assert_eq!(fr("Après N = 20\u{202f}000, 1,00001"), 0);
     assert_eq!(
         typography_errors(Lang::En, label, "N: x = 20000, 3e-5").len(),

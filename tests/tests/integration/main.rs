@@ -2,6 +2,7 @@
 //! linking them once instead of six times is minutes off a clean CI run.
 
 mod browser_match;
+mod course;
 mod described;
 mod devices;
 mod embed;

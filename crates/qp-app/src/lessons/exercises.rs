@@ -6,7 +6,9 @@ use qp_core::{EulerSequence, Mat3, Quat, Vec3};
 use qp_render::{DrawItem, OrbitCamera, Scene};
 
 use super::common;
+use crate::course::{self, Connection};
 use crate::lesson::{Lesson, LessonContext};
+use crate::scorm::{self, PassRule, Version};
 use crate::i18n::Strings;
 use crate::link::Visitor;
 use crate::{num, viewport};
@@ -50,6 +52,18 @@ pub struct ExercisesLesson {
     shown: [bool; MAX],
     /// Each exercise's camera, which its pictures share (three pictures turn together, to compare).
     cameras: [OrbitCamera; MAX],
+    /// The teacher's choices for a Moodle package (not in the link: a student has no use for them).
+    package: PackageChoices,
+}
+
+/// What a teacher chooses for the SCORM package.
+#[derive(Clone, Copy)]
+struct PackageChoices {
+    version: Version,
+    /// Passed once every exercise is checked (at `mastery` %), not once every one is right.
+    all_tried: bool,
+    /// Percent right that passes when `all_tried`.
+    mastery: u64,
 }
 
 impl Default for ExercisesLesson {
@@ -63,6 +77,11 @@ impl Default for ExercisesLesson {
             checked: [false; MAX],
             shown: [false; MAX],
             cameras: [OrbitCamera::default(); MAX],
+            package: PackageChoices {
+                version: Version::Scorm12,
+                all_tried: false,
+                mastery: 80,
+            },
         }
     }
 }
@@ -210,6 +229,14 @@ fn matrix_rows(s: &Strings, m: &Mat3<f64>) -> Vec<String> {
 }
 
 /// The answer numbers as typed, in f64.
+/// Typed numbers as the course records them: as the field shows them, `.` for the point.
+fn numbers(values: &[f32]) -> Vec<String> {
+    values
+        .iter()
+        .map(|&v| format!("{}", if v == 0.0 { 0.0 } else { v }))
+        .collect()
+}
+
 fn typed(answer: [f32; 4]) -> [f64; 4] {
     answer.map(f64::from)
 }
@@ -649,6 +676,109 @@ impl ExercisesLesson {
         });
     }
 
+    /// The Check of exercise `i` as the course records it (none while nothing is chosen).
+    fn course_record(&self, s: &'static Strings, i: usize, p: &Problem) -> Option<scorm::Checked> {
+        let answer = self.answers[i];
+        let form = p.kind.form();
+        let kind = match form {
+            Form::YesNo | Form::Choice if answer[0] == 0.0 => return None,
+            // The radio buttons hold 1, 2, 3 exactly (yes, no; A, B, C).
+            Form::YesNo => scorm::Answer::YesNo(answer[0] < 1.5),
+            Form::Choice => scorm::Answer::Choice((1..=2).filter(|&k| answer[0] > k as f32 + 0.5).count()),
+            Form::Quat | Form::AxisDegrees => scorm::Answer::Numbers(numbers(&answer)),
+            Form::EulerDegrees => scorm::Answer::Numbers(numbers(&answer[..3])),
+            Form::Counts => scorm::Answer::Numbers(numbers(&answer[..2])),
+        };
+        let verdict = p.check(typed(answer));
+        let problems = self.problems();
+        let right = problems
+            .iter()
+            .enumerate()
+            .filter(|&(k, q)| {
+                self.checked[k]
+                    && matches!(q.check(typed(self.answers[k])), Verdict::Right | Verdict::RightNegated)
+            })
+            .count();
+        Some(scorm::Checked {
+            id: format!("ex{}-{}", i + 1, p.kind.id()),
+            answer: kind,
+            correct: matches!(verdict, Verdict::Right | Verdict::RightNegated),
+            said: Self::verdict_text(s, verdict),
+            progress: scorm::Progress {
+                right,
+                tried: self.checked[..problems.len()].iter().filter(|&&c| c).count(),
+                total: problems.len(),
+            },
+        })
+    }
+
+    /// The teacher's Moodle package: version, pass rule, the button and what became of it.
+    fn package_ui(&mut self, ui: &mut egui::Ui, s: &'static Strings) {
+        let heading = ui.strong(s.ex_scorm_heading);
+        crate::a11y::heading(ui, &heading, 3);
+        ui.horizontal_wrapped(|ui| {
+            for version in Version::ALL {
+                ui.radio_value(&mut self.package.version, version, version.name());
+            }
+        });
+        ui.radio_value(&mut self.package.all_tried, false, s.ex_scorm_pass_right);
+        ui.radio_value(&mut self.package.all_tried, true, s.ex_scorm_pass_tried);
+        if self.package.all_tried {
+            crate::num::add(
+                ui,
+                s,
+                crate::num::slider(s, &mut self.package.mastery, 0..=100)
+                    .suffix(" %")
+                    .text(s.ex_scorm_mastery),
+            );
+        }
+        if ui.button(s.ex_scorm_download).clicked() {
+            let rule = if self.package.all_tried {
+                PassRule::AllTried {
+                    mastery: u8::try_from(self.package.mastery.min(100)).unwrap_or(100),
+                }
+            } else {
+                PassRule::AllRight
+            };
+            // The set without this page's answers: every student starts it blank.
+            let mut set = Self {
+                kinds: self.kinds,
+                count: self.count,
+                seed: self.seed,
+                variants: self.variants,
+                ..Self::default()
+            };
+            let mut default = crate::link::Collector::default();
+            Self::default().visit_link(&mut default);
+            let mut state = crate::link::Collector::default();
+            set.visit_link(&mut state);
+            course::request_package(
+                ui.ctx(),
+                course::PackageRequest {
+                    course: scorm::Course {
+                        version: self.package.version,
+                        rule,
+                    },
+                    lesson: self.id(),
+                    changes: crate::link::encode_changes(&default, &state),
+                },
+            );
+        }
+        match course::package_status(ui.ctx()) {
+            Some(course::PackageStatus::Making) => {
+                ui.label(s.ex_scorm_making);
+            }
+            Some(course::PackageStatus::Saved(name)) => {
+                ui.label(s.ex_scorm_saved.replace("{file}", &name));
+            }
+            Some(course::PackageStatus::Failed(why)) => {
+                ui.colored_label(ui.visuals().error_fg_color, s.ex_scorm_failed.replace("{why}", &why));
+            }
+            None => {}
+        }
+        ui.small(s.ex_scorm_hint);
+    }
+
     fn exercise_ui(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>, i: usize, p: &Problem) {
         let s = cx.s;
         // A group named "Exercise 3": its fields' names (1, i, j, k) repeat in every exercise.
@@ -678,6 +808,9 @@ impl ExercisesLesson {
                         Self::verdict_text(s, p.check(typed(self.answers[i])))
                     };
                     crate::a11y::announce(ui.ctx(), format!("{}. {verdict}", i + 1));
+                    if let Some(checked) = self.course_record(s, i, p) {
+                        course::record(ui.ctx(), checked);
+                    }
                 }
                 if ui.button(s.ex_show).clicked() {
                     self.shown[i] = true;
@@ -721,6 +854,16 @@ impl Lesson for ExercisesLesson {
         ui.label(s.ex_intro);
         let score = self.marks(s).swap_remove(0);
         ui.strong(score);
+        let connection = course::connection(ui.ctx());
+        match connection {
+            Connection::Connected => {
+                ui.label(s.ex_course_connected);
+            }
+            Connection::NotConnected => {
+                ui.colored_label(ui.visuals().warn_fg_color, s.ex_course_not_connected);
+            }
+            Connection::None => {}
+        }
         ui.separator();
         let before = (self.kinds, self.count, self.seed);
         // On a phone the sheet is a student's first sight of the lesson: the teacher's
@@ -747,6 +890,11 @@ impl Lesson for ExercisesLesson {
                     self.variants = [0; MAX];
                 }
                 ui.small(s.ex_share_hint);
+                // A student inside the course has no use for a package of it.
+                if connection == Connection::None {
+                    ui.separator();
+                    self.package_ui(ui, s);
+                }
             });
         if (self.kinds, self.count, self.seed) != before {
             self.forget_answers();
