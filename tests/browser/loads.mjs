@@ -26,8 +26,8 @@ import { openEngine } from "./engines.mjs";
 
 const BASE = process.env.QP_URL || "http://127.0.0.1:8080/";
 const N = Number(process.argv[2] || 30);
-// The registry's ids (crates/qp-app/src/lessons/mod.rs); the canvas's data-lessons says them too.
-const LESSONS = (process.env.QP_LESSONS || "rotate,complex,algebra,polar,compose,interpolate,represent,sphere3,cost,stability,exercises").split(",");
+// The registry's ids in its order (crates/qp-app/src/lessons/mod.rs; a test of qp-app checks this list).
+const LESSONS = (process.env.QP_LESSONS || "complex,algebra,rotate,polar,compose,interpolate,represent,sphere3,cost,stability,exercises").split(",");
 const LOAD_TIMEOUT_MS = Number(process.env.QP_LOAD_TIMEOUT_MS || 60000);
 const FRAMES = Number(process.env.QP_FRAMES || 1);
 const NEW_SESSION_EVERY = Number(process.env.QP_NEW_SESSION_EVERY || 0);

@@ -87,20 +87,32 @@ export async function shareSuite(URL_BASE, check) {
     });
     await check("link: for every lesson, the copied link opens on the same picture", async () => {
       // A changed field per lesson (the camera where there is one), then a keyboard step.
-      const lessons = [
-        ["complex", "th=0.5,1"],
-        ["algebra", "cell=6&q=1,2,0,0.5"],
-        ["rotate", "c=1.1,0.3,6&a=75"],
-        ["compose", "c=1.1,0.3,6"],
-        ["interpolate", "c=1.1,0.3,6&m=10111"],
-        ["represent", "c=1.1,0.3,6&seq=3"],
-        ["sphere3", "c=1.1,0.3,6&pk=0"],
-        ["cost", ""],
-        ["stability", "n=5000&rep=1"],
-      ];
+      const fieldsOf = {
+        complex: "th=0.5,1",
+        algebra: "cell=6&q=1,2,0,0.5",
+        rotate: "c=1.1,0.3,6&a=75",
+        polar: "c=1.1,0.3,6&inv=1",
+        compose: "c=1.1,0.3,6",
+        interpolate: "c=1.1,0.3,6&m=10111",
+        represent: "c=1.1,0.3,6&seq=3",
+        sphere3: "c=1.1,0.3,6&pk=0",
+        cost: "",
+        stability: "n=5000&rep=1",
+        exercises: "n=2&seed=7&a0=0.5,0.5,0.5,0.5&ck=1",
+      };
+      // Every lesson of the registry (the page lists it on the canvas): a new one fails here
+      // until it has its fields above.
+      const probe = await browser.context.newPage();
+      await probe.goto(URL_BASE);
+      await waitForFrames(probe, 1);
+      const registered = (await probe.getAttribute("#qp-canvas", "data-lessons")).split(",");
+      await probe.close();
+      const missing = registered.filter((id) => !(id in fieldsOf));
+      assert(missing.length === 0, `no fields for ${missing.join(", ")} in this check`);
       const bad = [];
-      for (const [id, fields] of lessons) {
-        // A smaller window than the other checks: eighteen loads, each drawn in software.
+      for (const id of registered) {
+        const fields = fieldsOf[id];
+        // A smaller window than the other checks: two loads a lesson, each drawn in software.
         const page = await browser.context.newPage();
         await page.setViewportSize({ width: 900, height: 560 });
         await page.goto(URL_BASE + `#v=1&l=${id}&${fields}`);

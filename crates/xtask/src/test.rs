@@ -162,17 +162,10 @@ pub fn run() -> Result<(), String> {
     let (ok, _) = run_capture(cargo().args(["fmt", "--all", "--check"]));
     tally.check("cargo fmt --check", ok);
 
-    let (ok, _) = run_capture(
-        cargo()
-            .args(["doc", "-p", "qp-core", "-p", "qp-render", "--no-deps"])
-            .env("RUSTDOCFLAGS", "-D warnings"),
-    );
-    tally.check("cargo doc (no warnings)", ok);
-
     // The native tests are built with clippy's lints (every target, as `cargo clippy
     // --all-targets` checks), then run while the page builds, linted the same way for
     // wasm32: the release build's link-time optimisation and wasm-opt keep one core each,
-    // the longest tests one too.
+    // the longest tests one too; `cargo doc` follows the tests there.
     let (ok, _) = run_capture(linted(test_env(cargo().args([
         "test",
         "--workspace",
@@ -189,6 +182,14 @@ pub fn run() -> Result<(), String> {
         // Built but did not run, or crashed: count it so it is never silently green.
         tally.check("cargo test (build or crash)", false);
     }
+    // Still beside the page's build, which takes longer than the tests: its link-time
+    // optimisation and wasm-opt leave a core free.
+    let (ok, _) = run_capture(
+        cargo()
+            .args(["doc", "-p", "qp-core", "-p", "qp-render", "--no-deps"])
+            .env("RUSTDOCFLAGS", "-D warnings"),
+    );
+    tally.check("cargo doc (no warnings)", ok);
 
     match page
         .join()

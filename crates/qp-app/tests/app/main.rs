@@ -2,3 +2,4 @@
 
 mod i18n;
 mod link;
+mod lists;
