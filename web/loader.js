@@ -230,10 +230,15 @@ async function main() {
 // After one visit the page opens with no network: its service worker (web/sw.js) keeps the
 // page's files. Not for the single-file page, which has them all, nor from disk.
 function keepForOffline() {
-  if (inlineWasm || !("serviceWorker" in navigator) || !/^https?:$/.test(location.protocol)) return;
-  navigator.serviceWorker.register(new URL("../sw.js", import.meta.url)).catch((e) => {
-    console.warn("no offline copy:", e);
-  });
+  if (inlineWasm || !/^https?:$/.test(location.protocol)) return;
+  const noCopy = (e) => console.warn("no offline copy:", e);
+  try {
+    // A sandboxed frame (an opaque origin) throws on reading navigator.serviceWorker.
+    if (!navigator.serviceWorker) return;
+    navigator.serviceWorker.register(new URL("../sw.js", import.meta.url)).catch(noCopy);
+  } catch (e) {
+    noCopy(e);
+  }
 }
 
 // Safari on iOS lays the page out behind its on-screen keyboard (it has no

@@ -26,21 +26,16 @@ pub struct LessonContext<'a> {
     pub _marker: std::marker::PhantomData<&'a ()>,
 }
 
-/// One lesson of the playground.
-pub trait Lesson {
+/// What the registry line of a lesson says of it (`lessons!` in `lessons/mod.rs` implements
+/// it): its id, its title, and its animation when it has one.
+pub trait Registered {
     /// A stable identifier (used in links).
     fn id(&self) -> &'static str;
 
     /// The title shown in the lesson list.
     fn title(&self, s: &'static Strings) -> &'static str;
 
-    /// Controls and numbers, shown in the side panel.
-    fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>);
-
-    /// The 3D view(s), shown in the central panel.
-    fn central(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>);
-
-    /// The lesson's animation, if it has one; the defaults below play, step and seek it.
+    /// The lesson's animation, if it has one; [`Lesson`]'s defaults play, step and seek it.
     fn timeline(&self) -> Option<&Timeline> {
         None
     }
@@ -49,6 +44,15 @@ pub trait Lesson {
     fn timeline_mut(&mut self) -> Option<&mut Timeline> {
         None
     }
+}
+
+/// One lesson of the playground.
+pub trait Lesson: Registered {
+    /// Controls and numbers, shown in the side panel.
+    fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>);
+
+    /// The 3D view(s), shown in the central panel.
+    fn central(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>);
 
     /// What the embed's strip calls the timeline's t.
     fn timeline_label(&self, _s: &'static Strings) -> &'static str {

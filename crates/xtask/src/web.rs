@@ -190,11 +190,18 @@ pub const OFFLINE_FILES: [&str; 11] = [
     "pkg/qp_web_bg.wasm",
 ];
 
-/// The version of a set of files: FNV-1a (64 bits) over their names and bytes.
+/// The version of a set of files: FNV-1a (64 bits) over their names, lengths and bytes.
 fn version_of(files: &[(&str, Vec<u8>)]) -> String {
     let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
     for (name, bytes) in files {
-        for &b in name.as_bytes().iter().chain([0u8].iter()).chain(bytes) {
+        let length = (bytes.len() as u64).to_le_bytes();
+        for &b in name
+            .as_bytes()
+            .iter()
+            .chain(&[0u8])
+            .chain(&length)
+            .chain(bytes)
+        {
             hash ^= u64::from(b);
             hash = hash.wrapping_mul(0x0100_0000_01b3);
         }

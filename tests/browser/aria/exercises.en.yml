@@ -35,7 +35,8 @@
   - spinbutton "exercises": "12"
   - text: exercises
   - button "New numbers"
-  - text: "Copy link (under Share) gives these exercises with these numbers to every student; a student's Copy link sends back the answers and their checks. Other numbers for this one changes one exercise alone: choose each one's numbers, then copy the link. For Moodle (SCORM)"
+  - text: "Copy link (under Share) gives these exercises with these numbers to every student; a student's Copy link sends back the answers and their checks. Other numbers for this one changes one exercise alone: choose each one's numbers, then copy the link."
+  - heading "For Moodle (SCORM)" [level=3]
   - radio "SCORM 1.2" [checked]
   - radio "SCORM 2004"
   - radio "Passed when every exercise is right" [checked]

@@ -35,7 +35,8 @@
   - spinbutton "exercices": "12"
   - text: exercices
   - button "Nouveaux nombres"
-  - text: "Copier le lien (sous Partager) donne ces exercices avec ces nombres à chaque élève ; le Copier le lien d'un élève renvoie ses réponses et leurs vérifications. D'autres nombres pour celui-ci change un seul exercice : choisissez les nombres de chacun, puis copiez le lien. Pour Moodle (SCORM)"
+  - text: "Copier le lien (sous Partager) donne ces exercices avec ces nombres à chaque élève ; le Copier le lien d'un élève renvoie ses réponses et leurs vérifications. D'autres nombres pour celui-ci change un seul exercice : choisissez les nombres de chacun, puis copiez le lien."
+  - heading "Pour Moodle (SCORM)" [level=3]
   - radio "SCORM 1.2" [checked]
   - radio "SCORM 2004"
   - radio "Réussi quand chaque exercice est juste" [checked]

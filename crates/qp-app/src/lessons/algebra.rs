@@ -92,14 +92,6 @@ fn verdict(ui: &mut egui::Ui, s: &'static Strings, left: Quat<f32>, right: Quat<
 }
 
 impl Lesson for AlgebraLesson {
-    fn id(&self) -> &'static str {
-        "algebra"
-    }
-
-    fn title(&self, s: &'static Strings) -> &'static str {
-        s.algebra_title
-    }
-
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.algebra_intro);

@@ -31,7 +31,7 @@ pub struct ComplexLesson {
     theta2: f32,
     /// Show z2·z1 instead of z1·z2 (the same in 2D).
     swapped: bool,
-    timeline: Timeline,
+    pub(super) timeline: Timeline,
 }
 
 impl Default for ComplexLesson {
@@ -92,22 +92,6 @@ impl ComplexLesson {
 }
 
 impl Lesson for ComplexLesson {
-    fn id(&self) -> &'static str {
-        "complex"
-    }
-
-    fn title(&self, s: &'static Strings) -> &'static str {
-        s.complex_title
-    }
-
-    fn timeline(&self) -> Option<&Timeline> {
-        Some(&self.timeline)
-    }
-
-    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
-        Some(&mut self.timeline)
-    }
-
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.complex_intro);

@@ -45,7 +45,7 @@ fn presets(s: &'static Strings) -> [(&'static str, Vec<Turn>); 4] {
 /// State of the composition lesson.
 pub struct CompositionLesson {
     chain: Vec<AxisAngleInput>,
-    timeline: Timeline,
+    pub(super) timeline: Timeline,
     /// The first view's camera, shared by both views unless `unlinked`.
     cameras: [OrbitCamera; 2],
     /// Each view has its own camera (off by default: side-by-side views compare best from one viewpoint).
@@ -237,22 +237,6 @@ impl CompositionLesson {
 }
 
 impl Lesson for CompositionLesson {
-    fn id(&self) -> &'static str {
-        "compose"
-    }
-
-    fn title(&self, s: &'static Strings) -> &'static str {
-        s.composition_title
-    }
-
-    fn timeline(&self) -> Option<&Timeline> {
-        Some(&self.timeline)
-    }
-
-    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
-        Some(&mut self.timeline)
-    }
-
     fn timeline_label(&self, s: &'static Strings) -> &'static str {
         s.phase
     }

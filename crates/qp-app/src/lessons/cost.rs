@@ -131,14 +131,6 @@ fn group_title(s: &'static Strings, g: CostGroup) -> &'static str {
 }
 
 impl Lesson for CostLesson {
-    fn id(&self) -> &'static str {
-        "cost"
-    }
-
-    fn title(&self, s: &'static Strings) -> &'static str {
-        s.cost_title
-    }
-
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.cost_intro);

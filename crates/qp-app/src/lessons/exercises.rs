@@ -7,7 +7,7 @@ use qp_render::{DrawItem, OrbitCamera, Scene};
 
 use super::common;
 use crate::course::{self, Connection};
-use crate::lesson::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext, Registered as _};
 use crate::scorm::{self, PassRule, Version};
 use crate::i18n::Strings;
 use crate::link::Visitor;
@@ -837,14 +837,6 @@ impl ExercisesLesson {
 }
 
 impl Lesson for ExercisesLesson {
-    fn id(&self) -> &'static str {
-        "exercises"
-    }
-
-    fn title(&self, s: &'static Strings) -> &'static str {
-        s.ex_title
-    }
-
     fn key_values(&self, s: &'static Strings) -> Vec<egui::RichText> {
         self.marks(s).into_iter().map(egui::RichText::new).collect()
     }

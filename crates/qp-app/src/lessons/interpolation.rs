@@ -132,7 +132,7 @@ pub struct InterpolationLesson {
     overlay: bool,
     keyframe_mode: bool,
     keys: Vec<AxisAngleInput>,
-    timeline: Timeline,
+    pub(super) timeline: Timeline,
     camera: OrbitCamera,
     curves: Curves,
     /// "Predict, then reveal": slerp's q(1/2) and the in-between pictures hidden until predicted.
@@ -465,22 +465,6 @@ impl InterpolationLesson {
 }
 
 impl Lesson for InterpolationLesson {
-    fn id(&self) -> &'static str {
-        "interpolate"
-    }
-
-    fn title(&self, s: &'static Strings) -> &'static str {
-        s.interpolation_title
-    }
-
-    fn timeline(&self) -> Option<&Timeline> {
-        Some(&self.timeline)
-    }
-
-    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
-        Some(&mut self.timeline)
-    }
-
     fn key_values(&self, s: &'static Strings) -> Vec<egui::RichText> {
         let t = self.timeline.t;
         let mut lines = vec![egui::RichText::new(format!(

@@ -193,14 +193,6 @@ impl PolarLesson {
 }
 
 impl Lesson for PolarLesson {
-    fn id(&self) -> &'static str {
-        "polar"
-    }
-
-    fn title(&self, s: &'static Strings) -> &'static str {
-        s.polar_title
-    }
-
     fn key_values(&self, s: &'static Strings) -> Vec<egui::RichText> {
         let Ok(p) = Polar::from_quat(self.quat()) else {
             return vec![egui::RichText::new(s.polar_zero)];

@@ -63,7 +63,7 @@ pub struct RepresentLesson {
     refusal: Option<Refusal>,
     library: usize,
     /// The gimbal-lock demonstration: angle 1 swings on [0, 1], angle 3 on [1, 2].
-    timeline: Timeline,
+    pub(super) timeline: Timeline,
     camera: OrbitCamera,
     /// The values the fields were last written from (to refresh them only on a change).
     shown: ([f64; 4], u64, bool, bool),
@@ -477,22 +477,6 @@ fn number_fields(ui: &mut egui::Ui, id: &str, texts: &mut [String], names: &[&st
 }
 
 impl Lesson for RepresentLesson {
-    fn id(&self) -> &'static str {
-        "represent"
-    }
-
-    fn title(&self, s: &'static Strings) -> &'static str {
-        s.represent_title
-    }
-
-    fn timeline(&self) -> Option<&Timeline> {
-        Some(&self.timeline)
-    }
-
-    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
-        Some(&mut self.timeline)
-    }
-
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         if self.decimal_comma != s.decimal_comma {

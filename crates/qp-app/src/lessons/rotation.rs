@@ -21,7 +21,7 @@ pub struct RotationLesson {
     /// The rotation angle 2Φ in degrees as the timeline's time (as typed and as linked;
     /// radians are derived), over [0, 720°): the object is home at 360°, the quaternion
     /// only at 720°. Its speed is in degrees per second; a step is 15°.
-    timeline: Timeline,
+    pub(super) timeline: Timeline,
     camera: OrbitCamera,
     error: Option<&'static str>,
     /// Show −Q instead of Q: the same rotation (double cover).
@@ -133,22 +133,6 @@ impl RotationLesson {
 }
 
 impl Lesson for RotationLesson {
-    fn id(&self) -> &'static str {
-        "rotate"
-    }
-
-    fn title(&self, s: &'static Strings) -> &'static str {
-        s.rotation_title
-    }
-
-    fn timeline(&self) -> Option<&Timeline> {
-        Some(&self.timeline)
-    }
-
-    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
-        Some(&mut self.timeline)
-    }
-
     fn timeline_label(&self, _s: &'static Strings) -> &'static str {
         "2Φ (°)"
     }

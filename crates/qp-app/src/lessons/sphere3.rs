@@ -25,7 +25,7 @@ pub struct Sphere3Lesson {
     end: AxisAngleInput,
     /// Project from −k (1 and −1 are then both visible) instead of from −1 (1 at the origin).
     from_minus_k: bool,
-    timeline: Timeline,
+    pub(super) timeline: Timeline,
     camera: OrbitCamera,
 }
 
@@ -146,22 +146,6 @@ impl Sphere3Lesson {
 }
 
 impl Lesson for Sphere3Lesson {
-    fn id(&self) -> &'static str {
-        "sphere3"
-    }
-
-    fn title(&self, s: &'static Strings) -> &'static str {
-        s.sphere3_title
-    }
-
-    fn timeline(&self) -> Option<&Timeline> {
-        Some(&self.timeline)
-    }
-
-    fn timeline_mut(&mut self) -> Option<&mut Timeline> {
-        Some(&mut self.timeline)
-    }
-
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.sphere3_intro);

@@ -84,14 +84,6 @@ fn series<'a>(
 }
 
 impl Lesson for StabilityLesson {
-    fn id(&self) -> &'static str {
-        "stability"
-    }
-
-    fn title(&self, s: &'static Strings) -> &'static str {
-        s.stability_title
-    }
-
     fn side_panel(&mut self, ui: &mut egui::Ui, cx: &LessonContext<'_>) {
         let s = cx.s;
         ui.label(s.stability_intro);

@@ -79,6 +79,8 @@ fn allowed(text: &str, before: &str) -> bool {
         // The id argument of `AxisAngleInput::ui` and of the representations' number rows.
         ".ui(ui, s, ",
         "number_fields(ui, ",
+        // A lesson's link id on its registry line (`rotation::RotationLesson: "rotate", …`).
+        "Lesson:",
     ];
     if id_contexts
         .iter()
